@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(omokage VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(OMOKAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMOKAGE_BENCHMARKS "Build the benchmark executables" ON)
+
+add_compile_options(-Wall -Wextra)
+if(OMOKAGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(dlib REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale libswresample)
+pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+
+# Source layout = architecture. Each folder of src/ is one stage and one library;
+# a stage may use only the stages listed before it here.
+#   see src/CMakeLists.txt for the stages and their order
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)
+
+if(OMOKAGE_BENCHMARKS)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,41 @@
+// An actor: photos of one person with their feature points, the shared mesh, the
+// representative points (contract.md, "Actor manifest").
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/face_geometry.h"
+#include "geometry/mesh.h"
+
+namespace omokage {
+
+struct ActorView {
+  std::string image_file;   ///< as written in the manifest (relative to it), for messages
+  std::string points_file;  ///< likewise
+  cv::Mat image;            ///< CV_8UC3, BGR
+  Eigen::MatrixX2d points;  ///< #P by 2, pixels
+  int expression = 0;       ///< index into Actor::expressions
+};
+
+struct Actor {
+  std::string name;
+  std::string manifest_file;  ///< empty for actors made in memory
+  int point_count = 0;
+  TriangleMesh triangles;
+  std::vector<int> stable;                    ///< #S point indices
+  std::optional<Eigen::MatrixX3d> reference;  ///< #S by 3, pixels, frontal frame
+  std::vector<std::string> expressions;       ///< in order of first appearance
+  std::vector<ActorView> views;
+
+  /// Index of an expression by name, or -1.
+  int ExpressionIndex(const std::string& name) const;
+};
+
+/// The geometry engine's view of an actor (points only).
+GeometryInput GeometryInputOf(const Actor& actor);
+
+}  // namespace omokage

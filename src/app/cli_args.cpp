@@ -1,0 +1,134 @@
+#include "app/cli_args.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "util/error.h"
+
+namespace omokage {
+
+const std::set<std::string> kPoseAndExpressionOptions = {"yaw", "pitch", "roll", "sample",
+                                                         "expression"};
+
+bool ParsedArgs::Has(const std::string& name) const {
+  return values.count(name) > 0 || flags.count(name) > 0;
+}
+
+std::optional<std::string> ParsedArgs::Get(const std::string& name) const {
+  auto it = values.find(name);
+  if (it == values.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<double> ParsedArgs::GetDouble(const std::string& name) const {
+  auto text = Get(name);
+  if (!text) return std::nullopt;
+  char* end = nullptr;
+  const double value = std::strtod(text->c_str(), &end);
+  if (text->empty() || *end != '\0' || !std::isfinite(value)) {
+    throw InputError("--" + name + " wants a finite number, got '" + *text + "'");
+  }
+  return value;
+}
+
+std::optional<int> ParsedArgs::GetInt(const std::string& name) const {
+  auto text = Get(name);
+  if (!text) return std::nullopt;
+  char* end = nullptr;
+  const long value = std::strtol(text->c_str(), &end, 10);
+  if (text->empty() || *end != '\0' || value < -1000000000L || value > 1000000000L) {
+    throw InputError("--" + name + " wants a whole number, got '" + *text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+namespace {
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string OptionName(const std::string& arg) {
+  if (arg == "-o") return "output";
+  if (arg == "-h") return "help";
+  return arg.substr(2);
+}
+
+}  // namespace
+
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const auto& candidate : candidates) {
+    const size_t d = EditDistance(word, candidate);
+    if (d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+ParsedArgs ParseArgs(const std::string& command, const Args& args,
+                     const std::set<std::string>& value_options,
+                     const std::set<std::string>& flag_options) {
+  ParsedArgs parsed;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const bool is_option = (arg.size() > 2 && arg.rfind("--", 0) == 0) || arg == "-o" || arg == "-h";
+    if (!is_option) {
+      parsed.positional.push_back(arg);
+      continue;
+    }
+    std::string name = OptionName(arg);
+    std::optional<std::string> inline_value;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    if (value_options.count(name)) {
+      if (inline_value) {
+        parsed.values[name] = *inline_value;
+      } else if (i + 1 < args.size()) {
+        parsed.values[name] = args[++i];
+      } else {
+        throw InputError(command + ": --" + name + " needs a value");
+      }
+    } else if (flag_options.count(name) && !inline_value) {
+      parsed.flags.insert(name);
+    } else {
+      std::vector<std::string> known(value_options.begin(), value_options.end());
+      known.insert(known.end(), flag_options.begin(), flag_options.end());
+      const std::string guess = DidYouMean(name, known);
+      throw InputError(command + ": unknown option '" + arg + "'" +
+                       (guess.empty() ? "" : "; did you mean --" + guess + "?") +
+                       " (see 'omokage " + command + " --help')");
+    }
+  }
+  return parsed;
+}
+
+std::pair<int, int> ParseSize(const std::string& option, const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 1 || h < 1 || w > 16384 || h > 16384) {
+    throw InputError("--" + option + " wants WIDTHxHEIGHT with each in 1..16384, e.g. 512x512; got '" +
+                     text + "'");
+  }
+  return {w, h};
+}
+
+}  // namespace omokage

@@ -1,0 +1,43 @@
+// Small, strict command-line parsing shared by the subcommands.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+namespace omokage {
+
+/// The parsed arguments of one subcommand.
+struct ParsedArgs {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;  ///< "--name VALUE" or "--name=VALUE"; key without "--"
+  std::set<std::string> flags;                ///< "--name"
+
+  bool Has(const std::string& name) const;
+  std::optional<std::string> Get(const std::string& name) const;
+  /// The value as a finite number; InputError naming the option otherwise.
+  std::optional<double> GetDouble(const std::string& name) const;
+  std::optional<int> GetInt(const std::string& name) const;
+};
+
+/// Parses `args` for `command`: `value_options` take a value, `flag_options` do not
+/// ("-o" is accepted for "output"; "-h" for "help"). An unknown option is an InputError
+/// with a did-you-mean.
+ParsedArgs ParseArgs(const std::string& command, const Args& args,
+                     const std::set<std::string>& value_options,
+                     const std::set<std::string>& flag_options);
+
+/// "WxH" -> {W, H}; both in [1, 16384], else InputError.
+std::pair<int, int> ParseSize(const std::string& option, const std::string& text);
+
+/// The closest of `candidates` to `word` when it is close enough, else "".
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+/// Value options of POSE and EXPR (contract.md): yaw, pitch, roll, sample, expression.
+extern const std::set<std::string> kPoseAndExpressionOptions;
+
+}  // namespace omokage

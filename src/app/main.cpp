@@ -1,0 +1,88 @@
+// omokage: videos of a face at any pose and expression, made from a few photos.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "util/error.h"
+
+namespace omokage {
+namespace {
+
+struct Command {
+  const char* name;
+  const char* usage;
+  const char* summary;
+  int (*run)(const Args&);
+};
+
+const Command kCommands[] = {
+    {"render", "TIMELINE.yaml [-o OUT.mp4] [--frames A:B]", "render a timeline to an MP4 video",
+     RunRender},
+    {"still", "TIMELINE.yaml --time SEC -o OUT.png", "the frame 'render' makes at a time",
+     RunStill},
+    {"frame", "ACTOR.yaml POSE [EXPR] -o OUT.png", "one synthesized image", RunFrame},
+    {"points", "ACTOR.yaml POSE [EXPR]", "the synthesized feature points as JSON", RunPoints},
+    {"check", "FILE.yaml", "validate a timeline or an actor manifest", RunCheck},
+    {"actor synth", "--out DIR | --truth POSE [EXPR] -o OUT.png", "the built-in synthetic actor",
+     RunActorSynth},
+    {"actor build", "PHOTOS... -o DIR", "an actor from photos (automatic feature points)",
+     RunActorBuild},
+    {"actor sheet", "DIR -o SHEET.png", "a review sheet of an actor's photos, points and mesh",
+     RunActorSheet},
+};
+
+void PrintUsage(std::FILE* out) {
+  std::fprintf(out,
+               "omokage: videos of a face at any pose and expression, made from a few photos\n\n"
+               "usage: omokage COMMAND [ARGS...]   (omokage COMMAND --help for details)\n\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
+  std::fprintf(out,
+               "\nPOSE is --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts\n"
+               "EXPR is --expression NAME=W[,NAME=W...] (default: the actor's first expression)\n"
+               "Exit status: 0 done, 1 failure while running, 2 bad usage or input.\n");
+}
+
+int Dispatch(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    PrintUsage(argv.empty() ? stderr : stdout);
+    return argv.empty() ? 2 : 0;
+  }
+  if (argv[0] == "--version") {
+    std::printf("omokage 0.1.0\n");
+    return 0;
+  }
+  std::vector<std::string> names;
+  for (const Command& c : kCommands) {
+    const std::string name = c.name;
+    names.push_back(name);
+    const bool two_words = name.find(' ') != std::string::npos;
+    if (!two_words && argv[0] == name) return c.run(Args(argv.begin() + 1, argv.end()));
+    if (two_words && argv.size() >= 2 && argv[0] + " " + argv[1] == name) {
+      return c.run(Args(argv.begin() + 2, argv.end()));
+    }
+  }
+  const std::string word = argv[0] == "actor" && argv.size() >= 2 ? "actor " + argv[1] : argv[0];
+  const std::string guess = DidYouMean(word, names);
+  throw InputError("unknown command '" + word + "'" +
+                   (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                   " (see 'omokage --help')");
+}
+
+}  // namespace
+}  // namespace omokage
+
+int main(int argc, char** argv) {
+  try {
+    return omokage::Dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const omokage::InputError& e) {
+    std::cerr << "omokage: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "omokage: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,29 @@
+// Head poses and the contract's angle convention (docs: contract.md, "Angles").
+#pragma once
+
+#include <Eigen/Core>
+#include <ostream>
+
+namespace omokage {
+
+/// A head direction in degrees. Head frame: X right, Y down, Z away from the camera.
+struct Pose {
+  double yaw = 0;    ///< positive: the nose moves right in the image
+  double pitch = 0;  ///< positive: the nose moves up
+  double roll = 0;   ///< positive: the face turns clockwise on screen
+};
+std::ostream& operator<<(std::ostream& os, const Pose& pose);
+
+/// cameraFromHead = R_roll * R_pitch * R_yaw, exactly as the contract writes them.
+Eigen::Matrix3d CameraFromHead(const Pose& pose);
+
+/// Image positions of 3D reference points at a pose: (R (Q - c) + c).xy, c = centroid of Q.
+///   reference  #S by 3, pixels, frontal frame
+///   returns    #S by 2, pixels
+Eigen::MatrixX2d ProjectAboutCentroid(const Eigen::MatrixX3d& reference, const Pose& pose);
+
+/// Angle in degrees between the viewing directions (third rows) of two cameraFromHead
+/// rotations; roll about the viewing axis does not count.
+double ViewingAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
+
+}  // namespace omokage

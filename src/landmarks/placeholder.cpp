@@ -1,0 +1,2 @@
+// Placeholder so that the stage's library exists until its first source lands.
+namespace omokage {}

@@ -1,0 +1,2 @@
+add_library(omokage_util STATIC error.cpp)
+target_include_directories(omokage_util PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,33 @@
+#include "util/error.h"
+
+namespace omokage {
+
+std::string FileLoc::ToString() const {
+  std::string s = file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+std::ostream& operator<<(std::ostream& os, const FileLoc& loc) { return os << loc.ToString(); }
+
+namespace {
+std::string Located(const FileLoc& loc, const std::string& detail) {
+  const std::string where = loc.ToString();
+  return where.empty() ? detail : where + ": " + detail;
+}
+}  // namespace
+
+InputError::InputError(const std::string& what_and_fix)
+    : std::runtime_error(what_and_fix), detail_(what_and_fix) {}
+
+InputError::InputError(const FileLoc& loc, const std::string& what_and_fix)
+    : std::runtime_error(Located(loc, what_and_fix)), loc_(loc), detail_(what_and_fix) {}
+
+InputError InputError::WithFileIfMissing(const FileLoc& loc) const {
+  return loc_.file.empty() ? InputError(loc, detail_) : *this;
+}
+
+}  // namespace omokage

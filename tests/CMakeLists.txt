@@ -1,0 +1,33 @@
+# One GoogleTest executable per stage (tests/<stage>/*_test.cpp), discovered by CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read ../shared/ data say so in their name (*Shared*) and skip when absent.
+set(OMOKAGE_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+function(omokage_stage_tests stage)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${stage}_tests ${sources})
+  target_link_libraries(${stage}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${stage}_tests PRIVATE
+    OMOKAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OMOKAGE_BINARY="$<TARGET_FILE:omokage>")
+  add_dependencies(${stage}_tests omokage)
+  gtest_discover_tests(${stage}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+omokage_stage_tests(util omokage_util)
+omokage_stage_tests(geometry omokage_geometry)
+omokage_stage_tests(texture omokage_texture)
+omokage_stage_tests(actor omokage_actor)
+omokage_stage_tests(engine omokage_engine)
+omokage_stage_tests(synthetic omokage_synthetic)
+omokage_stage_tests(timeline omokage_timeline)
+omokage_stage_tests(speech omokage_speech)
+omokage_stage_tests(video omokage_video)
+omokage_stage_tests(render omokage_render)
+omokage_stage_tests(landmarks omokage_landmarks)
+omokage_stage_tests(app omokage_app)

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package omokage needs to build, test and run.
+# Idempotent: prints nothing and touches nothing when all are present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev                         # linear algebra (geometry engine)
+  libopencv-dev                         # images: I/O, warping, drawing
+  libyaml-cpp-dev                       # actor manifests and timelines
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev
+  libx264-dev                           # H.264 through libavcodec
+  libdlib-dev libdlib-data              # face detection and the 68-point model
+  libespeak-ng-dev espeak-ng-data       # speech synthesis with phoneme events
+  libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "omokage: installing ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
