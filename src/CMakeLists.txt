@@ -5,12 +5,12 @@
 #   actor      actor manifests, .pts and mesh files
 #   engine     an actor's geometry + texture together: one synthesized face per request
 #   synthetic  the built-in 3D actor with known true views
+#   speech     text -> voice and phoneme timing -> mouth-shape weights (espeak-ng)
 #   timeline   keyframe timelines: loading, easing, per-frame state
-#   speech     text -> voice and phoneme timing -> mouth-shape weights
 #   video      MP4 writing through libavformat/libavcodec (depends only on util)
 #   render     timeline -> frames -> video: the main job's pipeline
 #   landmarks  feature points found in photos (dlib)
 #   app        the command line
-foreach(stage util geometry texture actor engine synthetic timeline speech video render landmarks app)
+foreach(stage util geometry texture actor engine synthetic speech timeline video render landmarks app)
   add_subdirectory(${stage})
 endforeach()
