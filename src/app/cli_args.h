@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "util/did_you_mean.h"
 
 namespace omokage {
 
@@ -33,9 +34,6 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
 
 /// "WxH" -> {W, H}; both in [1, 16384], else InputError.
 std::pair<int, int> ParseSize(const std::string& option, const std::string& text);
-
-/// The closest of `candidates` to `word` when it is close enough, else "".
-std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
 /// Value options of POSE and EXPR (contract.md): yaw, pitch, roll, sample, expression.
 extern const std::set<std::string> kPoseAndExpressionOptions;

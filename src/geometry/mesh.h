@@ -6,8 +6,9 @@
 
 namespace omokage {
 
-/// Three point indices; the order is the same in every photo (counter-clockwise on
-/// screen, y down, for a front-facing triangle), so a reversed order means back-facing.
+/// Three point indices. The vertex order is the same in every photo, so the sign of a
+/// triangle's area in the photos (where it faces the camera) tells its front side; a
+/// view in which the sign is reversed sees its back.
 using Triangle = std::array<int, 3>;
 using TriangleMesh = std::vector<Triangle>;
 

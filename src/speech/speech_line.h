@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "util/error.h"
 
@@ -18,5 +19,18 @@ struct SpeechLine {
   std::string timing_file;       ///< recorded mode: phoneme/viseme timing file, else empty
   FileLoc loc;                   ///< where the line is in the timeline, for errors
 };
+
+}  // namespace omokage
+
+namespace YAML {
+class Node;
+}
+
+namespace omokage {
+
+/// The `speech:` list of a timeline: each entry's time, text, voice, rate, pitch (or a
+/// recorded `audio:` WAV with its `timing:` file, paths relative to `timeline_file`).
+/// Throws InputError with the entry's file:line:col on bad entries.
+std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::string& timeline_file);
 
 }  // namespace omokage

@@ -1,2 +1,2 @@
-add_library(omokage_util STATIC error.cpp)
+add_library(omokage_util STATIC error.cpp did_you_mean.cpp)
 target_include_directories(omokage_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
