@@ -11,6 +11,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev
   libx264-dev                           # H.264 through libavcodec
   libdlib-dev libdlib-data              # face detection and the 68-point model
+  python3-skimage                       # tests: its astronaut.png is a real face photo for detection
   libespeak-ng-dev espeak-ng-data       # speech synthesis with phoneme events
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
 )

@@ -10,6 +10,7 @@
 
 #include "geometry/face_geometry.h"
 #include "geometry/mesh.h"
+#include "util/error.h"
 
 namespace omokage {
 
@@ -30,6 +31,10 @@ struct Actor {
   std::optional<Eigen::MatrixX3d> reference;  ///< #S by 3, pixels, frontal frame
   std::vector<std::string> expressions;       ///< in order of first appearance
   std::vector<ActorView> views;
+  /// Where the manifest sets `stable` and `views`, for errors found after loading (the
+  /// geometry engine's); empty for actors made in memory.
+  FileLoc stable_loc;
+  FileLoc views_loc;
 
   /// Index of an expression by name, or -1.
   int ExpressionIndex(const std::string& name) const;

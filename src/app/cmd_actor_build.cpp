@@ -1,7 +1,120 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage actor build PHOTO[:EXPRESSION]... -o DIR: an actor from photos, with feature
+// points found automatically (or read from .pts files beside the photos).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "landmarks/actor_builder.h"
+#include "landmarks/actor_folder.h"
 #include "util/error.h"
 
 namespace omokage {
-int RunActorBuild(const Args&) { throw Failure("'actor build' is not built yet"); }
+namespace {
+
+constexpr const char* kUsage =
+    "usage: omokage actor build PHOTO[:EXPRESSION]... -o DIR [options]\n"
+    "\n"
+    "Makes an actor from photos of one person: finds the face and its 68 feature points\n"
+    "(dlib), adds a forehead arc so the head is not cut at the brows, builds the mesh and\n"
+    "the representative points with a 3D reference, and writes DIR/actor.yaml, the photos\n"
+    "(PNG), their .pts files and mesh.tri. Every expression needs two or more photos from\n"
+    "different directions. A photo with a .pts of the same name beside it uses those\n"
+    "points as they are (68 points get the forehead arc too). Review the result with\n"
+    "'omokage actor sheet DIR -o SHEET.png'; correct a point by editing its .pts row.\n"
+    "\n"
+    "  PHOTO:EXPRESSION    the photo shows that expression (default: --expression)\n"
+    "  --expression NAME   expression of photos without one (default: neutral)\n"
+    "  -o, --output DIR    the actor folder to write (absent or empty, or use --force)\n"
+    "  --force             replace DIR when it exists\n"
+    "  --name NAME         the actor's name (default: DIR's name)\n"
+    "  --mesh FILE         use this mesh file (one 'a b c' per line) instead of Delaunay\n"
+    "  --stable I,J,...    representative points (default: 36,39,42,45,30,8 for 68 points)\n"
+    "  --model FILE        dlib shape model (default: " "/usr/share/dlib/"
+    "shape_predictor_68_face_landmarks.dat)\n";
+
+bool IsName(const std::string& text) {
+  if (text.empty()) return false;
+  for (unsigned char c : text) {
+    if (!std::isalnum(c) && c != '_' && c != '-') return false;
+  }
+  return true;
+}
+
+// "photo.png:smiling" -> {photo.png, smiling}; a path that exists as given wins.
+PhotoInput ParsePhoto(const std::string& arg, const std::string& default_expression) {
+  const size_t colon = arg.rfind(':');
+  std::error_code ec;
+  if (colon == std::string::npos || std::filesystem::exists(arg, ec)) {
+    return {arg, default_expression};
+  }
+  const std::string expression = arg.substr(colon + 1);
+  if (!IsName(expression)) {
+    throw InputError("actor build: '" + expression + "' in '" + arg + "' is not an expression "
+                     "name; use letters, digits, '-' and '_', as in photo.png:smiling");
+  }
+  return {arg.substr(0, colon), expression};
+}
+
+std::vector<int> ParseStable(const std::string& text) {
+  std::vector<int> stable;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long value = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || value < 0 || value > 1000000) {
+      throw InputError("--stable wants point indices like 36,39,42,45,30,8; got '" + text + "'");
+    }
+    stable.push_back(static_cast<int>(value));
+  }
+  return stable;
+}
+
+}  // namespace
+
+int RunActorBuild(const Args& args) {
+  const ParsedArgs parsed = ParseArgs("actor build", args,
+                                      {"output", "expression", "name", "mesh", "stable", "model"},
+                                      {"help", "force"});
+  if (parsed.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const auto output = parsed.Get("output");
+  if (!output) throw InputError("actor build: -o DIR is missing (see 'omokage actor build --help')");
+  if (parsed.positional.size() < 2) {
+    throw InputError("actor build: give two or more photos (see 'omokage actor build --help')");
+  }
+  const std::string expression = parsed.Get("expression").value_or("neutral");
+  if (!IsName(expression)) {
+    throw InputError("--expression wants a name of letters, digits, '-' and '_'; got '" +
+                     expression + "'");
+  }
+  const bool force = parsed.Has("force");
+  CheckActorFolder(*output, force);  // before the slow part
+  std::vector<PhotoInput> photos;
+  for (const std::string& arg : parsed.positional) photos.push_back(ParsePhoto(arg, expression));
+  BuildOptions options;
+  std::filesystem::path dir(*output);
+  if (dir.filename().empty()) dir = dir.parent_path();
+  options.name = parsed.Get("name").value_or(dir.filename().string());
+  if (auto model = parsed.Get("model")) options.model_path = *model;
+  options.mesh_file = parsed.Get("mesh");
+  if (auto stable = parsed.Get("stable")) options.stable = ParseStable(*stable);
+  BuildLog log;
+  const Actor actor = BuildActorFromPhotos(photos, options, &log);
+  for (const std::string& line : log.lines) std::cerr << "omokage: " << line << "\n";
+  for (const std::string& line : log.warnings) std::cerr << "omokage: warning: " << line << "\n";
+  SaveActorFolder(actor, *output, force);
+  std::cerr << "omokage: wrote " << (dir / "actor.yaml").string() << ": " << actor.views.size()
+            << " photos, " << actor.point_count << " points, " << actor.triangles.size()
+            << " triangles\n";
+  return 0;
+}
+
 }  // namespace omokage

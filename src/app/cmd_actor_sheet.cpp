@@ -1,7 +1,69 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage actor sheet DIR -o SHEET.png: every photo of an actor with its points, their
+// indices and the mesh, for review.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
+
+#include "actor/actor_file.h"
+#include "actor/file_io.h"
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "landmarks/review_sheet.h"
 #include "util/error.h"
 
 namespace omokage {
-int RunActorSheet(const Args&) { throw Failure("'actor sheet' is not built yet"); }
+namespace {
+
+constexpr const char* kUsage =
+    "usage: omokage actor sheet DIR|ACTOR.yaml -o SHEET.png [--tile PIXELS]\n"
+    "\n"
+    "Draws every photo of the actor with its feature points and their indices (yellow;\n"
+    "representative points ringed in red), and the mesh (green; triangles that face away\n"
+    "in that photo in red). To correct a point, edit its row in the photo's .pts file:\n"
+    "row k (counting from 0 after the '{') is point k.\n"
+    "\n"
+    "  -o, --output FILE   the sheet to write (PNG)\n"
+    "  --tile PIXELS       size each photo is scaled to (default 640)\n";
+
+}  // namespace
+
+int RunActorSheet(const Args& args) {
+  const ParsedArgs parsed = ParseArgs("actor sheet", args, {"output", "tile"}, {"help"});
+  if (parsed.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (parsed.positional.size() != 1) {
+    throw InputError("actor sheet: give one actor folder or manifest (see 'omokage actor sheet "
+                     "--help')");
+  }
+  const auto output = parsed.Get("output");
+  if (!output) throw InputError("actor sheet: -o SHEET.png is missing");
+  const std::string ext = std::filesystem::path(*output).extension().string();
+  if (ext != ".png" && ext != ".PNG") {
+    throw InputError("actor sheet: -o wants a .png file name, got '" + *output + "'");
+  }
+  SheetOptions options;
+  if (auto tile = parsed.GetInt("tile")) {
+    if (*tile < 64 || *tile > 4096) throw InputError("--tile wants 64..4096 pixels");
+    options.tile = *tile;
+  }
+  std::string manifest = parsed.positional[0];
+  std::error_code ec;
+  if (std::filesystem::is_directory(manifest, ec)) {
+    manifest = (std::filesystem::path(manifest) / "actor.yaml").string();
+  }
+  const Actor actor = LoadActor(manifest);
+  const cv::Mat sheet = DrawReviewSheet(actor, options);
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", sheet, png)) throw Failure("cannot encode the sheet as PNG");
+  WriteFileAtomically(*output, std::string(png.begin(), png.end()));
+  std::cerr << "omokage: wrote " << *output << ": " << actor.views.size() << " photos, "
+            << sheet.cols << "x" << sheet.rows << "\n";
+  return 0;
+}
+
 }  // namespace omokage

@@ -1,7 +1,168 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage actor synth: the built-in synthetic actor on disk, its true views, and a
+// contact sheet of both (for the README).
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "actor/file_io.h"
+#include "actor/pts_file.h"
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/pose_args.h"
+#include "landmarks/actor_folder.h"
+#include "synthetic/synthetic_actor.h"
 #include "util/error.h"
 
 namespace omokage {
-int RunActorSynth(const Args&) { throw Failure("'actor synth' is not built yet"); }
+namespace {
+
+constexpr const char* kUsage =
+    "usage: omokage actor synth --out DIR [--size N] [--views LIST]\n"
+    "       omokage actor synth --truth --yaw D --pitch D [--roll D] [--expression NAME=W,...]\n"
+    "                           -o TRUTH.png [--points TRUTH.pts] [--mask MASK.png] [--size N]\n"
+    "\n"
+    "The built-in synthetic actor, a procedural 3D head whose true views are known.\n"
+    "  --out DIR      write DIR/actor.yaml, mesh.tri and each photo's .png and .pts\n"
+    "                 (DIR must be absent, empty, or hold an earlier actor, which is replaced)\n"
+    "  --size N       photos of N by N pixels (default 512)\n"
+    "  --views LIST   the photos: comma-separated NAME:YAW:PITCH[:ROLL], degrees, e.g.\n"
+    "                 neutral:-30:5,neutral:30:-5,smiling:-30:5,smiling:30:-5\n"
+    "                 (default: every expression at yaw -30 pitch 5 and yaw 30 pitch -5;\n"
+    "                 neutral views come first)\n"
+    "  --truth        render the true view at POSE and EXPR instead\n"
+    "  -o FILE.png    the true view (with --truth)\n"
+    "  --points FILE  its true feature points (.pts)\n"
+    "  --mask FILE    white where the view shows the surface inside the feature-point mesh\n"
+    "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
+    "mouth_m, mouth_f, mouth_l.\n";
+
+std::string EncodePng(const cv::Mat& image) {
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png)) throw Failure("cannot encode a PNG image");
+  return std::string(png.begin(), png.end());
+}
+
+void CheckPngPath(const std::string& option, const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".png" && ext != ".PNG") {
+    throw InputError(option + " '" + path + "' must name a .png file");
+  }
+}
+
+int RunTruth(const ParsedArgs& args, int size) {
+  if (args.Has("sample")) {
+    throw InputError("actor synth --truth takes angles: give --yaw/--pitch/--roll, not --sample");
+  }
+  const auto output = args.Get("output");
+  if (!output) throw InputError("actor synth --truth needs -o TRUTH.png (see --help)");
+  CheckPngPath("-o", *output);
+  if (const auto mask = args.Get("mask")) CheckPngPath("--mask", *mask);
+  const Pose pose = *PoseFromArgs(args);
+  const std::vector<std::string> names = SyntheticExpressionNames();
+  const Eigen::VectorXd weights = ExpressionWeightsFromArgs(args, names);
+  ExpressionMix mix;
+  for (Eigen::Index e = 0; e < weights.size(); ++e) {
+    if (weights[e] != 0) mix.emplace_back(names[e], weights[e]);
+  }
+  if (mix.empty()) throw InputError("--expression: the weights are all zero; give e.g. neutral=1");
+  const TrueView view = RenderTrueView(pose, mix, size);
+  WriteFileAtomically(*output, EncodePng(view.image));
+  if (const auto points = args.Get("points")) SavePts(*points, view.points);
+  if (const auto mask = args.Get("mask")) WriteFileAtomically(*mask, EncodePng(view.mask));
+  return 0;
+}
+
+cv::Mat Thumbnail(const cv::Mat& image, int side, const std::string& label) {
+  cv::Mat thumb;
+  cv::resize(image, thumb, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+  cv::putText(thumb, label, cv::Point(4, side - 6), cv::FONT_HERSHEY_SIMPLEX, 0.36,
+              cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+  return thumb;
+}
+
+// Hidden: the README's contact sheet. Top rows: the photos of the built-in actor (each
+// expression from its two directions); bottom row: true views at the paper's Fig. 3 grid
+// corners and a few mixes.
+int RunSheet(const std::string& path) {
+  CheckPngPath("--sheet", path);
+  constexpr int kThumb = 112;
+  const Actor& actor = BuiltinSyntheticActor();
+  const int columns = static_cast<int>(actor.views.size() + 1) / 2;
+  cv::Mat sheet(3 * kThumb, columns * kThumb, CV_8UC3, cv::Scalar(235, 235, 235));
+  for (size_t i = 0; i < actor.views.size(); ++i) {
+    const ActorView& v = actor.views[i];
+    const int col = static_cast<int>(i / 2), row = static_cast<int>(i % 2);
+    Thumbnail(v.image, kThumb, actor.expressions[v.expression])
+        .copyTo(sheet(cv::Rect(col * kThumb, row * kThumb, kThumb, kThumb)));
+  }
+  const struct {
+    Pose pose;
+    ExpressionMix mix;
+    const char* label;
+  } kTruths[] = {{{-30, 20, 0}, {}, "y-30 p20"},     {{0, 0, 0}, {}, "frontal"},
+                 {{30, -20, 0}, {}, "y30 p-20"},     {{0, 0, 0}, {{"smiling", 1}}, "smiling"},
+                 {{15, 0, 0}, {{"smiling", 0.5}, {"neutral", 0.5}}, "half smile"},
+                 {{0, 0, 0}, {{"angry", 1}}, "angry"},
+                 {{-15, 10, 0}, {{"surprised", 1}}, "surprised"},
+                 {{20, 0, 10}, {{"mouth_a", 1}}, "A, roll 10"},
+                 {{0, 0, 0}, {{"mouth_o", 1}}, "O"},
+                 {{-45, 0, 0}, {}, "yaw -45"},
+                 {{0, 0, 0}, {{"mouth_f", 1}}, "F"}};
+  int col = 0;
+  for (const auto& t : kTruths) {
+    if (col >= columns) break;
+    const TrueView view = RenderTrueView(t.pose, t.mix, 512);
+    Thumbnail(view.image, kThumb, t.label)
+        .copyTo(sheet(cv::Rect(col++ * kThumb, 2 * kThumb, kThumb, kThumb)));
+  }
+  WriteFileAtomically(path, EncodePng(sheet));
+  return 0;
+}
+
+}  // namespace
+
+int RunActorSynth(const Args& raw) {
+  std::set<std::string> values = kPoseAndExpressionOptions;
+  values.insert({"out", "size", "views", "output", "points", "mask", "sheet"});
+  const ParsedArgs args = ParseArgs("actor synth", raw, values, {"truth", "help"});
+  if (args.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!args.positional.empty()) {
+    throw InputError("actor synth: unexpected argument '" + args.positional[0] +
+                     "' (see 'omokage actor synth --help')");
+  }
+  const int size = args.GetInt("size").value_or(512);
+  if (size < 16 || size > 4096) {
+    throw InputError("--size " + std::to_string(size) + " is out of range; give 16 to 4096 pixels");
+  }
+  if (const auto sheet = args.Get("sheet")) return RunSheet(*sheet);
+  if (args.Has("truth")) {
+    if (args.Has("out") || args.Has("views")) {
+      throw InputError("actor synth: --truth renders one view; --out and --views are for the actor");
+    }
+    return RunTruth(args, size);
+  }
+  const auto out = args.Get("out");
+  if (!out) {
+    throw InputError("actor synth needs --out DIR (the actor) or --truth (a true view); see --help");
+  }
+  for (const char* name : {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "sample"}) {
+    if (args.Has(name)) {
+      throw InputError(std::string("actor synth: --") + name + " belongs with --truth, not --out");
+    }
+  }
+  SyntheticActorOptions options;
+  options.size = size;
+  if (const auto views = args.Get("views")) options.views = ParseSyntheticViews(*views);
+  const bool replace = std::filesystem::exists(std::filesystem::path(*out) / "actor.yaml");
+  CheckActorFolder(*out, replace);
+  const Actor actor = MakeSyntheticActor(options);
+  SaveActorFolder(actor, *out, replace);
+  return 0;
+}
+
 }  // namespace omokage

@@ -1,7 +1,160 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage frame ACTOR.yaml POSE [EXPR] -o OUT.png [--size WxH] [--background COLOR|IMAGE]
+//                [--texture blend|nearest|EXPRESSION] [--threads N]
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "actor/actor_file.h"
+#include "actor/file_io.h"
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/pose_args.h"
+#include "engine/face_engine.h"
+#include "util/did_you_mean.h"
 #include "util/error.h"
 
 namespace omokage {
-int RunFrame(const Args&) { throw Failure("'frame' is not built yet"); }
+namespace {
+
+constexpr char kUsage[] =
+    "usage: omokage frame ACTOR.yaml POSE [EXPR] -o OUT.png [options]\n"
+    "\n"
+    "One synthesized image of the actor, in the pixel frame of its photos.\n"
+    "\n"
+    "  POSE                    --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts\n"
+    "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
+    "  -o, --output OUT.png    the image to write (.png, .jpg, .bmp, .tif)\n"
+    "  --size WxH              canvas size (default: the actor's first photo's size)\n"
+    "  --background COLOR|IMAGE  black (default), white, grey, #RRGGBB, R,G,B, or an image\n"
+    "                          file (resized to the canvas), e.g. the sample photo\n"
+    "  --texture MODE          blend (default): every photo by weight; nearest: the single\n"
+    "                          closest photo; EXPRESSION: that expression's photos only\n"
+    "  --threads N             rendering threads (default: the machine's cores, at most 8)\n";
+
+// A colour by name, #RRGGBB or R,G,B (0..255 each); nullopt when `text` is none of these.
+std::optional<cv::Scalar> ParseColour(const std::string& text) {
+  static const std::vector<std::pair<std::string, cv::Scalar>> kNamed = {
+      {"black", {0, 0, 0}},     {"white", {255, 255, 255}}, {"grey", {128, 128, 128}},
+      {"gray", {128, 128, 128}}, {"red", {0, 0, 255}},      {"green", {0, 128, 0}},
+      {"blue", {255, 0, 0}}};
+  for (const auto& [name, colour] : kNamed) {
+    if (text == name) return colour;
+  }
+  unsigned r = 0, g = 0, b = 0;
+  char tail = 0;
+  if (text.size() == 7 && text[0] == '#' &&
+      std::sscanf(text.c_str(), "#%2x%2x%2x%c", &r, &g, &b, &tail) == 3) {
+    return cv::Scalar(b, g, r);
+  }
+  int ri = 0, gi = 0, bi = 0;
+  if (std::sscanf(text.c_str(), "%d,%d,%d%c", &ri, &gi, &bi, &tail) == 3) {
+    if (ri < 0 || gi < 0 || bi < 0 || ri > 255 || gi > 255 || bi > 255) {
+      throw InputError("--background " + text + ": each of R,G,B must be 0..255");
+    }
+    return cv::Scalar(bi, gi, ri);
+  }
+  return std::nullopt;
+}
+
+Background ParseBackground(const std::string& text) {
+  Background background;
+  if (const auto colour = ParseColour(text)) {
+    background.colour = *colour;
+    return background;
+  }
+  if (!std::filesystem::is_regular_file(text)) {
+    throw InputError("--background '" + text + "' is neither a colour (a name, #RRGGBB or "
+                     "R,G,B) nor an image file; give one of those");
+  }
+  background.image = cv::imread(text, cv::IMREAD_COLOR);
+  if (background.image.empty()) {
+    throw InputError(FileLoc{text}, "cannot read this background image; give a PNG or JPEG");
+  }
+  return background;
+}
+
+void SetTexture(const std::string& mode, const Actor& actor, FaceRequest& request) {
+  if (mode == "blend") return;
+  if (mode == "nearest") {
+    request.texture = TextureMode::kNearest;
+    return;
+  }
+  const int e = actor.ExpressionIndex(mode);
+  if (e < 0) {
+    std::vector<std::string> names = {"blend", "nearest"};
+    names.insert(names.end(), actor.expressions.begin(), actor.expressions.end());
+    const std::string guess = DidYouMean(mode, names);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError("--texture '" + mode + "' is unknown" +
+                     (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                     " (one of: " + list + ")");
+  }
+  request.texture = TextureMode::kSingleExpression;
+  request.texture_expression = e;
+}
+
+// The image format comes from the extension; reject what OpenCV cannot write up front.
+std::string OutputExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}) {
+    if (ext == known) return ext;
+  }
+  throw InputError("-o " + path + ": unknown image type '" + ext +
+                   "'; end the name with .png, .jpg, .bmp or .tif");
+}
+
+int Threads(const ParsedArgs& parsed) {
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  const int threads = parsed.GetInt("threads").value_or(std::clamp(cores, 1, 8));
+  if (threads < 1 || threads > 256) throw InputError("--threads wants 1..256, got " +
+                                                     std::to_string(threads));
+  return threads;
+}
+
+}  // namespace
+
+int RunFrame(const Args& args) {
+  std::set<std::string> values = {"output", "size", "background", "texture", "threads"};
+  values.insert(kPoseAndExpressionOptions.begin(), kPoseAndExpressionOptions.end());
+  const ParsedArgs parsed = ParseArgs("frame", args, values, {"help"});
+  if (parsed.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (parsed.positional.size() != 1) {
+    throw InputError("frame needs exactly one ACTOR.yaml (see 'omokage frame --help')");
+  }
+  const auto output = parsed.Get("output");
+  if (!output) throw InputError("frame needs -o OUT.png (see 'omokage frame --help')");
+  const std::string extension = OutputExtension(*output);
+  FaceRequest request;
+  if (const auto size = parsed.Get("size")) {
+    const auto [w, h] = ParseSize("--size", *size);
+    request.canvas = cv::Size(w, h);
+  }
+  if (const auto bg = parsed.Get("background")) request.background = ParseBackground(*bg);
+  request.threads = Threads(parsed);
+
+  const Actor actor = LoadActor(parsed.positional[0]);
+  const FaceEngine engine(actor);
+  SetTexture(parsed.Get("texture").value_or("blend"), actor, request);
+  request.target = TargetFromArgs(parsed, engine.geometry());
+  request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
+  const cv::Mat image = engine.Render(request);
+
+  std::vector<uint8_t> bytes;
+  if (!cv::imencode(extension, image, bytes)) throw Failure("could not encode " + *output);
+  WriteFileAtomically(*output, std::string(bytes.begin(), bytes.end()));
+  return 0;
+}
+
 }  // namespace omokage

@@ -1,7 +1,124 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
+//                [--preset P] [--quiet]
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "render/frame_renderer.h"
+#include "render/interrupt.h"
+#include "render/render_video.h"
+#include "timeline/timeline.h"
 #include "util/error.h"
+#include "video/output_file.h"
 
 namespace omokage {
-int RunRender(const Args&) { throw Failure("'render' is not built yet"); }
+namespace {
+
+const char kUsage[] =
+    "usage: omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N]\n"
+    "                      [--crf N] [--preset P] [--quiet]\n\n"
+    "Renders a timeline to an MP4 (H.264, yuv420p, faststart).\n"
+    "  -o OUT.mp4     output file (default: the timeline's `output:`, else TIMELINE.mp4)\n"
+    "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
+    "                 the piece's timestamps start at 0, so pieces join without re-encoding:\n"
+    "                 printf \"file '%%s'\\n\" part*.mp4 > list.txt\n"
+    "                 ffmpeg -f concat -safe 0 -i list.txt -c copy whole.mp4\n"
+    "  --threads N    synthesis threads (default: one per core)\n"
+    "  --crf N        libx264 quality 0..51, lower is better (default: the timeline's, else 18)\n"
+    "  --preset P     libx264 preset, ultrafast..placebo (default: the timeline's, else medium)\n"
+    "  --quiet        no progress on stderr\n"
+    "Ctrl-C stops the render and leaves no output file (exit status 130).\n";
+
+int ParseFrameNumber(const std::string& text, const std::string& spec, int fallback) {
+  if (text.empty()) return fallback;
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || value < 0 || value > 1000000000L) {
+    throw InputError("--frames wants A:B with frame numbers A < B (e.g. 0:300), got '" + spec +
+                     "'");
+  }
+  return static_cast<int>(value);
+}
+
+/// "A:B", "A:" or ":B" -> [A, B) within [0, count).
+std::pair<int, int> ParseFrames(const std::string& spec, int count) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) {
+    throw InputError("--frames wants A:B (half-open: frames A to B-1), e.g. 0:300; got '" + spec +
+                     "'");
+  }
+  const int a = ParseFrameNumber(spec.substr(0, colon), spec, 0);
+  const int b = ParseFrameNumber(spec.substr(colon + 1), spec, count);
+  if (a >= b || b > count) {
+    throw InputError("--frames " + spec + " is not a range within the video's " +
+                     std::to_string(count) + " frames; give A:B with 0 <= A < B <= " +
+                     std::to_string(count));
+  }
+  return {a, b};
+}
+
+std::string DefaultOutput(const Timeline& t) {
+  if (!t.output.empty()) return t.output;
+  return std::filesystem::path(t.file).replace_extension(".mp4").string();
+}
+
+EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
+  EncoderSettings e;
+  e.width = t.video.width;
+  e.height = t.video.height;
+  e.fps = t.video.fps;
+  e.crf = t.video.crf;
+  e.preset = t.video.preset;
+  if (auto crf = args.GetInt("crf")) {
+    if (*crf < 0 || *crf > 51) throw InputError("--crf wants 0..51 (lower is better), got " +
+                                                std::to_string(*crf));
+    e.crf = *crf;
+  }
+  if (auto preset = args.Get("preset")) {
+    const auto& presets = X264Presets();
+    if (std::find(presets.begin(), presets.end(), *preset) == presets.end()) {
+      const std::string guess = DidYouMean(*preset, presets);
+      throw InputError("--preset: unknown libx264 preset '" + *preset + "'" +
+                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                       " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, "
+                       "veryslow, placebo)");
+    }
+    e.preset = *preset;
+  }
+  return e;
+}
+
+}  // namespace
+
+int RunRender(const Args& argv) {
+  const ParsedArgs args =
+      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset"}, {"quiet", "help"});
+  if (args.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (args.positional.size() != 1) {
+    throw InputError("render wants one TIMELINE.yaml (see 'omokage render --help')");
+  }
+  InstallInterruptHandlers();
+  const Timeline timeline = LoadTimeline(args.positional[0]);
+  RenderJob job;
+  job.output = args.Get("output").value_or(DefaultOutput(timeline));
+  CheckOutputPath(job.output);
+  job.encoder = EncoderFor(timeline, args);
+  std::tie(job.first_frame, job.end_frame) =
+      ParseFrames(args.Get("frames").value_or(":"), timeline.FrameCount());
+  if (auto threads = args.GetInt("threads")) {
+    if (*threads < 1 || *threads > 256) {
+      throw InputError("--threads wants 1..256, got " + std::to_string(*threads));
+    }
+    job.threads = *threads;
+  }
+  job.quiet = args.Has("quiet");
+  const FrameRenderer frames(timeline);
+  return RenderVideo(frames, job);
+}
+
 }  // namespace omokage

@@ -1,7 +1,56 @@
-// PLACEHOLDER: replaced by the real command.
+// omokage still TIMELINE.yaml --time SEC -o OUT.png
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "app/cli_args.h"
 #include "app/commands.h"
+#include "render/frame_renderer.h"
+#include "timeline/timeline.h"
 #include "util/error.h"
+#include "video/output_file.h"
 
 namespace omokage {
-int RunStill(const Args&) { throw Failure("'still' is not built yet"); }
+namespace {
+
+const char kUsage[] =
+    "usage: omokage still TIMELINE.yaml --time SEC -o OUT.png\n\n"
+    "Writes the frame 'render' encodes at SEC seconds, before encoding: frame\n"
+    "round(SEC * fps) of the video (SEC from 0 to the timeline's duration).\n";
+
+}  // namespace
+
+int RunStill(const Args& argv) {
+  const ParsedArgs args = ParseArgs("still", argv, {"output", "time"}, {"help"});
+  if (args.Has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (args.positional.size() != 1) {
+    throw InputError("still wants one TIMELINE.yaml (see 'omokage still --help')");
+  }
+  const auto seconds = args.GetDouble("time");
+  if (!seconds) throw InputError("still needs --time SEC, the time of the frame in seconds");
+  const auto output = args.Get("output");
+  if (!output) throw InputError("still needs -o OUT.png, the image to write");
+  CheckOutputPath(*output);
+  if (!cv::haveImageWriter(*output)) {
+    throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png name");
+  }
+  const Timeline timeline = LoadTimeline(args.positional[0]);
+  int frame = 0;
+  try {
+    frame = timeline.FrameAtTime(*seconds);
+  } catch (const InputError& e) {
+    throw InputError("--time: " + e.detail());
+  }
+  const FrameRenderer frames(timeline);
+  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const cv::Mat image = frames.Render(frame, threads);
+  OutputFile out(*output);
+  if (!cv::imwrite(out.temp_path(), image)) throw Failure("cannot write " + *output);
+  out.Commit();
+  return 0;
+}
+
 }  // namespace omokage

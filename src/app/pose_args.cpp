@@ -1,14 +1,100 @@
-// PLACEHOLDER: replaced by the real POSE/EXPR parsing.
 #include "app/pose_args.h"
 
+#include <charconv>
+#include <cmath>
+
+#include "actor/pts_file.h"
+#include "util/did_you_mean.h"
 #include "util/error.h"
 
 namespace omokage {
-std::optional<Pose> PoseFromArgs(const ParsedArgs&) { throw Failure("POSE parsing is not built yet"); }
-StableTarget TargetFromArgs(const ParsedArgs&, const FaceGeometry&) {
-  throw Failure("POSE parsing is not built yet");
+namespace {
+
+std::string KnownList(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  return list;
 }
-Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs&, const std::vector<std::string>&) {
-  throw Failure("EXPR parsing is not built yet");
+
+// One "NAME=W" item of --expression.
+std::pair<std::string, double> ParseWeightItem(const std::string& item) {
+  const size_t eq = item.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--expression wants NAME=W[,NAME=W...], e.g. neutral=0.5,smiling=0.5; got '" +
+                     item + "'");
+  }
+  std::string name = item.substr(0, eq);
+  std::string text = item.substr(eq + 1);
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  double weight = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), weight);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() ||
+      !std::isfinite(weight)) {
+    throw InputError("--expression: the weight of '" + name + "' must be a finite number, got '" +
+                     item.substr(eq + 1) + "'");
+  }
+  return {name, weight};
 }
+
+}  // namespace
+
+std::optional<Pose> PoseFromArgs(const ParsedArgs& args) {
+  const bool has_angle = args.Has("yaw") || args.Has("pitch") || args.Has("roll");
+  if (args.Has("sample")) {
+    if (has_angle) {
+      throw InputError("give POSE either as --yaw/--pitch/--roll or as --sample, not both");
+    }
+    return std::nullopt;
+  }
+  Pose pose;
+  pose.yaw = args.GetDouble("yaw").value_or(0);
+  pose.pitch = args.GetDouble("pitch").value_or(0);
+  pose.roll = args.GetDouble("roll").value_or(0);
+  return pose;
+}
+
+StableTarget TargetFromArgs(const ParsedArgs& args, const FaceGeometry& geometry) {
+  if (const auto pose = PoseFromArgs(args)) return geometry.TargetFromPose(*pose);
+  const std::string path = *args.Get("sample");
+  const Eigen::MatrixX2d sample = LoadPts(path, /*allow_nan=*/true);
+  try {
+    return geometry.TargetFromSample(sample);
+  } catch (const InputError& e) {
+    throw e.WithFileIfMissing(FileLoc{path});
+  }
+}
+
+Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
+                                          const std::vector<std::string>& expressions) {
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(expressions.size()));
+  const auto text = args.Get("expression");
+  if (!text) {
+    if (weights.size() > 0) weights[0] = 1;
+    return weights;
+  }
+  std::vector<bool> given(expressions.size(), false);
+  size_t start = 0;
+  while (start <= text->size()) {
+    const size_t comma = std::min(text->find(',', start), text->size());
+    const auto [name, weight] = ParseWeightItem(text->substr(start, comma - start));
+    const auto it = std::find(expressions.begin(), expressions.end(), name);
+    if (it == expressions.end()) {
+      const std::string guess = DidYouMean(name, expressions);
+      throw InputError("--expression: the actor has no expression '" + name + "'" +
+                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                       " (its expressions: " + KnownList(expressions) + ")");
+    }
+    const size_t e = it - expressions.begin();
+    if (given[e]) throw InputError("--expression gives '" + name + "' twice; give it once");
+    given[e] = true;
+    weights[static_cast<Eigen::Index>(e)] = weight;
+    start = comma + 1;
+  }
+  if (std::abs(weights.sum()) < 1e-9) {
+    throw InputError("--expression weights sum to 0; give weights whose sum is not zero "
+                     "(they are normalised to sum 1)");
+  }
+  return weights;
+}
+
 }  // namespace omokage

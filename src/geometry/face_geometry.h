@@ -14,10 +14,10 @@ namespace omokage {
 
 /// Everything the geometry engine needs to know about an actor.
 struct GeometryInput {
-  std::vector<std::string> expressions;     ///< names; the index is the expression id
-  std::vector<Eigen::MatrixX2d> views;      ///< per photo: #P by 2, pixels
-  std::vector<int> view_expression;         ///< per photo: its expression id
-  std::vector<int> stable;                  ///< #S indices of the representative points
+  std::vector<std::string> expressions;       ///< names; the index is the expression id
+  std::vector<Eigen::MatrixX2d> views;        ///< per photo: #P by 2, pixels
+  std::vector<int> view_expression;           ///< per photo: its expression id
+  std::vector<int> stable;                    ///< #S indices of the representative points
   std::optional<Eigen::MatrixX3d> reference;  ///< #S by 3, pixels, frontal frame (optional)
 };
 
@@ -63,11 +63,26 @@ class FaceGeometry {
   Eigen::VectorXd RoughDepth(const StableTarget& target) const;
 
  private:
-  struct ExpressionBasis;  // defined in face_geometry.cpp
+  /// One expression's linear-combination-of-views basis (method §2.1, eq 10-11).
+  struct ExpressionBasis {
+    /// #P by 4: [p1 p2 p3 1]; p_i are the first right singular vectors of the
+    /// expression's 2V row-centred x and y rows, the constant column is translation.
+    Eigen::MatrixX4d basis;
+    /// #P by #S: basis * pinv(basis at the stable rows); maps a fully visible target
+    /// straight to all points, so Synthesize costs one small product per expression.
+    Eigen::MatrixXd from_stable;
+  };
+  ExpressionBasis BuildBasis(int expression) const;
+  /// Expression `expression`'s points (#P by 2) fitted to the target's `visible` rows.
+  Eigen::MatrixX2d FitExpression(int expression, const StableTarget& target,
+                                 const Eigen::VectorXi& visible) const;
+  /// Sets view_rotations_, reference_ (when estimated) and rough_shape_.
+  void EstimateDirections();
+
   GeometryInput input_;
   Eigen::MatrixX3d reference_;
   std::vector<Eigen::Matrix3d> view_rotations_;
-  Eigen::MatrixX3d rough_shape_;  // #P by 3, reference frame
+  Eigen::MatrixX3d rough_shape_;  // #P by 3, pixels, reference frame
   std::vector<ExpressionBasis> bases_;
 };
 

@@ -1,10 +1,233 @@
-// PLACEHOLDER: replaced by the real speech parsing.
+// The `speech:` list of a timeline. Rules beyond the contract:
+//   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
+//     {time, audio: FILE.wav, timing: FILE} (see timing_file.h for its format);
+//   - lines may be listed in any order, but no two may start at the same time, and a
+//     recording must end before the next line starts (one mouth says one thing at a
+//     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
+//   - every recording has the same sample rate.
 #include "speech/speech_line.h"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "speech/espeak_voice.h"
+#include "speech/timing_file.h"
+#include "speech/wav_file.h"
+#include "util/did_you_mean.h"
+
 namespace omokage {
-std::vector<SpeechLine> ParseSpeechLines(const YAML::Node&, const std::string& file) {
-  throw InputError(FileLoc{file}, "speech is not supported yet");
+namespace {
+
+const std::vector<std::string> kKeys = {"time",  "text",  "voice", "rate",
+                                        "pitch", "audio", "timing"};
+
+FileLoc Loc(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return FileLoc{file};
+  return FileLoc{file, mark.line + 1, mark.column + 1};
 }
+
+std::string Shown(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+void CheckKeys(const YAML::Node& entry, const std::string& file) {
+  for (const auto& kv : entry) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
+    const std::string guess = DidYouMean(key, kKeys);
+    throw InputError(Loc(kv.first, file),
+                     "unknown key '" + key + "' in a speech line" +
+                         (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                         " (known keys: time, text, voice, rate, pitch, audio, timing)");
+  }
+}
+
+double Number(const YAML::Node& node, const std::string& key, const std::string& file) {
+  double value = NAN;
+  if (node.IsScalar()) {
+    const std::string& text = node.Scalar();
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') value = NAN;
+  }
+  if (!std::isfinite(value)) {
+    throw InputError(Loc(node, file), key + " must be a number, got " + Shown(node));
+  }
+  return value;
+}
+
+int Integer(const YAML::Node& node, const std::string& key, int lo, int hi,
+            const std::string& file) {
+  const double value = Number(node, key, file);
+  if (value != std::floor(value) || value < lo || value > hi) {
+    throw InputError(Loc(node, file), key + " is " + Shown(node) +
+                                          "; it must be a whole number from " + std::to_string(lo) +
+                                          " to " + std::to_string(hi));
+  }
+  return static_cast<int>(value);
+}
+
+std::string Text(const YAML::Node& node, const std::string& key, const std::string& file) {
+  if (!node.IsScalar()) {
+    throw InputError(Loc(node, file), key + " must be a text value, got " + Shown(node));
+  }
+  return node.Scalar();
+}
+
+std::string Resolved(const std::string& path, const std::string& timeline_file) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(timeline_file).parent_path() / p).lexically_normal().string();
+}
+
+void ReadVoice(const YAML::Node& entry, const std::string& file, SpeechLine& line) {
+  if (entry["voice"]) {
+    line.voice = Text(entry["voice"], "voice", file);
+    if (!EspeakHasVoice(line.voice)) {
+      const std::string guess = DidYouMean(line.voice, EspeakVoiceNames());
+      throw InputError(Loc(entry["voice"], file),
+                       "unknown voice '" + line.voice + "'" +
+                           (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                           " (an espeak-ng voice: en, en-us, en-gb, fr, de, es, it, ja, zh, ...)");
+    }
+  }
+  if (entry["rate"]) line.rate = Integer(entry["rate"], "rate (words per minute)", 80, 450, file);
+  if (entry["pitch"]) line.pitch = Integer(entry["pitch"], "pitch", 0, 100, file);
+}
+
+// A recorded line: the WAV and timing file must exist and be readable now.
+void ReadRecording(const YAML::Node& entry, const std::string& file, SpeechLine& line,
+                   double* seconds, int* rate) {
+  for (const char* key : {"voice", "rate", "pitch"}) {
+    if (entry[key]) {
+      throw InputError(Loc(entry[key], file), std::string(key) +
+                                                  " applies to text lines only; remove it from "
+                                                  "this recorded (audio:) line");
+    }
+  }
+  if (!entry["timing"]) {
+    throw InputError(Loc(entry, file),
+                     "a recorded line needs timing: FILE too (when each "
+                     "phoneme or viseme is said; see the README)");
+  }
+  line.audio_file = Resolved(Text(entry["audio"], "audio", file), file);
+  line.timing_file = Resolved(Text(entry["timing"], "timing", file), file);
+  WavInfo info;
+  try {
+    info = ReadWavInfo(line.audio_file);
+  } catch (const InputError& e) {
+    throw InputError(Loc(entry["audio"], file), e.detail());
+  }
+  if (info.frames == 0) {
+    throw InputError(Loc(entry["audio"], file),
+                     "the WAV file " + line.audio_file + " is empty; record some speech");
+  }
+  try {
+    ReadTimingFile(line.timing_file, info.Duration());
+  } catch (const InputError& e) {
+    if (!e.loc().file.empty()) throw;
+    throw InputError(Loc(entry["timing"], file), e.detail());
+  }
+  *seconds = info.Duration();
+  *rate = info.sample_rate;
+}
+
+SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* seconds, int* rate) {
+  if (!entry.IsMap()) {
+    throw InputError(
+        Loc(entry, file),
+        "a speech line must be a map like {time: 0.5, text: \"Hello\"}, got " + Shown(entry));
+  }
+  CheckKeys(entry, file);
+  SpeechLine line;
+  line.loc = Loc(entry, file);
+  if (!entry["time"])
+    throw InputError(line.loc, "a speech line needs time: SECONDS (when it starts)");
+  line.time = Number(entry["time"], "time", file);
+  if (line.time < 0) {
+    throw InputError(Loc(entry["time"], file),
+                     "negative time " + entry["time"].Scalar() + "; speech starts at 0 s or later");
+  }
+  const bool text = static_cast<bool>(entry["text"]);
+  const bool audio = static_cast<bool>(entry["audio"]);
+  if (text == audio) {
+    throw InputError(
+        line.loc,
+        text ? "a speech line has both text: and audio:; keep one (spoken text, or a recording "
+               "with its timing file)"
+             : "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with timing: FILE)");
+  }
+  *seconds = 0;
+  *rate = 0;
+  if (text) {
+    line.text = Text(entry["text"], "text", file);
+    if (line.text.find_first_not_of(" \t\r\n") == std::string::npos) {
+      throw InputError(Loc(entry["text"], file),
+                       "empty text; write what is said, or remove the line");
+    }
+    ReadVoice(entry, file, line);
+  } else {
+    ReadRecording(entry, file, line, seconds, rate);
+  }
+  return line;
+}
+
+}  // namespace
+
+std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::string& file) {
+  if (!speech.IsDefined() || speech.IsNull()) return {};
+  if (!speech.IsSequence()) {
+    throw InputError(
+        Loc(speech, file),
+        "speech must be a list of lines like - {time: 0.5, text: \"Hello\"}, got " + Shown(speech));
+  }
+  struct Parsed {
+    SpeechLine line;
+    double seconds;  // a recording's length, 0 for text
+  };
+  std::vector<Parsed> parsed;
+  int recording_rate = 0;
+  for (const auto& entry : speech) {
+    double seconds = 0;
+    int rate = 0;
+    parsed.push_back({ReadLine(entry, file, &seconds, &rate), seconds});
+    if (rate == 0) continue;
+    if (recording_rate == 0) {
+      recording_rate = rate;
+    } else if (rate != recording_rate) {
+      throw InputError(Loc(entry["audio"], file), "the WAV file " + parsed.back().line.audio_file +
+                                                      " is at " + std::to_string(rate) +
+                                                      " Hz but an earlier recording is at " +
+                                                      std::to_string(recording_rate) +
+                                                      " Hz; convert it, e.g. ffmpeg -i IN -ar " +
+                                                      std::to_string(recording_rate) + " OUT.wav");
+    }
+  }
+  std::stable_sort(parsed.begin(), parsed.end(),
+                   [](const Parsed& a, const Parsed& b) { return a.line.time < b.line.time; });
+  for (size_t i = 1; i < parsed.size(); ++i) {
+    const Parsed& prev = parsed[i - 1];
+    const SpeechLine& line = parsed[i].line;
+    if (line.time == prev.line.time || line.time < prev.line.time + prev.seconds) {
+      std::ostringstream os;
+      os << "this line starts at " << line.time << " s while the line at "
+         << prev.line.loc.ToString() << " (" << prev.line.time << " s) is still speaking";
+      if (prev.seconds > 0) os << " until " << prev.line.time + prev.seconds << " s";
+      os << "; start it later (lines may not overlap)";
+      throw InputError(line.loc, os.str());
+    }
+  }
+  std::vector<SpeechLine> lines;
+  for (auto& p : parsed) lines.push_back(std::move(p.line));
+  return lines;
+}
+
 }  // namespace omokage

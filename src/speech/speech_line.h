@@ -10,14 +10,14 @@
 namespace omokage {
 
 struct SpeechLine {
-  double time = 0;               ///< seconds from the start of the video
-  std::string text;              ///< what is said (text mode)
-  std::string voice = "en";      ///< an espeak-ng voice name
-  std::optional<int> rate;       ///< words per minute (espeak-ng), default when absent
-  std::optional<int> pitch;      ///< 0..100 (espeak-ng), default when absent
-  std::string audio_file;        ///< recorded mode: a WAV file (resolved path), else empty
-  std::string timing_file;       ///< recorded mode: phoneme/viseme timing file, else empty
-  FileLoc loc;                   ///< where the line is in the timeline, for errors
+  double time = 0;           ///< seconds from the start of the video
+  std::string text;          ///< what is said (text mode)
+  std::string voice = "en";  ///< an espeak-ng voice name
+  std::optional<int> rate;   ///< words per minute (espeak-ng), default when absent
+  std::optional<int> pitch;  ///< 0..100 (espeak-ng), default when absent
+  std::string audio_file;    ///< recorded mode: a WAV file (resolved path), else empty
+  std::string timing_file;   ///< recorded mode: phoneme/viseme timing file, else empty
+  FileLoc loc;               ///< where the line is in the timeline, for errors
 };
 
 }  // namespace omokage
@@ -31,6 +31,7 @@ namespace omokage {
 /// The `speech:` list of a timeline: each entry's time, text, voice, rate, pitch (or a
 /// recorded `audio:` WAV with its `timing:` file, paths relative to `timeline_file`).
 /// Throws InputError with the entry's file:line:col on bad entries.
-std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::string& timeline_file);
+std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech,
+                                         const std::string& timeline_file);
 
 }  // namespace omokage

@@ -1,0 +1,59 @@
+#include "actor/file_io.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "util/error.h"
+
+namespace omokage {
+
+std::string ReadWholeFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError(FileLoc{path}, "no such file; check the path (relative paths are taken "
+                                    "from the current directory or the manifest's folder)");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(FileLoc{path}, "is a directory, not a file; give the file's path");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(FileLoc{path}, std::string("cannot open: ") + std::strerror(errno) +
+                                        "; check its permissions");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(FileLoc{path}, "read error; check the file and the disk");
+  return text.str();
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  static std::atomic<int> counter{0};
+  // Beside the destination, so the rename stays on one file system; unique per process
+  // and call, so parallel writers never share a temporary.
+  const std::string temp = path + ".tmp-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(counter.fetch_add(1));
+  std::FILE* out = std::fopen(temp.c_str(), "wb");
+  if (!out) throw Failure("cannot write " + temp + ": " + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+  const bool closed = std::fclose(out) == 0;
+  if (!written || !closed) {
+    std::remove(temp.c_str());
+    throw Failure("cannot write " + path + " (disk full?)");
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw Failure("cannot rename " + temp + " to " + path + ": " + reason);
+  }
+}
+
+}  // namespace omokage

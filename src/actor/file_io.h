@@ -1,0 +1,15 @@
+// Whole-file reading and all-or-nothing writing, for the actor's files.
+#pragma once
+
+#include <string>
+
+namespace omokage {
+
+/// The bytes of the file at `path`; InputError (naming the path) when it cannot be read.
+std::string ReadWholeFile(const std::string& path);
+
+/// Writes `bytes` to a temporary file beside `path`, then renames it onto `path`, so the
+/// destination is either untouched or complete. Failure when the disk refuses.
+void WriteFileAtomically(const std::string& path, const std::string& bytes);
+
+}  // namespace omokage

@@ -1,0 +1,117 @@
+#include "engine/face_engine.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "actor/actor_file.h"
+#include "geometry/pose.h"
+#include "texture/composite.h"
+#include "texture/texture_weights.h"
+#include "texture/warp.h"
+#include "util/error.h"
+
+namespace omokage {
+namespace {
+
+constexpr int kMaxCanvas = 16384;  // pixels per side, as --size accepts
+
+TextureSource BuildTexture(const Actor& actor) {
+  std::vector<cv::Mat> images;
+  std::vector<Eigen::MatrixX2d> points;
+  for (const ActorView& view : actor.views) {
+    images.push_back(view.image);
+    points.push_back(view.points);
+  }
+  try {
+    return TextureSource(images, points, actor.triangles);
+  } catch (const InputError& e) {
+    throw e.WithFileIfMissing(FileLoc{actor.manifest_file, 0, 0});
+  }
+}
+
+cv::Size CanvasOf(const Actor& actor, const FaceRequest& request) {
+  cv::Size canvas = request.canvas;
+  if (canvas.empty()) canvas = actor.views.front().image.size();
+  if (canvas.width < 1 || canvas.height < 1 || canvas.width > kMaxCanvas ||
+      canvas.height > kMaxCanvas) {
+    throw InputError("canvas " + std::to_string(canvas.width) + "x" +
+                     std::to_string(canvas.height) + " is out of range; give 1.." +
+                     std::to_string(kMaxCanvas) + " pixels per side");
+  }
+  return canvas;
+}
+
+cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
+  if (background.image.empty()) return cv::Mat(canvas, CV_8UC3, background.colour);
+  cv::Mat image = background.image;
+  if (image.type() == CV_8UC1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+  if (image.type() == CV_8UC4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+  if (image.type() != CV_8UC3) {
+    throw InputError("the background image is not 8-bit; give an 8-bit colour or grey image");
+  }
+  if (image.size() == canvas) return image;
+  cv::Mat resized;
+  cv::resize(image, resized, canvas, 0, 0, cv::INTER_AREA);
+  return resized;
+}
+
+}  // namespace
+
+FaceEngine::FaceEngine(const Actor& actor)
+    : actor_(actor), geometry_(BuildFaceGeometry(actor)), texture_(BuildTexture(actor)) {}
+
+Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
+  if (!(std::isfinite(request.scale) && request.scale > 0 && request.scale < 1e4) ||
+      !request.offset.allFinite()) {
+    throw InputError("the framing scale must be a positive number below 10000 and the offset "
+                     "finite");
+  }
+  const Eigen::MatrixX2d actor_points =
+      geometry_.Synthesize(request.target, request.expression_weights);
+  Eigen::MatrixX2d out = request.scale * actor_points;
+  out.rowwise() += request.offset.transpose();
+  return out;
+}
+
+Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
+  const int expressions = geometry_.expression_count();
+  if (request.expression_weights.size() != expressions) {
+    throw InputError("expected " + std::to_string(expressions) + " expression weights, got " +
+                     std::to_string(request.expression_weights.size()));
+  }
+  const Eigen::Matrix3d target = geometry_.TargetRotation(request.target);
+  const auto& rotations = geometry_.view_rotations();
+  Eigen::VectorXd angles(static_cast<Eigen::Index>(rotations.size()));
+  for (size_t i = 0; i < rotations.size(); ++i) {
+    angles[i] = ViewingAngleDegrees(rotations[i], target);
+  }
+  Eigen::VectorXd b = request.expression_weights;
+  const double sum = b.sum();
+  if (std::abs(sum) > 1e-12) b /= sum;  // negative totals flip to the intended signs
+  if (request.texture == TextureMode::kSingleExpression) {
+    if (request.texture_expression < 0 || request.texture_expression >= expressions) {
+      throw InputError("texture expression " + std::to_string(request.texture_expression) +
+                       " does not exist; the actor has " + std::to_string(expressions));
+    }
+    b = Eigen::VectorXd::Unit(expressions, request.texture_expression);
+  }
+  std::vector<int> view_expression;
+  for (const ActorView& view : actor_.views) view_expression.push_back(view.expression);
+  const Eigen::VectorXd blend = BlendWeights(angles, view_expression, b);
+  return request.texture == TextureMode::kNearest ? NearestWeights(blend) : blend;
+}
+
+cv::Mat FaceEngine::Render(const FaceRequest& request) const {
+  const cv::Size canvas = CanvasOf(actor_, request);
+  WarpRequest warp;
+  warp.points = Points(request);
+  warp.weights = TextureWeights(request);
+  warp.depth = geometry_.RoughDepth(request.target);
+  warp.canvas = canvas;
+  warp.threads = request.threads;
+  const FaceLayer layer = WarpFace(texture_, warp);
+  return Composite(layer, BackgroundImage(request.background, canvas), request.feather);
+}
+
+}  // namespace omokage

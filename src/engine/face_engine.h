@@ -1,0 +1,69 @@
+// The engine: an actor's geometry (method §2) and texture (method §3) together. One
+// request in, one synthesized face (over a background) out.
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "actor/actor.h"
+#include "geometry/face_geometry.h"
+#include "texture/texture_source.h"
+
+namespace omokage {
+
+/// Where the output's texture comes from (the paper's Fig. 5 compares them).
+enum class TextureMode {
+  kBlend,             ///< weighted average of every photo (method §3.2)
+  kNearest,           ///< only the single highest-weight photo
+  kSingleExpression,  ///< only the photos of FaceRequest::texture_expression
+};
+
+/// What lies behind the face.
+struct Background {
+  cv::Scalar colour{0, 0, 0};  ///< BGR, 0..255; used when `image` is empty
+  cv::Mat image;               ///< CV_8UC3 BGR; resized to the canvas when its size differs
+};
+
+/// One face to synthesize.
+struct FaceRequest {
+  StableTarget target;                 ///< from FaceGeometry::TargetFromPose / TargetFromSample
+  Eigen::VectorXd expression_weights;  ///< #E, geometry weights (normalised by the engine)
+  TextureMode texture = TextureMode::kBlend;
+  int texture_expression = -1;  ///< expression id, for kSingleExpression
+  cv::Size canvas;              ///< empty = the size of the actor's first photo
+  /// outputFromActor: p_out = scale * p_actor + offset (framing), pixels.
+  double scale = 1;
+  Eigen::Vector2d offset{0, 0};
+  Background background;
+  double feather = 3;  ///< width of the seam between face and background, output pixels
+  int threads = 1;     ///< row bands rendered in parallel
+};
+
+class FaceEngine {
+ public:
+  /// Builds the actor's FaceGeometry. Geometry errors are InputErrors located at the
+  /// actor's manifest (when it has one).
+  explicit FaceEngine(const Actor& actor);
+
+  const Actor& actor() const { return actor_; }
+  const FaceGeometry& geometry() const { return geometry_; }
+
+  /// The synthesized face over the background: CV_8UC3 BGR, request.canvas sized.
+  /// Thread-safe (const). InputError on a request the engine cannot use (wrong weight
+  /// count, unknown texture expression, absurd canvas or scale).
+  cv::Mat Render(const FaceRequest& request) const;
+
+  /// The synthesized feature points in the output frame: #P by 2, pixels.
+  Eigen::MatrixX2d Points(const FaceRequest& request) const;
+
+  /// The texture weight of every photo for a request (#V, sums to 1), before per-triangle
+  /// visibility; exposed for tests and diagnostics.
+  Eigen::VectorXd TextureWeights(const FaceRequest& request) const;
+
+ private:
+  Actor actor_;
+  FaceGeometry geometry_;
+  TextureSource texture_;
+};
+
+}  // namespace omokage

@@ -1,0 +1,47 @@
+// The contract's angle convention (contract.md, "Angles").
+#include "geometry/pose.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace omokage {
+
+std::ostream& operator<<(std::ostream& os, const Pose& pose) {
+  return os << "{yaw " << pose.yaw << ", pitch " << pose.pitch << ", roll " << pose.roll << "}";
+}
+
+Eigen::Matrix3d CameraFromHead(const Pose& pose) {
+  constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+  const double cy = std::cos(pose.yaw * kRadiansPerDegree);
+  const double sy = std::sin(pose.yaw * kRadiansPerDegree);
+  const double cp = std::cos(pose.pitch * kRadiansPerDegree);
+  const double sp = std::sin(pose.pitch * kRadiansPerDegree);
+  const double cr = std::cos(pose.roll * kRadiansPerDegree);
+  const double sr = std::sin(pose.roll * kRadiansPerDegree);
+  Eigen::Matrix3d yaw, pitch, roll;
+  yaw << cy, 0, -sy, 0, 1, 0, sy, 0, cy;
+  pitch << 1, 0, 0, 0, cp, sp, 0, -sp, cp;
+  roll << cr, -sr, 0, sr, cr, 0, 0, 0, 1;
+  return roll * pitch * yaw;
+}
+
+Eigen::MatrixX2d ProjectAboutCentroid(const Eigen::MatrixX3d& reference, const Pose& pose) {
+  const Eigen::RowVector3d centroid = reference.colwise().mean();
+  const Eigen::Matrix3d camera_from_head = CameraFromHead(pose);
+  // Rows are points: (R (Q - c) + c)^T = (Q - c) R^T + c.
+  const Eigen::MatrixX3d moved =
+      ((reference.rowwise() - centroid) * camera_from_head.transpose()).rowwise() + centroid;
+  return moved.leftCols<2>();
+}
+
+double ViewingAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const Eigen::Vector3d da = a.row(2).transpose().normalized();
+  const Eigen::Vector3d db = b.row(2).transpose().normalized();
+  // atan2 of |cross| and dot stays accurate for tiny angles, where acos does not.
+  const double angle = std::atan2(da.cross(db).norm(), da.dot(db));
+  return angle * 180.0 / std::numbers::pi;
+}
+
+}  // namespace omokage

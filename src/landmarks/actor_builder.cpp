@@ -1,0 +1,207 @@
+#include "landmarks/actor_builder.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "actor/file_io.h"
+#include "actor/mesh_file.h"
+#include "actor/pts_file.h"
+#include "landmarks/head_outline.h"
+#include "landmarks/plausibility.h"
+#include "landmarks/shape_mesh.h"
+#include "util/error.h"
+
+namespace omokage {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct FoundPhoto {
+  cv::Mat image;
+  PhotoShape shape;
+};
+
+FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
+                      std::unique_ptr<LandmarkDetector>* detector, BuildLog* log) {
+  FoundPhoto found;
+  found.shape.name = photo.path;
+  std::error_code ec;
+  if (!fs::is_regular_file(photo.path, ec)) {
+    throw InputError(FileLoc{photo.path}, "no such photo; check the path");
+  }
+  found.image = cv::imread(photo.path, cv::IMREAD_COLOR);
+  if (found.image.empty()) {
+    throw InputError(FileLoc{photo.path}, "cannot read the photo; give a PNG or JPEG file");
+  }
+  const std::string pts = fs::path(photo.path).replace_extension(".pts").string();
+  if (fs::is_regular_file(pts, ec)) {
+    found.shape.points = LoadPts(pts);
+    found.shape.ibug = found.shape.points.rows() == kIbugPointCount;
+    log->lines.push_back(photo.path + ": " + std::to_string(found.shape.points.rows()) +
+                         " points read from " + pts);
+  } else {
+    if (!*detector) *detector = std::make_unique<LandmarkDetector>(options.model_path);
+    const FaceDetection face = (*detector)->Detect(found.image, photo.path);
+    found.shape.points = face.points;
+    found.shape.box = face.box;
+    found.shape.ibug = true;
+    log->lines.push_back(photo.path + ": face found, 68 points placed");
+    if (face.faces_found > 1) {
+      log->warnings.push_back(photo.path + ": " + std::to_string(face.faces_found) +
+                              " faces found; the largest is used");
+    }
+  }
+  if (found.shape.ibug) found.shape.points = ExtendIbugPoints(found.shape.points);
+  return found;
+}
+
+// Six points spread over a shape of unknown scheme: the extremes left, right, top and
+// bottom, the point nearest the centre (on a face, the nose: out of the others' plane)
+// and the one farthest from all of those.
+std::vector<int> SpreadOutPoints(const Eigen::MatrixX2d& shape) {
+  std::vector<int> chosen;
+  auto add = [&](Eigen::Index i) {
+    if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) chosen.push_back(int(i));
+  };
+  Eigen::Index i;
+  shape.col(0).minCoeff(&i), add(i);
+  shape.col(0).maxCoeff(&i), add(i);
+  shape.col(1).minCoeff(&i), add(i);
+  shape.col(1).maxCoeff(&i), add(i);
+  (shape.rowwise() - shape.colwise().mean()).rowwise().squaredNorm().minCoeff(&i), add(i);
+  while (chosen.size() < 6 && chosen.size() < static_cast<size_t>(shape.rows())) {
+    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(shape.rows(), 1e300);
+    for (int c : chosen) {
+      nearest = nearest.cwiseMin((shape.rowwise() - shape.row(c)).rowwise().squaredNorm());
+    }
+    nearest.maxCoeff(&i), add(i);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+void CheckPointCounts(const std::vector<FoundPhoto>& found) {
+  for (const FoundPhoto& f : found) {
+    if (f.shape.points.rows() != found.front().shape.points.rows()) {
+      throw InputError(FileLoc{f.shape.name},
+                       "has " + std::to_string(f.shape.points.rows()) + " points but " +
+                           found.front().shape.name + " has " +
+                           std::to_string(found.front().shape.points.rows()) +
+                           "; give every photo a .pts in the same scheme, or none");
+    }
+  }
+}
+
+TriangleMesh ChooseMesh(const std::vector<FoundPhoto>& found, const BuildOptions& options) {
+  const int points = static_cast<int>(found.front().shape.points.rows());
+  if (!options.mesh_file) {
+    std::vector<Eigen::MatrixX2d> shapes;
+    for (const FoundPhoto& f : found) shapes.push_back(f.shape.points);
+    return DelaunayMesh(MeanShape(shapes));
+  }
+  std::vector<FileLoc> locs;
+  TriangleMesh mesh = ParseMesh(ReadWholeFile(*options.mesh_file), *options.mesh_file, &locs);
+  for (size_t t = 0; t < mesh.size(); ++t) {
+    for (int v : mesh[t]) {
+      if (v < 0 || v >= points) {
+        throw InputError(locs[t], "point index " + std::to_string(v) + " is not in 0.." +
+                                      std::to_string(points - 1) + "; fix the mesh file");
+      }
+    }
+  }
+  if (mesh.empty()) throw InputError(FileLoc{*options.mesh_file}, "the mesh has no triangles");
+  return mesh;
+}
+
+void ChooseStable(const std::vector<FoundPhoto>& found, const BuildOptions& options,
+                  Actor* actor) {
+  const bool ibug = found.front().shape.ibug;
+  actor->stable = options.stable ? *options.stable
+                                 : ibug ? DefaultStablePoints()
+                                        : SpreadOutPoints(found.front().shape.points);
+  for (int s : actor->stable) {
+    if (s < 0 || s >= actor->point_count) {
+      throw InputError("--stable: point " + std::to_string(s) + " is not in 0.." +
+                       std::to_string(actor->point_count - 1));
+    }
+  }
+  if (actor->stable.size() < 4) throw InputError("--stable needs at least 4 points");
+  if (!ibug || actor->stable != DefaultStablePoints()) return;  // factorization estimates it
+  const auto frontal = std::min_element(found.begin(), found.end(), [](auto& a, auto& b) {
+    return FrontalOffset(a.shape.points) < FrontalOffset(b.shape.points);
+  });
+  actor->reference = ScaledReference(frontal->shape.points);
+}
+
+void CheckExpressionCounts(const std::vector<PhotoInput>& photos) {
+  std::map<std::string, int> count;
+  for (const PhotoInput& photo : photos) ++count[photo.expression];
+  for (const auto& [name, n] : count) {
+    if (n < 2) {
+      throw InputError("expression '" + name + "' has " + std::to_string(n) +
+                       " photo; every expression needs at least two, from different "
+                       "directions (give another as PHOTO:" + name + ")");
+    }
+  }
+}
+
+void SetExpressions(const std::vector<PhotoInput>& photos, Actor* actor) {
+  for (size_t i = 0; i < photos.size(); ++i) {
+    int index = actor->ExpressionIndex(photos[i].expression);
+    if (index < 0) {
+      index = static_cast<int>(actor->expressions.size());
+      actor->expressions.push_back(photos[i].expression);
+    }
+    actor->views[i].expression = index;
+  }
+}
+
+void NameViewFiles(const std::vector<PhotoInput>& photos, Actor* actor) {
+  std::set<std::string> used;
+  for (size_t i = 0; i < photos.size(); ++i) {
+    const std::string stem = fs::path(photos[i].path).stem().string();
+    std::string name = stem;
+    for (int k = 2; !used.insert(name).second; ++k) name = stem + "-" + std::to_string(k);
+    actor->views[i].image_file = name + ".png";
+    actor->views[i].points_file = name + ".pts";
+  }
+}
+
+}  // namespace
+
+Actor BuildActorFromPhotos(const std::vector<PhotoInput>& photos, const BuildOptions& options,
+                           BuildLog* log) {
+  if (photos.empty()) throw InputError("no photos given; name at least two");
+  CheckExpressionCounts(photos);
+  std::unique_ptr<LandmarkDetector> detector;
+  std::vector<FoundPhoto> found;
+  for (const PhotoInput& photo : photos) found.push_back(FindPoints(photo, options, &detector, log));
+  CheckPointCounts(found);
+  std::vector<PhotoShape> shapes;
+  for (const FoundPhoto& f : found) shapes.push_back(f.shape);
+  for (const Finding& finding : CheckPlausible(shapes)) {
+    const std::string& name = photos[finding.photo].path;
+    if (finding.error) throw InputError(FileLoc{name}, finding.message);
+    log->warnings.push_back(name + ": " + finding.message);
+  }
+  Actor actor;
+  actor.name = options.name;
+  actor.point_count = static_cast<int>(found.front().shape.points.rows());
+  for (const FoundPhoto& f : found) {
+    ActorView view;
+    view.image = f.image;
+    view.points = f.shape.points;
+    actor.views.push_back(std::move(view));
+  }
+  SetExpressions(photos, &actor);
+  NameViewFiles(photos, &actor);
+  actor.triangles = ChooseMesh(found, options);
+  ChooseStable(found, options, &actor);
+  return actor;
+}
+
+}  // namespace omokage

@@ -1,0 +1,50 @@
+// An actor made from photos: feature points found by dlib (or read from .pts files
+// beside the photos), the head outline added, the mean shape's mesh, stable points and
+// their 3D reference.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "actor/actor.h"
+#include "landmarks/landmark_detector.h"
+
+namespace omokage {
+
+/// One photo and the expression it shows.
+struct PhotoInput {
+  std::string path;
+  std::string expression;
+};
+
+struct BuildOptions {
+  std::string name = "actor";
+  std::string model_path = kDefaultShapeModel;
+  std::optional<std::string> mesh_file;   ///< a mesh file (actor/mesh_file.h) to use as is
+  std::optional<std::vector<int>> stable;  ///< representative points; default by scheme
+};
+
+/// What the builder did with each photo, and what it warns about.
+struct BuildLog {
+  std::vector<std::string> lines;  ///< one line per photo: detected or imported
+  std::vector<std::string> warnings;
+};
+
+/// Builds the actor (photos in memory, ActorView file names set from the photos' names).
+/// Rules:
+///  - a photo with a .pts of the same stem beside it uses those points; others are
+///    detected (the largest face; a warning when there are several);
+///  - points in the iBUG 68 scheme (detected, or a .pts of 68 points) get the forehead
+///    arc after them (head_outline.h); any other count is used as it is, and then every
+///    photo needs such a .pts;
+///  - mesh: --mesh as given, else Delaunay on the mean shape; stable: as given, else the
+///    eye corners, nose tip and chin (with a 3D reference scaled to the person) for the
+///    iBUG scheme, or six spread-out points (no reference) for another scheme;
+///  - a mirrored face is an InputError naming the photo; a shape far from the others is
+///    a warning;
+///  - every expression needs at least two photos.
+Actor BuildActorFromPhotos(const std::vector<PhotoInput>& photos, const BuildOptions& options,
+                           BuildLog* log);
+
+}  // namespace omokage

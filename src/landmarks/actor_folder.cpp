@@ -1,0 +1,67 @@
+#include "landmarks/actor_folder.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "actor/actor_file.h"
+#include "util/error.h"
+
+namespace omokage {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path Beside(const fs::path& dir, const std::string& what) {
+  fs::path name = dir.filename();
+  if (name.empty()) name = dir.parent_path().filename();  // "out/" -> "out"
+  const fs::path parent = dir.filename().empty() ? dir.parent_path().parent_path()
+                                                 : dir.parent_path();
+  return parent / ("." + name.string() + "." + what + "-" + std::to_string(::getpid()));
+}
+
+fs::path Target(const std::string& dir) {
+  fs::path path(dir);
+  if (path.filename().empty()) path = path.parent_path();
+  return path;
+}
+
+}  // namespace
+
+void CheckActorFolder(const std::string& dir, bool replace) {
+  std::error_code ec;
+  const fs::path target = Target(dir);
+  if (target.empty()) throw InputError("-o wants a folder name");
+  if (!fs::exists(target, ec)) return;
+  if (!fs::is_directory(target, ec)) {
+    throw InputError(FileLoc{dir}, "exists and is not a folder; choose another -o");
+  }
+  if (!replace && !fs::is_empty(target, ec)) {
+    throw InputError(FileLoc{dir},
+                     "the folder exists and is not empty; choose another -o or add --force "
+                     "to replace it");
+  }
+}
+
+void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace) {
+  CheckActorFolder(dir, replace);
+  const fs::path target = Target(dir);
+  const fs::path temp = Beside(target, "new"), old = Beside(target, "old");
+  std::error_code ec;
+  fs::remove_all(temp, ec);
+  try {
+    SaveActor(actor, temp.string());
+    if (fs::exists(target)) fs::rename(target, old);
+    fs::rename(temp, target);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(temp, ec);
+    if (!fs::exists(target, ec) && fs::exists(old, ec)) fs::rename(old, target, ec);
+    throw Failure("cannot write the actor folder " + dir + ": " + e.code().message());
+  } catch (...) {
+    fs::remove_all(temp, ec);
+    throw;
+  }
+  fs::remove_all(old, ec);
+}
+
+}  // namespace omokage

@@ -1,0 +1,39 @@
+// Shapes (one photo's feature points) compared and averaged after similarity alignment,
+// and the default mesh: Delaunay on the mean shape, every triangle oriented alike.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "geometry/mesh.h"
+
+namespace omokage {
+
+/// `shape` moved by the similarity (scale, rotation, translation; no reflection) that
+/// brings it nearest to `target` in least squares.
+///   shape, target  #P by 2, pixels
+Eigen::MatrixX2d AlignSimilar(const Eigen::MatrixX2d& shape, const Eigen::MatrixX2d& target);
+
+/// The mean of `shapes` after aligning each to the running mean (generalised Procrustes,
+/// a few rounds), in the frame and scale of the first shape.
+///   shapes   each #P by 2, pixels; at least one
+Eigen::MatrixX2d MeanShape(const std::vector<Eigen::MatrixX2d>& shapes);
+
+/// How far `shape` is from `target` after AlignSimilar: RMS point distance divided by
+/// the target's RMS radius about its centroid (0 = same shape; scale-free).
+double ShapeDistance(const Eigen::MatrixX2d& shape, const Eigen::MatrixX2d& target);
+
+/// Twice the signed area of triangle `t` in `points` (#P by 2, pixels); positive when
+/// its vertices turn clockwise on screen (image y points down).
+double ShapeTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t);
+
+/// Delaunay triangulation of `shape` (#P by 2, pixels), every triangle with positive
+/// ShapeTriangleArea2 on `shape`, slivers on the outline (smallest angle under 4 degrees) left
+/// out. Sorted, so that the same shape gives the same mesh.
+TriangleMesh DelaunayMesh(const Eigen::MatrixX2d& shape);
+
+/// Triangles of `mesh` whose three corners all lie in `points` (e.g. the inner lips,
+/// whose triangles close to nothing when the mouth closes).
+std::vector<int> TrianglesWithin(const TriangleMesh& mesh, const std::vector<int>& points);
+
+}  // namespace omokage

@@ -1,0 +1,110 @@
+#include "render/frame_renderer.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "actor/actor_file.h"
+#include "synthetic/synthetic_actor.h"
+
+namespace omokage {
+namespace {
+
+const Actor& ActorOf(const Timeline& t, std::unique_ptr<Actor>& loaded) {
+  if (t.actor == "builtin:synthetic") return BuiltinSyntheticActor();
+  if (t.actor.rfind("builtin:", 0) == 0) {
+    throw InputError(t.actor_loc, "unknown built-in actor '" + t.actor +
+                                      "'; the built-in one is builtin:synthetic");
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(t.actor, ec)) {
+    throw InputError(t.actor_loc, "actor manifest " + t.actor +
+                                      " does not exist; the path is relative to the timeline");
+  }
+  loaded = std::make_unique<Actor>(LoadActor(t.actor));
+  return *loaded;
+}
+
+cv::Mat LoadBackground(const Timeline& t) {
+  if (t.background_image.empty()) return {};
+  cv::Mat image = cv::imread(t.background_image, cv::IMREAD_COLOR);
+  if (image.empty()) {
+    throw InputError(t.background_image_loc, "cannot read the background image " +
+                                                 t.background_image +
+                                                 "; give a PNG or JPEG file (relative to the "
+                                                 "timeline)");
+  }
+  cv::resize(image, image, cv::Size(t.video.width, t.video.height), 0, 0, cv::INTER_AREA);
+  return image;
+}
+
+std::vector<std::pair<std::string, double>> Named(const Eigen::VectorXd& weights,
+                                                  const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, double>> named;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (weights[static_cast<Eigen::Index>(i)] != 0) named.emplace_back(names[i], weights[i]);
+  }
+  return named;
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const Timeline& timeline)
+    : timeline_(timeline),
+      engine_(std::make_unique<FaceEngine>(ActorOf(timeline, loaded_actor_))),
+      sampler_(timeline, engine_->actor().expressions),
+      background_image_(LoadBackground(timeline)) {
+  if (!timeline.speech.empty()) {
+    speech_ = SynthesizeSpeech(timeline.speech);
+    audio_ = AudioTrack{speech_->samples, speech_->sample_rate};
+  }
+}
+
+FrameState FrameRenderer::StateAt(int index) const {
+  const double t = timeline_.FrameTime(index);
+  FrameState state = sampler_.At(t);
+  if (speech_) {
+    // Speech takes the mouth over from the keyframed expression (speech_track.h).
+    const auto& names = sampler_.expressions();
+    const auto mixed = CombineWithSpeech(Named(state.expression_weights, names),
+                                         MouthShapeAt(*speech_, t), names);
+    state.expression_weights.setZero();
+    for (const auto& [name, w] : mixed) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it != names.end()) state.expression_weights[it - names.begin()] += w;
+    }
+  }
+  return state;
+}
+
+FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
+  const FrameState s = StateAt(index);
+  const Actor& actor = engine_->actor();
+  FaceRequest r;
+  r.target = engine_->geometry().TargetFromPose(s.pose);
+  r.expression_weights = s.expression_weights;
+  if (s.texture_expression >= 0) {
+    r.texture = TextureMode::kSingleExpression;
+    r.texture_expression = s.texture_expression;
+  }
+  const int w = timeline_.video.width, h = timeline_.video.height;
+  r.canvas = cv::Size(w, h);
+  // Framing: scale 1 fits the actor's first photo into the canvas; the scaling is about
+  // the canvas centre, and the offset moves the face by output pixels.
+  const cv::Size photo = actor.views.empty() ? r.canvas : actor.views[0].image.size();
+  const double fit = std::min(double(w) / photo.width, double(h) / photo.height);
+  r.scale = fit * s.scale;
+  r.offset = Eigen::Vector2d(w / 2.0, h / 2.0) + s.offset -
+             r.scale * Eigen::Vector2d(photo.width / 2.0, photo.height / 2.0);
+  r.background.colour = cv::Scalar(s.background[2], s.background[1], s.background[0]);
+  r.background.image = background_image_;
+  r.threads = std::max(1, threads);
+  return r;
+}
+
+cv::Mat FrameRenderer::Render(int index, int threads) const {
+  return engine_->Render(RequestAt(index, threads));
+}
+
+}  // namespace omokage

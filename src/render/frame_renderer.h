@@ -1,0 +1,49 @@
+// A timeline bound to its actor: the image of any frame. `render` and `still` both make
+// their frames here, so a still is exactly the frame the video encodes.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+
+#include "engine/face_engine.h"
+#include "speech/speech_track.h"
+#include "timeline/timeline.h"
+#include "timeline/timeline_sampler.h"
+#include "video/audio_track.h"
+
+namespace omokage {
+
+class FrameRenderer {
+ public:
+  /// Loads what `timeline` names (actor, background image, speech) and checks it against
+  /// the actor. InputError at the timeline's file:line:col on anything unusable.
+  /// `timeline` must outlive this.
+  explicit FrameRenderer(const Timeline& timeline);
+
+  const Timeline& timeline() const { return timeline_; }
+  const TimelineSampler& sampler() const { return sampler_; }
+  const FaceEngine& engine() const { return *engine_; }
+
+  /// What frame `index` shows (its time is index / fps).
+  FrameState StateAt(int index) const;
+  /// The request for the engine at frame `index`; `threads` bands render in parallel
+  /// (the image does not depend on it).
+  FaceRequest RequestAt(int index, int threads) const;
+  /// Frame `index`: CV_8UC3 BGR, video width by height.
+  cv::Mat Render(int index, int threads) const;
+
+  /// The voice of the timeline's speech lines, or null when it has none.
+  const AudioTrack* audio() const { return audio_ ? &*audio_ : nullptr; }
+
+ private:
+  const Timeline& timeline_;
+  std::unique_ptr<Actor> loaded_actor_;  // null for built-in actors
+  std::unique_ptr<FaceEngine> engine_;
+  TimelineSampler sampler_;
+  cv::Mat background_image_;  // canvas sized, or empty
+  std::optional<SpeechTrack> speech_;
+  std::optional<AudioTrack> audio_;
+};
+
+}  // namespace omokage

@@ -1,0 +1,12 @@
+// Ctrl-C and kill while a file is being written: note the signal, let the writer stop
+// between frames and clean up, then exit with 128 + signal.
+#pragma once
+
+namespace omokage {
+
+/// Installs SIGINT and SIGTERM handlers that only record the signal.
+void InstallInterruptHandlers();
+/// The signal received since InstallInterruptHandlers (SIGINT or SIGTERM), else 0.
+int InterruptSignal();
+
+}  // namespace omokage

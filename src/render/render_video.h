@@ -1,0 +1,31 @@
+// The main job's pipeline: synthesis threads make frames ahead of the encoder, which
+// writes them in order; a bounded queue between them keeps memory flat whatever the
+// video's length.
+#pragma once
+
+#include <string>
+
+#include "render/frame_renderer.h"
+#include "video/mp4_writer.h"
+
+namespace omokage {
+
+struct RenderJob {
+  std::string output;    ///< the destination MP4
+  int first_frame = 0;   ///< range of timeline frames [first_frame, end_frame)
+  int end_frame = 0;
+  int threads = 0;       ///< synthesis threads, 0 = one per core
+  EncoderSettings encoder;
+  bool quiet = false;    ///< no progress on stderr
+};
+
+/// Frames in flight between synthesis and the encoder, per synthesis thread.
+inline constexpr int kFramesInFlightPerThread = 2;
+
+/// Renders `job`'s frames of `frames` to job.output; timestamps start at 0 at
+/// job.first_frame, so ranges rendered apart can be concatenated. The file appears only
+/// when complete. Returns 0, or 128 + the signal when SIGINT/SIGTERM arrived (after
+/// InstallInterruptHandlers), with nothing written at the destination.
+int RenderVideo(const FrameRenderer& frames, const RenderJob& job);
+
+}  // namespace omokage

@@ -1,0 +1,114 @@
+#include "speech/speech_track.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "speech/espeak_voice.h"
+#include "speech/timing_file.h"
+#include "speech/wav_file.h"
+
+namespace omokage {
+namespace {
+
+// One line's sound and timing, relative to the line's start.
+struct Utterance {
+  std::vector<float> samples;          // #S at the track's rate
+  std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
+};
+
+// Linear interpolation from `from` Hz to `to` Hz: espeak-ng's speech carries little above
+// 5 kHz, so this is enough to join it to a recording's rate.
+std::vector<float> Resampled(const std::vector<float>& in, int from, int to) {
+  if (from == to || in.empty()) return in;
+  const auto n = static_cast<size_t>(std::llround(double(in.size()) * to / from));
+  std::vector<float> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double x = double(i) * from / to;
+    const size_t j = std::min(static_cast<size_t>(x), in.size() - 1);
+    const double f = x - j;
+    const float next = j + 1 < in.size() ? in[j + 1] : in[j];
+    out[i] = static_cast<float>(in[j] * (1 - f) + next * f);
+  }
+  return out;
+}
+
+// Silence at the end of espeak-ng's speech is not part of the line: it would make lines
+// that follow closely seem to overlap.
+void TrimTrailingSilence(std::vector<float>& samples) {
+  constexpr float kSilent = 1e-3f;
+  size_t n = samples.size();
+  while (n > 0 && std::abs(samples[n - 1]) < kSilent) --n;
+  samples.resize(n);
+}
+
+Utterance Spoken(const SpeechLine& line, int rate) {
+  EspeakUtterance spoken = EspeakSpeak(line.text, line.voice, line.rate, line.pitch);
+  TrimTrailingSilence(spoken.samples);
+  Utterance u;
+  u.samples = Resampled(spoken.samples, EspeakSampleRate(), rate);
+  const double seconds = double(u.samples.size()) / rate;
+  for (size_t i = 0; i < spoken.phonemes.size(); ++i) {
+    const double start = std::min(spoken.phonemes[i].start, seconds);
+    const double end =
+        i + 1 < spoken.phonemes.size() ? std::min(spoken.phonemes[i + 1].start, seconds) : seconds;
+    if (end > start) u.phonemes.push_back({start, end, spoken.phonemes[i].name});
+  }
+  return u;
+}
+
+Utterance Recorded(const SpeechLine& line) {
+  Utterance u;
+  WavInfo info;
+  u.samples = ReadWavMono(line.audio_file, &info);
+  u.phonemes = ReadTimingFile(line.timing_file, info.Duration());
+  return u;
+}
+
+int TrackRate(const std::vector<SpeechLine>& lines) {
+  for (const auto& line : lines) {
+    if (!line.audio_file.empty()) return ReadWavInfo(line.audio_file).sample_rate;
+  }
+  return EspeakSampleRate();
+}
+
+}  // namespace
+
+SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
+  SpeechTrack track;
+  if (lines.empty()) return track;
+  std::vector<const SpeechLine*> order;
+  for (const auto& line : lines) order.push_back(&line);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const SpeechLine* a, const SpeechLine* b) { return a->time < b->time; });
+  track.sample_rate = TrackRate(lines);
+  const SpeechLine* previous = nullptr;
+  for (const SpeechLine* line : order) {
+    Utterance u;
+    try {
+      u = line->audio_file.empty() ? Spoken(*line, track.sample_rate) : Recorded(*line);
+    } catch (const InputError& e) {
+      throw e.WithFileIfMissing(line->loc);
+    }
+    const auto first = static_cast<size_t>(std::llround(line->time * track.sample_rate));
+    if (first < track.samples.size()) {
+      std::ostringstream os;
+      os << "this line starts at " << line->time << " s, but the line at line "
+         << previous->loc.line << " is still speaking until "
+         << double(track.samples.size()) / track.sample_rate
+         << " s; start it later (speech lines may not overlap)";
+      throw InputError(line->loc, os.str());
+    }
+    track.samples.resize(first, 0.0f);
+    track.samples.insert(track.samples.end(), u.samples.begin(), u.samples.end());
+    const double offset = double(first) / track.sample_rate;
+    for (const auto& p : u.phonemes) {
+      track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
+    }
+    previous = line;
+  }
+  track.end_time = double(track.samples.size()) / track.sample_rate;
+  return track;
+}
+
+}  // namespace omokage

@@ -1,0 +1,65 @@
+// A timeline's speech as one voice track with phoneme timing, and the mouth shapes that
+// follow it (issue 7: talking heads).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "speech/speech_line.h"
+
+namespace omokage {
+
+/// One phoneme (or a viseme named directly by a timing file) in video time.
+struct PhonemeEvent {
+  double start = 0;     ///< seconds, video time
+  double end = 0;       ///< seconds, video time, > start
+  std::string phoneme;  ///< espeak-ng mnemonic ("a", "@", "m", "_:"), or a viseme name
+};
+
+/// The voice of every speech line, mixed into one mono track that starts at video time 0.
+struct SpeechTrack {
+  std::vector<float> samples;          ///< #S mono samples in [-1, 1]; sample 0 at time 0
+  int sample_rate = 22050;             ///< Hz
+  std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
+  double end_time = 0;                 ///< seconds: the end of the last line's audio
+};
+
+/// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);
+/// recorded lines read their WAV and timing file. When recorded lines exist, the track
+/// takes their sample rate and text lines are resampled to it. Throws InputError at a
+/// line's location when it starts before the previous line has finished speaking.
+SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines);
+
+/// The viseme names, in the order of the table in visemes.cpp ("rest" = no mouth shape).
+const std::vector<std::string>& VisemeNames();
+
+/// Mouth-shape weights at video time t. Each phoneme is a smooth bump: it rises from 0 to
+/// 1 across its start and falls back across its end, over a blend window of up to 40 ms
+/// shared with its neighbour, so the bumps of neighbours sum to 1 (coarticulation: the
+/// shape glides, never snaps). `visemes` holds the non-rest viseme expressions (mouth_a,
+/// mouth_e, mouth_o, mouth_u, mouth_m, mouth_f, mouth_l) with weight > 0; their weights
+/// sum to `amount`, which is 0 when silent and up to 1 while fully speaking. Shapes lead
+/// their sound by 20 ms (the lips move before the sound they make).
+struct MouthShape {
+  std::vector<std::pair<std::string, double>> visemes;
+  double amount = 0;
+};
+MouthShape MouthShapeAt(const SpeechTrack& track, double t);
+
+/// Share of the face expression that speech takes while fully speaking.
+inline constexpr double kSpeechShare = 0.8;
+
+/// The keyframed expression combined with speech. Rule: speech takes the mouth but not
+/// the whole face: with k = kSpeechShare, the keyframed weights (normalised to sum 1 when
+/// their sum is positive) are scaled by (1 - k * a) and each viseme weight w becomes k * w,
+/// where a is the speech amount the actor can show. So smiling while talking stays
+/// partly smiling, and the result sums to 1. A viseme the actor lacks is replaced by the
+/// nearest one it has (mouth_a <-> mouth_e, mouth_o <-> mouth_u, mouth_l -> mouth_e,
+/// mouth_f -> mouth_m, ...), else dropped: its share stays with the keyframed expression.
+/// Names listed once, in the order: keyframed names first, then new viseme names.
+std::vector<std::pair<std::string, double>> CombineWithSpeech(
+    const std::vector<std::pair<std::string, double>>& keyframed, const MouthShape& mouth,
+    const std::vector<std::string>& actor_expressions);
+
+}  // namespace omokage

@@ -1,0 +1,206 @@
+// The feature-point scheme of the synthetic head (90 points, in the spirit of the
+// paper's: eye, brow, nose and mouth outlines, where expressions move the skin, the face
+// outline, ear roots and chin) and the 2D mesh over them.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+#include "synthetic/head_model.h"
+#include "synthetic/head_shape.h"
+#include "util/error.h"
+
+namespace omokage::synthetic {
+namespace {
+
+struct Spot {
+  std::string name;
+  Eigen::Vector2d design;
+};
+
+std::string Sided(int side, const std::string& name) {
+  return std::string(side < 0 ? "left_" : "right_") + name;
+}
+
+void AddEyesAndBrows(std::vector<Spot>* spots) {
+  for (int side : {-1, 1}) {
+    const double ex = side * kEyeX, w = kEyeHalfWidth;
+    auto at = [&](double u) { return ex + side * u * w; };
+    spots->push_back({Sided(side, "eye_outer"), {at(1), UpperLidY(at(1), side)}});
+    for (double u : {0.5, 0.0, -0.5}) {
+      spots->push_back({Sided(side, "eye_upper"), {at(u), UpperLidY(at(u), side)}});
+    }
+    spots->push_back({Sided(side, "eye_inner"), {at(-1), UpperLidY(at(-1), side)}});
+    for (double u : {-0.5, 0.0, 0.5}) {
+      spots->push_back({Sided(side, "eye_lower"), {at(u), LowerLidY(at(u), side)}});
+    }
+    for (double x : {0.12, 0.2, 0.28, 0.36, 0.44}) {
+      spots->push_back({Sided(side, "brow"), {side * x, BrowY(x)}});
+    }
+  }
+}
+
+void AddNoseAndMouth(std::vector<Spot>* spots) {
+  spots->push_back({"nasion", {0, -0.125}});
+  spots->push_back({"nose_bridge", {0, 0.05}});
+  spots->push_back({"nose_tip", {0, 0.212}});
+  spots->push_back({"subnasale", {0, 0.278}});
+  for (int side : {-1, 1}) {
+    spots->push_back({Sided(side, "nose_wing"), {side * 0.105, 0.225}});
+    spots->push_back({Sided(side, "nostril"), {side * 0.045, 0.262}});
+  }
+  for (int side : {-1, 1}) {
+    spots->push_back({Sided(side, "mouth_corner"),
+                      {side * kMouthHalfWidth, MouthLineY(kMouthHalfWidth)}});
+  }
+  for (double x : {-0.11, -0.05, 0.0, 0.05, 0.11}) {
+    spots->push_back({"upper_lip_outer", {x, UpperLipBorderY(x)}});
+    spots->push_back({"lower_lip_outer", {x, LowerLipBorderY(x)}});
+  }
+  for (double x : {-0.08, 0.0, 0.08}) {
+    spots->push_back({"upper_lip_inner", {x, MouthLineY(x) - MouthGapAt(x)}});
+    spots->push_back({"lower_lip_inner", {x, MouthLineY(x) + MouthGapAt(x)}});
+  }
+}
+
+void AddCheeksAndChin(std::vector<Spot>* spots) {
+  for (int side : {-1, 1}) {
+    spots->push_back({Sided(side, "cheekbone"), {side * 0.31, 0.13}});
+    spots->push_back({Sided(side, "under_eye"), {side * 0.22, 0.03}});
+    spots->push_back({Sided(side, "nasolabial"), {side * 0.22, 0.36}});
+    spots->push_back({Sided(side, "cheek"), {side * 0.36, 0.45}});
+    spots->push_back({Sided(side, "jaw"), {side * 0.32, 0.6}});
+    spots->push_back({Sided(side, "chin_side"), {side * 0.15, 0.66}});
+    spots->push_back({Sided(side, "brow_top"), {side * 0.12, -0.36}});
+    spots->push_back({Sided(side, "forehead"), {side * 0.25, -0.46}});
+  }
+  spots->push_back({"forehead", {0, -0.46}});
+  spots->push_back({"chin_top", {0, 0.655}});
+  spots->push_back({"chin", {0, 0.79}});
+}
+
+// Outline and ear roots are given by angles (theta, phi), on the sides of the head.
+void AddOutline(std::vector<Spot>* spots) {
+  const double kOutline[][2] = {{1.1, -0.4}, {1.2, -0.14}, {1.2, 0.14}, {1.1, 0.43},
+                                {0.95, 0.72}, {0.62, 0.96}, {0.3, 1.06}};
+  for (int side : {-1, 1}) {
+    for (const auto& a : kOutline) {
+      spots->push_back({Sided(side, "outline"), DesignOf(side * a[0], a[1])});
+    }
+    spots->push_back({Sided(side, "ear_root"), DesignOf(side * 1.5, -0.03)});
+    spots->push_back({Sided(side, "ear_lobe_root"), DesignOf(side * 1.47, 0.17)});
+  }
+  spots->push_back({"outline_chin", DesignOf(0, 1.09)});
+}
+
+}  // namespace
+
+std::vector<FeaturePoint> MakeFeaturePoints(int columns, int rows, std::vector<int>* stable) {
+  std::vector<Spot> spots;
+  AddEyesAndBrows(&spots);
+  AddNoseAndMouth(&spots);
+  AddCheeksAndChin(&spots);
+  AddOutline(&spots);
+  std::vector<FeaturePoint> features;
+  for (const Spot& spot : spots) {
+    const Eigen::Vector2d st = ParamsOfDesign(spot.design);
+    FeaturePoint f = SkinPointAt(columns, rows, st.x(), st.y());
+    f.name = spot.name;
+    f.design = DesignOf(ThetaOfS(st.x()), PhiOfT(st.y()));
+    features.push_back(f);
+  }
+  stable->clear();
+  for (const char* name : {"left_eye_outer", "right_eye_outer", "nose_tip", "left_ear_root",
+                           "right_ear_root", "nasion"}) {
+    for (size_t i = 0; i < features.size(); ++i) {
+      if (features[i].name == name) stable->push_back(static_cast<int>(i));
+    }
+  }
+  return features;
+}
+
+namespace {
+
+double MinAngleDegrees(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       const Eigen::Vector2d& c) {
+  auto angle = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const Eigen::Vector2d u = q - p, v = r - p;
+    return std::acos(std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0)) * 180 / kPi;
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+// True for a triangle across the lip band: its centroid lies in the band, or it joins
+// an upper-lip point to a lower-lip point.
+bool CrossesMouth(const std::vector<FeaturePoint>& f, const Triangle& t) {
+  const Eigen::Vector2d centroid = (f[t[0]].design + f[t[1]].design + f[t[2]].design) / 3;
+  if (std::abs(centroid.x()) < kMouthHalfWidth &&
+      std::abs(centroid.y() - MouthLineY(centroid.x())) < MouthGapAt(centroid.x())) {
+    return true;
+  }
+  bool upper = false, lower = false;
+  for (int i : t) {
+    upper |= f[i].name == "upper_lip_inner";
+    lower |= f[i].name == "lower_lip_inner";
+  }
+  return upper && lower;
+}
+
+}  // namespace
+
+TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features) {
+  cv::Subdiv2D subdiv(cv::Rect(-4, -4, 8, 8));
+  std::map<std::pair<float, float>, int> index;
+  for (size_t i = 0; i < features.size(); ++i) {
+    const cv::Point2f p(static_cast<float>(features[i].design.x()),
+                        static_cast<float>(features[i].design.y()));
+    subdiv.insert(p);
+    index[{p.x, p.y}] = static_cast<int>(i);
+  }
+  std::vector<cv::Vec6f> list;
+  subdiv.getTriangleList(list);
+  TriangleMesh mesh;
+  for (const cv::Vec6f& v : list) {
+    Triangle t;
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      auto it = index.find({v[2 * k], v[2 * k + 1]});
+      if (it == index.end()) inside = false;
+      else t[k] = it->second;
+    }
+    if (!inside || CrossesMouth(features, t)) continue;
+    const Eigen::Vector2d a = features[t[0]].design, b = features[t[1]].design,
+                          c = features[t[2]].design;
+    const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (cross < 0) std::swap(t[1], t[2]);
+    mesh.push_back(t);
+  }
+  // Peel sliver triangles off the border: those with an edge no other triangle shares.
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<std::pair<int, int>, int> edge_count;
+    for (const Triangle& t : mesh) {
+      for (int k = 0; k < 3; ++k) {
+        ++edge_count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+      }
+    }
+    for (size_t i = 0; i < mesh.size(); ++i) {
+      const Triangle& t = mesh[i];
+      bool border = false;
+      for (int k = 0; k < 3; ++k) {
+        border |= edge_count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] == 1;
+      }
+      if (border && MinAngleDegrees(features[t[0]].design, features[t[1]].design,
+                                    features[t[2]].design) < 8) {
+        mesh.erase(mesh.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  std::sort(mesh.begin(), mesh.end());
+  return mesh;
+}
+
+}  // namespace omokage::synthetic

@@ -1,0 +1,155 @@
+#include "synthetic/head_expressions.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "synthetic/head_shape.h"
+
+namespace omokage::synthetic {
+namespace {
+
+// Amounts of the basis fields, model units (a head is ~1.5 wide).
+struct Amounts {
+  double jaw = 0;              // lower lip, chin and lower teeth down
+  double upper_lip = 0;        // upper lip up
+  double corner_out = 0;       // mouth corners outward (negative: inward, rounding)
+  double corner_up = 0;        // mouth corners up
+  double corner_back = 0;      // mouth corners into the face
+  double lips_forward = 0;     // pout
+  double cheek_up = 0;         // cheeks up and forward
+  double lower_lid_up = 0;     // lower lids up (squint)
+  double upper_lid_up = 0;     // upper lids up (wide eyes); negative lowers them
+  double brow_up = 0;          // brows up; negative down
+  double brow_in = 0;          // brows toward the nose
+  double inner_brow_down = 0;  // inner brow ends down (frown)
+  double lip_press = 0;        // lips thinned against each other
+  double lip_tuck = 0;         // lower lip up and back under the upper teeth
+  double nostril = 0;          // nostrils flare
+  double tongue_up = 0;        // tongue tip up behind the upper teeth
+};
+
+const std::array<Amounts, 11>& ExpressionAmounts() {
+  static const std::array<Amounts, 11> kAmounts = [] {
+    std::array<Amounts, 11> a{};
+    // smiling
+    a[1].corner_out = 0.03, a[1].corner_up = 0.045, a[1].corner_back = 0.025;
+    a[1].cheek_up = 0.028, a[1].lower_lid_up = 0.011, a[1].upper_lip = 0.008, a[1].jaw = 0.014;
+    // angry
+    a[2].brow_up = -0.028, a[2].brow_in = 0.022, a[2].inner_brow_down = 0.02;
+    a[2].lip_press = 0.007, a[2].nostril = 0.01, a[2].lower_lid_up = 0.007;
+    a[2].corner_up = -0.012;
+    // surprised
+    a[3].brow_up = 0.05, a[3].upper_lid_up = 0.018, a[3].jaw = 0.075, a[3].corner_out = -0.015;
+    // mouth_a
+    a[4].jaw = 0.11, a[4].upper_lip = 0.012, a[4].corner_out = -0.01;
+    // mouth_e
+    a[5].jaw = 0.035, a[5].corner_out = 0.035, a[5].corner_up = 0.008, a[5].upper_lip = 0.01;
+    a[5].corner_back = 0.012;
+    // mouth_o
+    a[6].jaw = 0.07, a[6].corner_out = -0.05, a[6].lips_forward = 0.03, a[6].upper_lip = 0.006;
+    // mouth_u
+    a[7].jaw = 0.03, a[7].corner_out = -0.07, a[7].lips_forward = 0.045;
+    // mouth_m
+    a[8].lip_press = 0.009, a[8].corner_out = 0.006;
+    // mouth_f
+    a[9].jaw = 0.02, a[9].lip_tuck = 0.022, a[9].upper_lip = 0.012;
+    // mouth_l
+    a[10].jaw = 0.05, a[10].tongue_up = 1, a[10].upper_lip = 0.006;
+    return a;
+  }();
+  return kAmounts;
+}
+
+double SmoothStep(double e0, double e1, double x) {
+  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+double Gauss(double x, double y, double cx, double cy, double sx, double sy) {
+  const double dx = (x - cx) / sx, dy = (y - cy) / sy;
+  return std::exp(-(dx * dx + dy * dy));
+}
+
+// How much a skin point follows the jaw: 0 above the lips, 1 below, a linear ramp across
+// the lip band so that it opens evenly.
+double JawWeight(const Eigen::Vector2d& d, const Eigen::Vector3d& neutral) {
+  const double e = d.y() - MouthLineY(d.x());
+  const double gap = MouthGapAt(d.x());
+  double v = gap > 0 && std::abs(e) < gap ? (e + gap) / (2 * gap)
+                                          : SmoothStep(-0.02, 0.02, e + (e > 0 ? gap : -gap));
+  v *= 1 - SmoothStep(0.33, 0.62, std::abs(d.x()));
+  v *= 1 - SmoothStep(-0.25, 0.15, neutral.z());
+  return v;
+}
+
+// Vertical closeness to the lips, 1 at the band edge and fading over `reach`.
+double LipWeight(const Eigen::Vector2d& d, double reach) {
+  const double e = std::abs(d.y() - MouthLineY(d.x())) - MouthGapAt(d.x());
+  return std::exp(-std::pow(std::max(e, 0.0) / reach, 2)) *
+         (1 - SmoothStep(kMouthHalfWidth - 0.02, kMouthHalfWidth + 0.06, std::abs(d.x())));
+}
+
+Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
+                                 const Eigen::Vector2d& d) {
+  const double x = d.x(), y = d.y();
+  const int side = x < 0 ? -1 : 1;
+  const double e = y - MouthLineY(x);
+  const double jaw = JawWeight(d, n);
+  Eigen::Vector3d out = a.jaw * jaw * Eigen::Vector3d(0, 1, 0.25);
+  out.y() -= a.upper_lip * LipWeight(d, 0.035) * (1 - jaw);
+  const double corner = Gauss(x, y, side * kMouthHalfWidth, MouthLineY(x), 0.075, 0.065);
+  out += corner * Eigen::Vector3d(side * a.corner_out, -a.corner_up, a.corner_back);
+  out.z() -= a.lips_forward * Gauss(x, y, 0, kMouthY, 0.15, 0.075);
+  const double cheek = Gauss(x, y, side * 0.3, 0.2, 0.11, 0.1);
+  out += cheek * Eigen::Vector3d(0, -a.cheek_up, -0.5 * a.cheek_up);
+  // Lids: along the lid lines, zero at the eye corners.
+  const double u = (x - side * kEyeX) * side / kEyeHalfWidth;
+  const double along = std::max(0.0, 1 - u * u);
+  const double lower = std::exp(-std::pow((y - LowerLidY(x, side)) / 0.03, 2));
+  const double upper = std::exp(-std::pow((y - UpperLidY(x, side)) / 0.03, 2));
+  out.y() -= along * (a.lower_lid_up * lower + a.upper_lid_up * upper);
+  const double brow = Gauss(x, y, side * 0.27, -0.27, 0.17, 0.09);
+  out += brow * Eigen::Vector3d(-side * a.brow_in, -a.brow_up, 0);
+  out.y() += a.inner_brow_down * Gauss(x, y, side * 0.11, -0.25, 0.07, 0.06);
+  // Lips thin toward the mouth line (never across it).
+  const double lip_band = std::abs(e) < MouthGapAt(x) ? 0 : LipWeight(d, 0.03);
+  out += a.lip_press * lip_band * Eigen::Vector3d(0, e > 0 ? -1 : 1, 0.5);
+  out += a.lip_tuck * LipWeight(d, 0.05) * jaw * Eigen::Vector3d(0, -1, 1.3);
+  out.x() += side * a.nostril * Gauss(x, y, side * 0.08, 0.23, 0.04, 0.04);
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& ExpressionNames() {
+  static const std::vector<std::string> kNames = {
+      "neutral", "smiling", "angry",   "surprised", "mouth_a", "mouth_e",
+      "mouth_o", "mouth_u", "mouth_m", "mouth_f",   "mouth_l"};
+  return kNames;
+}
+
+Eigen::Vector3d ExpressionDisplacement(int expression, Part part, const Eigen::Vector3d& neutral,
+                                       const Eigen::Vector2d& design) {
+  const Amounts& a = ExpressionAmounts().at(expression);
+  const Eigen::Vector3d jaw_move = a.jaw * Eigen::Vector3d(0, 1, 0.25);
+  switch (part) {
+    case Part::kSkin:
+      return SkinDisplacement(a, neutral, design);
+    case Part::kMouth:
+      return jaw_move * SmoothStep(-0.04, 0.04, neutral.y() - kMouthY);
+    case Part::kLowerTeeth:
+      return jaw_move + a.lip_tuck * Eigen::Vector3d(0, -0.3, 0);
+    case Part::kTongue: {
+      static const double lips_z = SkinPosition(ParamsOfDesign({0, kMouthY}).x(),
+                                                ParamsOfDesign({0, kMouthY}).y()).z();
+      // The front of the tongue (nearer the lips) lifts.
+      const double tip = SmoothStep(lips_z + 0.1, lips_z + 0.04, neutral.z());
+      return jaw_move + a.tongue_up * tip * Eigen::Vector3d(0, -0.045 - a.jaw, -0.01);
+    }
+    default:
+      return Eigen::Vector3d::Zero();
+  }
+}
+
+}  // namespace omokage::synthetic

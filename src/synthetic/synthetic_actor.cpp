@@ -1,0 +1,209 @@
+#include "synthetic/synthetic_actor.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "synthetic/head_expressions.h"
+#include "synthetic/head_model.h"
+#include "synthetic/head_render.h"
+#include "util/did_you_mean.h"
+#include "util/error.h"
+
+namespace omokage {
+namespace {
+
+std::string NameList() {
+  std::string out;
+  for (const std::string& n : synthetic::ExpressionNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+int ExpressionIndexOf(const std::string& name) {
+  const std::vector<std::string>& names = synthetic::ExpressionNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    const std::string guess = DidYouMean(name, names);
+    throw InputError("the synthetic actor has no expression '" + name + "'" +
+                     (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                     "; use one of: " + NameList());
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+// Expression weights (#E, summing to 1) of a mix; empty = neutral.
+Eigen::VectorXd WeightsOf(const ExpressionMix& mix) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(synthetic::ExpressionNames().size()));
+  if (mix.empty()) w[0] = 1;
+  for (const auto& [name, weight] : mix) {
+    if (!std::isfinite(weight)) {
+      throw InputError("the weight of expression '" + name + "' must be a finite number");
+    }
+    w[ExpressionIndexOf(name)] += weight;
+  }
+  if (std::abs(w.sum()) < 1e-9) {
+    throw InputError("the expression weights sum to zero; give weights with a positive sum, e.g. neutral=1");
+  }
+  return w / w.sum();
+}
+
+void CheckPose(const Pose& pose) {
+  if (!std::isfinite(pose.yaw) || !std::isfinite(pose.pitch) || !std::isfinite(pose.roll)) {
+    throw InputError("the pose angles must be finite numbers (degrees)");
+  }
+}
+
+void CheckSize(int size) {
+  if (size < 16 || size > 4096) {
+    throw InputError("image size " + std::to_string(size) +
+                     " is out of range; give a size from 16 to 4096 pixels");
+  }
+}
+
+// The name a photo is labelled with: its largest-weight expression.
+std::string LabelOf(const SyntheticView& view) {
+  if (view.expression.empty()) return synthetic::ExpressionNames()[0];
+  return std::max_element(view.expression.begin(), view.expression.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; })
+      ->first;
+}
+
+double ParseAngle(const std::string& text, const std::string& item) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw InputError("--views: '" + text + "' in '" + item +
+                     "' is not a number; write NAME:YAW:PITCH[:ROLL] in degrees, e.g. neutral:-30:5");
+  }
+  return v;
+}
+
+}  // namespace
+
+std::vector<std::string> SyntheticExpressionNames() { return synthetic::ExpressionNames(); }
+
+std::vector<SyntheticView> DefaultSyntheticViews() {
+  std::vector<SyntheticView> views;
+  for (const std::string& name : synthetic::ExpressionNames()) {
+    views.push_back({Pose{-30, 5, 0}, {{name, 1.0}}});
+    views.push_back({Pose{30, -5, 0}, {{name, 1.0}}});
+  }
+  return views;
+}
+
+std::vector<SyntheticView> ParseSyntheticViews(const std::string& list) {
+  std::vector<SyntheticView> views;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string item = list.substr(start, comma - start);
+    std::vector<std::string> fields;
+    for (size_t p = 0; p <= item.size();) {
+      const size_t colon = std::min(item.find(':', p), item.size());
+      fields.push_back(item.substr(p, colon - p));
+      p = colon + 1;
+    }
+    if (fields.size() < 3 || fields.size() > 4 || fields[0].empty()) {
+      throw InputError("--views: '" + item +
+                       "' is not NAME:YAW:PITCH[:ROLL]; e.g. --views neutral:-30:5,neutral:30:-5");
+    }
+    ExpressionIndexOf(fields[0]);
+    SyntheticView view;
+    view.pose.yaw = ParseAngle(fields[1], item);
+    view.pose.pitch = ParseAngle(fields[2], item);
+    if (fields.size() == 4) view.pose.roll = ParseAngle(fields[3], item);
+    view.expression = {{fields[0], 1.0}};
+    views.push_back(view);
+    start = comma + 1;
+  }
+  return views;
+}
+
+TrueView RenderTrueView(const Pose& pose, const ExpressionMix& expression, int size) {
+  CheckSize(size);
+  CheckPose(pose);
+  synthetic::HeadRender r = synthetic::RenderHead(pose, WeightsOf(expression), {size, 3, false});
+  return TrueView{r.image, r.points, r.mask};
+}
+
+Eigen::MatrixX3d SyntheticFeaturePoints3d(const ExpressionMix& expression, int size) {
+  CheckSize(size);
+  return synthetic::HeadFeaturePoints(WeightsOf(expression), size);
+}
+
+Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
+  CheckSize(options.size);
+  std::vector<SyntheticView> views =
+      options.views.empty() ? DefaultSyntheticViews() : options.views;
+  // Neutral first, then the other expressions in their fixed order; stable within each.
+  std::stable_sort(views.begin(), views.end(), [](const auto& a, const auto& b) {
+    return ExpressionIndexOf(LabelOf(a)) < ExpressionIndexOf(LabelOf(b));
+  });
+  for (const SyntheticView& v : views) {
+    CheckPose(v.pose);
+    WeightsOf(v.expression);
+  }
+  const synthetic::HeadModel& head = synthetic::Head();
+  Actor actor;
+  actor.name = "synthetic";
+  actor.point_count = static_cast<int>(head.features.size());
+  actor.triangles = head.mesh;
+  actor.stable = head.stable;
+  const Eigen::MatrixX3d neutral = synthetic::HeadFeaturePoints(WeightsOf({}), options.size);
+  Eigen::MatrixX3d reference(head.stable.size(), 3);
+  for (size_t k = 0; k < head.stable.size(); ++k) {
+    reference.row(static_cast<Eigen::Index>(k)) = neutral.row(head.stable[k]);
+  }
+  actor.reference = reference;
+  std::vector<int> counts;
+  actor.views.resize(views.size());
+  for (size_t i = 0; i < views.size(); ++i) {
+    const std::string label = LabelOf(views[i]);
+    int e = actor.ExpressionIndex(label);
+    if (e < 0) {
+      actor.expressions.push_back(label);
+      counts.push_back(0);
+      e = static_cast<int>(actor.expressions.size()) - 1;
+    }
+    char stem[96];
+    std::snprintf(stem, sizeof stem, "%s-%d", label.c_str(), counts[e]++);
+    actor.views[i].image_file = std::string(stem) + ".png";
+    actor.views[i].points_file = std::string(stem) + ".pts";
+    actor.views[i].expression = e;
+  }
+  // Photos are independent renders: spread them over the cores.
+  std::atomic<size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    try {
+      for (size_t i; (i = next++) < views.size();) {
+        TrueView t = RenderTrueView(views[i].pose, views[i].expression, options.size);
+        actor.views[i].image = t.image;
+        actor.views[i].points = t.points;
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  const unsigned threads =
+      std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), views.size()));
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return actor;
+}
+
+const Actor& BuiltinSyntheticActor() {
+  static const Actor actor = MakeSyntheticActor();
+  return actor;
+}
+
+}  // namespace omokage

@@ -1,0 +1,39 @@
+// Texture weights of the input photos (method §3.2): photos close to the wanted
+// direction and expression count most.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace omokage {
+
+/// Below this angle (degrees) a photo is taken to show exactly the wanted direction.
+inline constexpr double kSameDirectionDegrees = 0.1;
+
+/// Pose weight of one photo: 1 / angle², angle in degrees (angles below
+/// kSameDirectionDegrees count as kSameDirectionDegrees).
+double PoseWeight(double angle_degrees);
+
+/// Blend weights of the photos (#V, sum 1).
+///   view_angles         #V, degrees between each photo's direction and the wanted one
+///   view_expression     #V, expression id of each photo (0 .. #E-1)
+///   expression_weights  #E, the geometry's b_j (any scale; clamped to >= 0, normalised)
+/// Each expression's share b̃_j is split among its own photos by pose weight:
+///   w_i = b̃_e(i) * pose_i / sum_{k : e(k) = e(i)} pose_k.
+/// When a photo lies within kSameDirectionDegrees, the photos of its expression that do
+/// so take that expression's whole share (so an input's own direction and expression
+/// give back that photo). When no b_j is positive, every expression counts equally.
+/// Weights below kNegligibleWeight are dropped and the rest renormalised (they could not
+/// change an 8-bit pixel by more than a rounding step, and dropped photos cost nothing).
+Eigen::VectorXd BlendWeights(const Eigen::VectorXd& view_angles,
+                             const std::vector<int>& view_expression,
+                             const Eigen::VectorXd& expression_weights);
+
+/// Weights below this are dropped by BlendWeights.
+inline constexpr double kNegligibleWeight = 1e-3;
+
+/// The single highest weight's photo gets 1, the others 0 (first one on a tie).
+///   weights  #V, not all zero
+Eigen::VectorXd NearestWeights(const Eigen::VectorXd& weights);
+
+}  // namespace omokage

@@ -1,0 +1,268 @@
+#include "timeline/timeline.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "timeline/yaml_read.h"
+#include "util/did_you_mean.h"
+
+namespace omokage {
+namespace {
+
+constexpr char kFormat[] = "omokage-timeline/1";
+constexpr double kMaxSeconds = 24 * 3600;  // a day of video is already absurd
+constexpr int kMaxSide = 8192;
+
+const std::vector<std::string> kTopKeys = {"format", "actor",      "video",     "output",
+                                           "duration", "smooth",   "ease",      "background",
+                                           "keyframes", "speech"};
+const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
+const std::vector<std::string> kKeyframeKeys = {"time",  "yaw",    "pitch",      "roll",
+                                                "expression", "ease", "scale", "offset",
+                                                "background", "texture"};
+
+/// `path` as written in `file`, made relative to the file's folder.
+std::string Resolve(const std::string& file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+Easing ReadEasing(const YamlReader& r, const YAML::Node& node) {
+  try {
+    return Easing::Parse(r.String(node, "ease"));
+  } catch (const InputError& e) {
+    throw e.WithFileIfMissing(r.Loc(node));
+  }
+}
+
+int EvenSide(const YamlReader& r, const YAML::Node& node, const std::string& key) {
+  const int side = r.Integer(node, "video " + key, 16, kMaxSide);
+  if (side % 2 != 0) {
+    r.Fail(node, "video " + key + " is " + std::to_string(side) +
+                     ", but H.264 in yuv420p needs even sizes; use " + std::to_string(side - 1) +
+                     " or " + std::to_string(side + 1));
+  }
+  return side;
+}
+
+VideoSettings ReadVideo(const YamlReader& r, const YAML::Node& node) {
+  r.CheckMap(node, "video", kVideoKeys);
+  VideoSettings v;
+  if (node["width"]) v.width = EvenSide(r, node["width"], "width");
+  if (node["height"]) v.height = EvenSide(r, node["height"], "height");
+  if (node["fps"]) {
+    v.fps = r.Number(node["fps"], "video fps", 0, 240);
+    if (v.fps < 1) r.Fail(node["fps"], "video fps must be at least 1 (frames per second)");
+  }
+  if (node["crf"]) v.crf = r.Integer(node["crf"], "video crf", 0, 51);
+  if (node["preset"]) {
+    v.preset = r.String(node["preset"], "video preset");
+    const auto& presets = X264Presets();
+    if (std::find(presets.begin(), presets.end(), v.preset) == presets.end()) {
+      const std::string guess = DidYouMean(v.preset, presets);
+      std::string list;
+      for (const auto& p : presets) list += (list.empty() ? "" : ", ") + p;
+      r.Fail(node["preset"], "unknown preset '" + v.preset + "'" +
+                                 (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                                 " (libx264 presets: " + list + ")");
+    }
+  }
+  return v;
+}
+
+std::vector<ExpressionWeight> ReadExpression(const YamlReader& r, const YAML::Node& node) {
+  if (!node.IsMap() || node.size() == 0) {
+    r.Fail(node, "expression must be a map of name: weight, e.g. {neutral: 0.5, smiling: 0.5}");
+  }
+  std::vector<ExpressionWeight> weights;
+  double sum = 0;
+  for (const auto& entry : node) {
+    ExpressionWeight w;
+    w.name = r.String(entry.first, "an expression name");
+    w.weight = r.Number(entry.second, "the weight of '" + w.name + "'", -10, 10);
+    w.loc = r.Loc(entry.first);
+    for (const auto& other : weights) {
+      if (other.name == w.name) r.Fail(entry.first, "expression '" + w.name + "' is given twice");
+    }
+    sum += w.weight;
+    weights.push_back(w);
+  }
+  if (std::abs(sum) < 1e-6) {
+    r.Fail(node, "the expression weights sum to 0, so they cannot be normalised; give at "
+                 "least one expression a positive weight");
+  }
+  return weights;
+}
+
+Keyframe ReadKeyframe(const YamlReader& r, const YAML::Node& node, const Easing& default_ease) {
+  r.CheckMap(node, "a keyframe", kKeyframeKeys);
+  Keyframe k;
+  k.loc = r.Loc(node);
+  if (!node["time"]) r.Fail(node, "this keyframe has no time; add e.g. `time: 1.5` (seconds)");
+  k.time = r.Number(node["time"], "time", 0, kMaxSeconds);
+  if (node["yaw"]) k.yaw = r.Number(node["yaw"], "yaw", -90, 90);
+  if (node["pitch"]) k.pitch = r.Number(node["pitch"], "pitch", -90, 90);
+  if (node["roll"]) k.roll = r.Number(node["roll"], "roll", -180, 180);
+  if (node["expression"]) {
+    k.expression = ReadExpression(r, node["expression"]);
+    k.expression_loc = r.Loc(node["expression"]);
+  }
+  k.ease = node["ease"] ? ReadEasing(r, node["ease"]) : default_ease;
+  if (node["scale"]) k.scale = r.Number(node["scale"], "scale", 0.01, 100);
+  if (node["offset"]) k.offset = r.Pair(node["offset"], "offset");
+  if (node["background"]) {
+    if (node["background"].IsMap()) {
+      r.Fail(node["background"], "a keyframe's background is a colour; a background image is "
+                                 "set once, at the top level: `background: {image: FILE}`");
+    }
+    k.background = r.Colour(node["background"], "background");
+  }
+  if (node["texture"]) {
+    k.texture = r.String(node["texture"], "texture");
+    k.texture_loc = r.Loc(node["texture"]);
+  }
+  return k;
+}
+
+void ReadKeyframes(const YamlReader& r, const YAML::Node& node, const Easing& default_ease,
+                   Timeline& t) {
+  if (!node.IsSequence() || node.size() == 0) {
+    r.Fail(node, "keyframes must be a list of at least one keyframe, e.g. `- {time: 0, yaw: 0}`");
+  }
+  for (const auto& item : node) {
+    Keyframe k = ReadKeyframe(r, item, default_ease);
+    if (!t.keyframes.empty() && k.time <= t.keyframes.back().time) {
+      std::ostringstream os;
+      os << "keyframe time " << k.time << " is not after the previous keyframe's "
+         << t.keyframes.back().time << " (" << t.keyframes.back().loc
+         << "); keyframes must be listed in increasing time order";
+      r.Fail(item["time"], os.str());
+    }
+    t.keyframes.push_back(std::move(k));
+  }
+}
+
+void ReadBackground(const YamlReader& r, const YAML::Node& node, Timeline& t,
+                    std::optional<Eigen::Vector3d>& colour) {
+  if (!node.IsMap()) {
+    colour = r.Colour(node, "background");
+    return;
+  }
+  r.CheckMap(node, "background", {"image", "colour", "color"});
+  if (node["image"]) {
+    t.background_image = Resolve(t.file, r.String(node["image"], "background image"));
+    t.background_image_loc = r.Loc(node["image"]);
+  }
+  if (node["colour"]) colour = r.Colour(node["colour"], "background colour");
+  if (node["color"]) colour = r.Colour(node["color"], "background color");
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(FileLoc{file, e.mark.line + 1, e.mark.column + 1},
+                     "this is not valid YAML (" + e.msg + "); fix the syntax here");
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& X264Presets() {
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast",
+                                                   "faster",    "fast",      "medium",
+                                                   "slow",      "slower",    "veryslow",
+                                                   "placebo"};
+  return presets;
+}
+
+double Timeline::Duration() const {
+  return duration ? *duration : keyframes.back().time;
+}
+
+int Timeline::FrameCount() const {
+  return std::max(1, static_cast<int>(std::lround(Duration() * video.fps)));
+}
+
+int Timeline::FrameAtTime(double seconds) const {
+  const int count = FrameCount();
+  const double end = std::max(Duration(), FrameTime(count - 1));
+  if (!(seconds >= 0) || seconds > end + 1e-9) {
+    std::ostringstream os;
+    os << "time " << seconds << " s is outside the video, which lasts " << Duration()
+       << " s; give a time from 0 to " << end;
+    throw InputError(os.str());
+  }
+  return std::min(count - 1, static_cast<int>(std::lround(seconds * video.fps)));
+}
+
+std::ostream& operator<<(std::ostream& os, const VideoSettings& v) {
+  return os << v.width << "x" << v.height << " at " << v.fps << " fps, crf " << v.crf << ", preset "
+            << v.preset;
+}
+
+Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
+  const YamlReader r(file);
+  const YAML::Node root = ParseYaml(yaml_text, file);
+  if (!root.IsMap()) {
+    throw InputError(r.Loc(root), "a timeline must be a YAML map starting with `format: " +
+                                      std::string(kFormat) + "`");
+  }
+  r.CheckMap(root, "the timeline", kTopKeys);
+  if (root["format"] && r.String(root["format"], "format") != kFormat) {
+    r.Fail(root["format"], "unknown format '" + root["format"].Scalar() +
+                               "'; a timeline starts with `format: " + kFormat + "`");
+  }
+  Timeline t;
+  t.file = file;
+  if (!root["actor"]) {
+    r.Fail(root, "the timeline names no actor; add `actor: builtin:synthetic` or the path of "
+                 "an actor manifest");
+  }
+  t.actor = r.String(root["actor"], "actor");
+  if (t.actor.rfind("builtin:", 0) != 0) t.actor = Resolve(file, t.actor);
+  t.actor_loc = r.Loc(root["actor"]);
+  if (root["video"]) t.video = ReadVideo(r, root["video"]);
+  if (root["output"]) t.output = Resolve(file, r.String(root["output"], "output"));
+  if (root["smooth"]) t.smooth = r.Bool(root["smooth"], "smooth");
+  const Easing default_ease = root["ease"] ? ReadEasing(r, root["ease"]) : Easing::Linear();
+  std::optional<Eigen::Vector3d> background;
+  if (root["background"]) ReadBackground(r, root["background"], t, background);
+  if (!root["keyframes"]) {
+    r.Fail(root, "the timeline has no keyframes; add `keyframes:` with a list of "
+                 "`- {time: SECONDS, yaw: DEG, ...}`");
+  }
+  ReadKeyframes(r, root["keyframes"], default_ease, t);
+  // A top-level colour is the background channel's value before its first keyframe.
+  if (background && !t.keyframes.front().background) t.keyframes.front().background = background;
+  if (root["duration"]) {
+    t.duration = r.Number(root["duration"], "duration", 0, kMaxSeconds);
+    t.duration_loc = r.Loc(root["duration"]);
+    if (*t.duration <= 0 || *t.duration < t.keyframes.back().time) {
+      std::ostringstream os;
+      os << "duration " << *t.duration << " s must be positive and not before the last "
+         << "keyframe (time " << t.keyframes.back().time << " s); make it longer or remove it";
+      r.Fail(root["duration"], os.str());
+    }
+  }
+  if (root["speech"]) t.speech = ParseSpeechLines(root["speech"], file);
+  return t;
+}
+
+Timeline LoadTimeline(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(FileLoc{path}, "cannot read this timeline file; check the path");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseTimeline(text.str(), path);
+}
+
+}  // namespace omokage

@@ -1,0 +1,82 @@
+// A keyframe timeline (contract.md, "Timeline"): what a video shows at every instant.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "speech/speech_line.h"
+#include "timeline/easing.h"
+#include "util/error.h"
+
+namespace omokage {
+
+/// The `video:` settings. Encoding options are libx264's.
+struct VideoSettings {
+  int width = 640;   ///< pixels, even (yuv420p)
+  int height = 640;  ///< pixels, even
+  double fps = 30;   ///< frames per second, (0, 240]
+  int crf = 18;      ///< 0 (lossless) .. 51
+  std::string preset = "medium";
+};
+
+/// One `name: weight` of a keyframe's expression map, with where it was written.
+struct ExpressionWeight {
+  std::string name;
+  double weight = 0;
+  FileLoc loc;
+};
+
+/// A keyframe: every channel it sets; unset channels are interpolated around it.
+struct Keyframe {
+  double time = 0;  ///< seconds
+  FileLoc loc;      ///< of the keyframe's map
+  std::optional<double> yaw, pitch, roll;  ///< degrees (contract.md, "Angles")
+  std::optional<std::vector<ExpressionWeight>> expression;
+  FileLoc expression_loc;
+  Easing ease;  ///< the segment that starts here (timeline default when not written)
+  std::optional<double> scale;            ///< framing: 1 = the actor's photo fits the canvas
+  std::optional<Eigen::Vector2d> offset;  ///< framing: output pixels from the centred position
+  std::optional<Eigen::Vector3d> background;  ///< colour, RGB 0..255
+  std::optional<std::string> texture;     ///< "blend" or an expression name; holds
+  FileLoc texture_loc;
+};
+
+struct Timeline {
+  std::string file;        ///< the timeline's path, for messages and relative paths
+  std::string actor;       ///< "builtin:synthetic" or a manifest path (resolved)
+  FileLoc actor_loc;
+  VideoSettings video;
+  std::string output;      ///< resolved path, empty when not given
+  std::optional<double> duration;  ///< seconds, when written
+  FileLoc duration_loc;
+  bool smooth = false;     ///< angles and framing through a smooth curve (see Track)
+  std::string background_image;  ///< resolved path, empty for a plain colour
+  FileLoc background_image_loc;
+  std::vector<Keyframe> keyframes;  ///< at least one, strictly increasing times
+  std::vector<SpeechLine> speech;
+
+  /// `duration:` when given, else the last keyframe's time (seconds).
+  double Duration() const;
+  /// Frames in the video: round(Duration() * fps), at least 1.
+  int FrameCount() const;
+  /// Frame i is shown at i / fps seconds.
+  double FrameTime(int frame) const { return frame / video.fps; }
+  /// The frame `still --time` makes: round(seconds * fps), the last frame for times in
+  /// (its time, Duration()]; InputError for times outside [0, Duration()].
+  int FrameAtTime(double seconds) const;
+};
+std::ostream& operator<<(std::ostream& os, const VideoSettings& video);
+
+/// The libx264 presets, fastest first.
+const std::vector<std::string>& X264Presets();
+
+/// Loads and validates a timeline file (everything but what needs the actor: expression
+/// names are checked by TimelineSampler). InputError with file:line:col and the fix.
+Timeline LoadTimeline(const std::string& path);
+/// The same from YAML text; `file` names it in messages and anchors relative paths.
+Timeline ParseTimeline(const std::string& yaml_text, const std::string& file);
+
+}  // namespace omokage

@@ -1,0 +1,131 @@
+#include "timeline/timeline_sampler.h"
+
+#include <optional>
+
+#include "util/did_you_mean.h"
+
+namespace omokage {
+namespace {
+
+const Eigen::Vector3d kDefaultBackground(32, 32, 36);
+
+template <typename T, typename Get>
+Track BuildTrack(const Timeline& t, bool smooth, Get get) {
+  std::vector<TrackKey> keys;
+  for (const Keyframe& k : t.keyframes) {
+    std::optional<T> v = get(k);
+    if (!v) continue;
+    Eigen::VectorXd value;
+    if constexpr (std::is_same_v<T, double>) {
+      value = Eigen::VectorXd::Constant(1, *v);
+    } else {
+      value = *v;
+    }
+    keys.push_back({k.time, value, k.ease});
+  }
+  return Track(std::move(keys), smooth);
+}
+
+std::string Listed(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+Eigen::VectorXd ValueOr(const Track& track, double seconds, const Eigen::VectorXd& fallback) {
+  return track.empty() ? fallback : track.At(seconds);
+}
+
+}  // namespace
+
+TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::string> expressions)
+    : timeline_(timeline), expressions_(std::move(expressions)) {
+  const bool smooth = timeline.smooth;
+  yaw_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.yaw; });
+  pitch_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.pitch; });
+  roll_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.roll; });
+  scale_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.scale; });
+  offset_ = BuildTrack<Eigen::VectorXd>(timeline, smooth, [](const Keyframe& k) {
+    return k.offset ? std::optional<Eigen::VectorXd>(*k.offset) : std::nullopt;
+  });
+  background_ = BuildTrack<Eigen::VectorXd>(timeline, false, [](const Keyframe& k) {
+    return k.background ? std::optional<Eigen::VectorXd>(*k.background) : std::nullopt;
+  });
+  // Expression weights are mixed linearly (eased): weights summing to 1 stay so.
+  expression_ = BuildTrack<Eigen::VectorXd>(timeline, false, [this](const Keyframe& k) {
+    return k.expression ? std::optional<Eigen::VectorXd>(WeightsOf(k)) : std::nullopt;
+  });
+  for (const Keyframe& k : timeline.keyframes) {
+    if (k.texture) texture_.emplace_back(k.time, TextureOf(k));
+  }
+}
+
+Eigen::VectorXd TimelineSampler::WeightsOf(const Keyframe& key) const {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(expressions_.size()));
+  for (const ExpressionWeight& e : *key.expression) {
+    int index = -1;
+    for (size_t i = 0; i < expressions_.size(); ++i) {
+      if (expressions_[i] == e.name) index = static_cast<int>(i);
+    }
+    if (index < 0) {
+      const std::string guess = DidYouMean(e.name, expressions_);
+      throw InputError(e.loc, "the actor has no expression '" + e.name + "'" +
+                                  (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                                  " (its expressions: " + Listed(expressions_) + ")");
+    }
+    w[index] = e.weight;
+  }
+  return w / w.sum();  // the loader made sure the sum is not 0
+}
+
+int TimelineSampler::TextureOf(const Keyframe& key) const {
+  if (*key.texture == "blend") return -1;
+  for (size_t i = 0; i < expressions_.size(); ++i) {
+    if (expressions_[i] == *key.texture) return static_cast<int>(i);
+  }
+  std::vector<std::string> known = expressions_;
+  known.insert(known.begin(), "blend");
+  const std::string guess = DidYouMean(*key.texture, known);
+  throw InputError(key.texture_loc,
+                   "unknown texture '" + *key.texture + "'" +
+                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                       " (use blend, or one expression's photos only: " + Listed(expressions_) +
+                       ")");
+}
+
+Eigen::VectorXd TimelineSampler::ExpressionWeightsAt(double seconds) const {
+  if (expression_.empty()) {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(expressions_.size()));
+    if (w.size() > 0) w[0] = 1;
+    return w;
+  }
+  return expression_.At(seconds);
+}
+
+FrameState TimelineSampler::At(double seconds) const {
+  const Eigen::VectorXd zero1 = Eigen::VectorXd::Zero(1);
+  FrameState s;
+  s.pose.yaw = ValueOr(yaw_, seconds, zero1)[0];
+  s.pose.pitch = ValueOr(pitch_, seconds, zero1)[0];
+  s.pose.roll = ValueOr(roll_, seconds, zero1)[0];
+  s.expression_weights = ExpressionWeightsAt(seconds);
+  s.scale = ValueOr(scale_, seconds, Eigen::VectorXd::Ones(1))[0];
+  s.offset = ValueOr(offset_, seconds, Eigen::VectorXd::Zero(2));
+  s.background = ValueOr(background_, seconds, kDefaultBackground);
+  if (!texture_.empty()) {
+    s.texture_expression = texture_.front().second;
+    for (const auto& [time, texture] : texture_) {
+      if (time <= seconds) s.texture_expression = texture;
+    }
+  }
+  return s;
+}
+
+std::ostream& operator<<(std::ostream& os, const FrameState& s) {
+  os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll << ", weights [" << s.expression_weights.transpose() << "], texture "
+     << s.texture_expression << ", scale " << s.scale << ", offset [" << s.offset.transpose()
+     << "], background [" << s.background.transpose() << "]}";
+  return os;
+}
+
+}  // namespace omokage

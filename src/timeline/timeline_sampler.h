@@ -1,0 +1,53 @@
+// The state of a timeline at any time: every channel interpolated (contract.md).
+#pragma once
+
+#include <Eigen/Core>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+#include "timeline/timeline.h"
+#include "timeline/track.h"
+
+namespace omokage {
+
+/// What one frame shows.
+struct FrameState {
+  Pose pose;                           ///< degrees
+  Eigen::VectorXd expression_weights;  ///< #E in the actor's order, sums to 1
+  int texture_expression = -1;         ///< -1: blend the textures; else that expression's only
+  double scale = 1;                    ///< framing, 1 = the actor's photo fits the canvas
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< framing, output pixels
+  Eigen::Vector3d background = Eigen::Vector3d::Zero();  ///< RGB 0..255
+};
+std::ostream& operator<<(std::ostream& os, const FrameState& state);
+
+class TimelineSampler {
+ public:
+  /// Binds `timeline` to an actor's `expressions` (names, in the actor's order). Unknown
+  /// expression or texture names are InputErrors at their file:line:col listing the
+  /// known ones. Channels no keyframe sets: angles 0, the first expression at 1, blended
+  /// texture, scale 1, offset 0, a dark grey background.
+  TimelineSampler(const Timeline& timeline, std::vector<std::string> expressions);
+
+  const Timeline& timeline() const { return timeline_; }
+  const std::vector<std::string>& expressions() const { return expressions_; }
+
+  /// The state at `seconds`.
+  FrameState At(double seconds) const;
+  /// Expression weights at `seconds` (#E, sum 1): the one place per-frame weights come
+  /// from, so that other sources (speech mouth shapes) can be mixed in here.
+  Eigen::VectorXd ExpressionWeightsAt(double seconds) const;
+
+ private:
+  Eigen::VectorXd WeightsOf(const Keyframe& key) const;
+  int TextureOf(const Keyframe& key) const;
+
+  const Timeline& timeline_;
+  std::vector<std::string> expressions_;
+  Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_;
+  std::vector<std::pair<double, int>> texture_;  // (time, texture_expression), step channel
+};
+
+}  // namespace omokage

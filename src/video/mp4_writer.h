@@ -1,0 +1,58 @@
+// H.264 (libx264) in MP4 through libavformat/libavcodec/libswscale: BGR frames in, a
+// yuv420p video out, moov atom first (+faststart), optional AAC audio alongside.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "video/audio_track.h"
+
+namespace omokage {
+
+struct EncoderSettings {
+  int width = 640;   ///< pixels, even
+  int height = 640;  ///< pixels, even
+  double fps = 30;   ///< frames per second; the time base is 1/fps
+  int crf = 18;      ///< libx264 constant rate factor, 0..51
+  std::string preset = "medium";  ///< libx264 preset
+  int threads = 0;   ///< libx264 threads, 0 = its own choice
+};
+std::ostream& operator<<(std::ostream& os, const EncoderSettings& settings);
+
+/// Writes one MP4 file. Frame n is shown at n / fps seconds (timestamps start at 0).
+/// Nothing is valid at `path` until Finish() returns: write to a temporary path
+/// (OutputFile) and rename.
+class Mp4Writer {
+ public:
+  /// Opens `path` for writing and sets the encoder up. `audio` (may be null) becomes an
+  /// AAC track and must outlive the writer. Failure when libav cannot do it; InputError
+  /// on settings libx264 rejects.
+  Mp4Writer(const std::string& path, const EncoderSettings& settings,
+            const AudioTrack* audio = nullptr);
+  ~Mp4Writer();
+  Mp4Writer(const Mp4Writer&) = delete;
+  Mp4Writer& operator=(const Mp4Writer&) = delete;
+
+  /// Encodes the next frame. `bgr`: height rows of width 8-bit BGR pixels, `stride` bytes
+  /// apart.
+  void WriteBgr(const std::uint8_t* bgr, int stride);
+  /// Flushes the encoder, finishes the audio, writes the trailer (moving the moov atom
+  /// to the front) and closes the file.
+  void Finish();
+
+  int frames_written() const { return static_cast<int>(next_pts_); }
+  const EncoderSettings& settings() const { return settings_; }
+
+ private:
+  struct Impl;
+  /// Sends `frame` (null: flush) and writes every packet the encoder gives back.
+  void Encode(bool flush);
+
+  EncoderSettings settings_;
+  std::int64_t next_pts_ = 0;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace omokage

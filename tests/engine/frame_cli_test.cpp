@@ -1,0 +1,111 @@
+// `omokage frame` run for real on the synthetic actor written by `omokage actor synth`.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+Result RunOmokage(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / ("omokage_frame_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(OMOKAGE_BINARY) + " " + args + " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  std::string text;
+  if (FILE* f = std::fopen(err.c_str(), "r")) {
+    char buffer[4096];
+    size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+    std::fclose(f);
+  }
+  fs::remove(err);
+  return {WEXITSTATUS(raw), text};
+}
+
+class FrameCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("omokage_frame_test_" + std::to_string(std::random_device{}())));
+    fs::create_directories(*dir_);
+    ASSERT_EQ(RunOmokage("actor synth --out " + (*dir_ / "actor").string()).status, 0);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string Actor() { return (*dir_ / "actor" / "actor.yaml").string(); }
+  static std::string Out(const std::string& name) { return (*dir_ / name).string(); }
+  static fs::path* dir_;
+};
+fs::path* FrameCli::dir_ = nullptr;
+
+TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
+  ASSERT_EQ(RunOmokage("frame " + Actor() + " --yaw 10 --pitch -5 -o " + Out("a.png")).status, 0);
+  const cv::Mat a = cv::imread(Out("a.png"));
+  const cv::Mat photo = cv::imread((*dir_ / "actor" / "neutral-0.png").string());
+  ASSERT_FALSE(a.empty());
+  if (!photo.empty()) {
+    EXPECT_EQ(a.size(), photo.size());
+  }
+  EXPECT_GT(cv::norm(a, cv::NORM_L1), 0.0);  // a face, not only the black background
+  ASSERT_EQ(RunOmokage("frame " + Actor() + " --yaw 10 --size 320x240 --background white "
+                "--texture nearest --threads 2 -o " + Out("b.png"))
+                .status,
+            0);
+  const cv::Mat b = cv::imread(Out("b.png"));
+  EXPECT_EQ(b.size(), cv::Size(320, 240));
+  EXPECT_EQ(b.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+}
+
+TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
+  const std::string bg = (*dir_ / "actor" / "neutral-0.png").string();
+  const Result r = RunOmokage("frame " + Actor() + " --yaw -10 --expression neutral=0.5,smiling=0.5 "
+                       "--texture smiling --background " + bg + " -o " + Out("c.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(cv::imread(Out("c.png")).empty());
+}
+
+TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
+  const std::vector<std::string> bad = {
+      "--yaw 10 --texture blurry -o " + Out("x.png"),
+      "--yaw 10 --size 0x10 -o " + Out("x.png"),
+      "--yaw 10 --size 99999x10 -o " + Out("x.png"),
+      "--yaw 10 --background nosuchcolour -o " + Out("x.png"),
+      "--yaw 10 --expression grumpy=1 -o " + Out("x.png"),
+      "--yaw 10 --threads 0 -o " + Out("x.png"),
+      "--yaw 10 -o " + Out("x.gif"),
+      "--yaw 10",
+  };
+  for (const std::string& args : bad) {
+    const Result r = RunOmokage("frame " + Actor() + " " + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("omokage: error: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(Out("x.png"))) << args;
+  }
+  EXPECT_NE(RunOmokage("frame " + Actor() + " --yaw 10 --texture smilng -o " + Out("x.png"))
+                .err.find("did you mean 'smiling'"),
+            std::string::npos);
+  const Result missing = RunOmokage("frame " + Out("none.yaml") + " --yaw 1 -o " + Out("x.png"));
+  EXPECT_EQ(missing.status, 2) << missing.err;
+}
+
+TEST_F(FrameCli, Help) {
+  EXPECT_EQ(RunOmokage("frame --help >/dev/null").status, 0);
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+// Photos for the landmark tests: a real photo that a Debian package ships, and simple
+// transforms of it (mirror, rotation) that keep a face findable. Header-only: the test
+// build compiles *_test.cpp files only.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+
+namespace omokage::testing {
+
+/// scikit-image's "astronaut" sample (Eileen Collins, 512 by 512), from the Debian
+/// package python3-skimage (tools/install-deps.sh installs it).
+inline constexpr const char* kAstronautPhoto =
+    "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+
+/// The photo (BGR); fails the calling test when the package is missing.
+inline cv::Mat AstronautPhoto() {
+  const cv::Mat image = cv::imread(kAstronautPhoto, cv::IMREAD_COLOR);
+  EXPECT_FALSE(image.empty()) << kAstronautPhoto
+                              << " is missing: run tools/install-deps.sh (python3-skimage)";
+  return image;
+}
+
+/// `image` mirrored left to right.
+inline cv::Mat Mirrored(const cv::Mat& image) {
+  cv::Mat out;
+  cv::flip(image, out, 1);
+  return out;
+}
+
+/// `image` turned by `degrees` (positive: counter-clockwise on screen) about its centre,
+/// borders replicated.
+inline cv::Mat Rotated(const cv::Mat& image, double degrees) {
+  const cv::Mat turn = cv::getRotationMatrix2D(
+      cv::Point2f((image.cols - 1) / 2.0f, (image.rows - 1) / 2.0f), degrees, 1.0);
+  cv::Mat out;
+  cv::warpAffine(image, out, turn, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
+}
+
+/// A fresh, empty folder under the system's temporary folder, removed on destruction.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    std::random_device seed;
+    path_ = std::filesystem::temp_directory_path() /
+            ("omokage-landmarks-" + std::to_string(seed()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Runs `command` through the shell; its exit status, and stderr in `*err` when given.
+inline int RunShell(const std::string& command, std::string* err = nullptr) {
+  TempDir dir;
+  const std::string err_file = dir / "stderr.txt";
+  const int status = std::system((command + " 2>" + err_file).c_str());
+  if (err) {
+    err->clear();
+    if (std::FILE* f = std::fopen(err_file.c_str(), "rb")) {
+      char buffer[4096];
+      size_t n;
+      while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) err->append(buffer, n);
+      std::fclose(f);
+    }
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace omokage::testing

@@ -1,0 +1,225 @@
+// The real `omokage render` and `still` commands, run as processes; their MP4s decoded
+// with libav.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "../video/mp4_probe.h"
+
+namespace omokage {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string err;
+};
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("omokage-render-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  Result Run(const std::string& args) {
+    const std::string err = (dir_ / "stderr.txt").string();
+    const std::string cmd = std::string(OMOKAGE_BINARY) + " " + args + " 2> " + err;
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::ifstream in(err);
+    std::stringstream s;
+    s << in.rdbuf();
+    r.err = s.str();
+    fs::remove(err);
+    return r;
+  }
+
+  // Files in the test folder other than `keep`.
+  std::vector<std::string> Files() {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      if (e.path().extension() != ".yaml") names.push_back(e.path().filename().string());
+    }
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+const char kSmall[] = R"(format: omokage-timeline/1
+actor: builtin:synthetic
+video: {width: 128, height: 128, fps: 10}
+duration: 1.2
+keyframes:
+  - {time: 0, yaw: -25, expression: {neutral: 1}}
+  - {time: 1.2, yaw: 25, pitch: 10, expression: {smiling: 1}}
+)";
+
+TEST_F(RenderCliTest, RendersTheFramesTheTimelineAsksFor) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string out = (dir_ / "t.mp4").string();
+  const Result r = Run("render " + timeline + " -o " + out + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // --quiet
+  const testing::ProbedVideo v = testing::ProbeVideo(out);
+  EXPECT_EQ(v.codec, "h264");
+  EXPECT_EQ(v.pixel_format, "yuv420p");
+  EXPECT_EQ(v.width, 128);
+  EXPECT_EQ(v.height, 128);
+  EXPECT_NEAR(v.duration, 1.2, 0.01);
+  ASSERT_EQ(v.frames.size(), 12u);
+  for (int k = 0; k < 12; ++k) EXPECT_NEAR(v.frames[k].time, k / 10.0, 1e-6);
+  const auto boxes = testing::TopLevelBoxes(out);
+  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+  ASSERT_TRUE(moov != boxes.end() && mdat != boxes.end());
+  EXPECT_LT(moov, mdat);
+  // Frames differ as the head turns.
+  EXPECT_LT(testing::Psnr(v.frames[0].bgr.data(), v.frames[11].bgr.data(), v.frames[0].bgr.size()),
+            30);
+  EXPECT_EQ(Files(), std::vector<std::string>{"t.mp4"});  // no temporary file left
+}
+
+TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string out = (dir_ / "t.mp4").string();
+  ASSERT_EQ(Run("render " + timeline + " -o " + out + " --quiet --threads 2").status, 0);
+  const testing::ProbedVideo v = testing::ProbeVideo(out);
+  ASSERT_EQ(v.frames.size(), 12u);
+  for (const auto& [time, frame] : std::vector<std::pair<std::string, int>>{
+           {"0", 0}, {"0.52", 5}, {"1.2", 11}}) {
+    const std::string png = (dir_ / "still.png").string();
+    const Result r = Run("still " + timeline + " --time " + time + " -o " + png);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const cv::Mat still = cv::imread(png, cv::IMREAD_COLOR);
+    ASSERT_EQ(still.cols, 128);
+    ASSERT_TRUE(still.isContinuous());
+    const double psnr = testing::Psnr(still.data, v.frames[frame].bgr.data(), still.total() * 3);
+    EXPECT_GE(psnr, 35) << "still at " << time << " vs frame " << frame;
+    // And it is that frame, not a neighbour.
+    const int other = frame == 0 ? 11 : 0;
+    EXPECT_LT(testing::Psnr(still.data, v.frames[other].bgr.data(), still.total() * 3), psnr);
+  }
+}
+
+TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string whole = (dir_ / "whole.mp4").string();
+  const std::string part = (dir_ / "part.mp4").string();
+  ASSERT_EQ(Run("render " + timeline + " -o " + whole + " --quiet --crf 10").status, 0);
+  const Result r = Run("render " + timeline + " -o " + part + " --frames 4:9 --crf 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("5/5 frames"), std::string::npos) << r.err;  // progress line
+  const testing::ProbedVideo w = testing::ProbeVideo(whole);
+  const testing::ProbedVideo p = testing::ProbeVideo(part);
+  ASSERT_EQ(p.frames.size(), 5u);
+  EXPECT_NEAR(p.duration, 0.5, 0.01);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(p.frames[k].time, k / 10.0, 1e-6);
+    EXPECT_GT(testing::Psnr(p.frames[k].bgr.data(), w.frames[4 + k].bgr.data(),
+                            p.frames[k].bgr.size()),
+              35)
+        << k;
+  }
+}
+
+TEST_F(RenderCliTest, BadInputsExitWith2AndOneLineAndWriteNothing) {
+  const std::string head = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
+  const std::string kf = "keyframes:\n  - {time: 0}\n  - {time: 1}\n";
+  struct Case {
+    std::string yaml, args, words;
+  };
+  const std::vector<Case> cases = {
+      {head + "video: {width: 127, height: 128}\n" + kf, "", "t.yaml:3:16: "},
+      {head + "video: {fps: -5}\n" + kf, "", "t.yaml:3:14: "},
+      {head + "durationn: 3\n" + kf, "", "did you mean 'duration'"},
+      {head + "keyframes:\n  - {time: 2}\n  - {time: 1}\n", "", "t.yaml:5:11: "},
+      {head + "keyframes:\n  - {time: 0, expression: {grumpy: 1}}\n", "", "smiling"},
+      {head + "keyframes:\n  - {time: 0, ease: 'cubic-bezier(0, 0, 1)'}\n", "", "t.yaml:4:23: "},
+      {head + "keyframes: [\n", "", "t.yaml:"},
+      {"format: omokage-timeline/1\nactor: nobody/actor.yaml\n" + kf, "", "t.yaml:2:8: "},
+      {head + kf, "--frames 5:2", "--frames"},
+      {head + kf, "--crf 70", "--crf"},
+      {head + kf, "--preset fastest", "--preset"},
+      {head + kf, "--threds 2", "did you mean --threads"},
+  };
+  for (const Case& c : cases) {
+    const std::string timeline = Write("t.yaml", c.yaml);
+    const std::string out = (dir_ / "out.mp4").string();
+    const Result r = Run("render " + timeline + " -o " + out + " " + c.args);
+    EXPECT_EQ(r.status, 2) << c.yaml << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("omokage: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(Files().empty()) << c.yaml;
+  }
+  const Result missing = Run("render " + (dir_ / "none.yaml").string());
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  const std::string timeline = Write("t.yaml", head + kf);
+  const Result no_dir = Run("render " + timeline + " -o " + (dir_ / "no/such/x.mp4").string());
+  EXPECT_EQ(no_dir.status, 2) << no_dir.err;
+  const Result late = Run("still " + timeline + " --time 5 -o " + (dir_ / "x.png").string());
+  EXPECT_EQ(late.status, 2) << late.err;
+  EXPECT_TRUE(Files().empty());
+}
+
+TEST_F(RenderCliTest, InterruptedRenderLeavesNoFile) {
+  for (int signal : {SIGINT, SIGTERM}) {
+    const std::string timeline = Write("long.yaml", R"(format: omokage-timeline/1
+actor: builtin:synthetic
+video: {width: 256, height: 256, fps: 30}
+duration: 600
+keyframes:
+  - {time: 0, yaw: -30}
+  - {time: 600, yaw: 30}
+)");
+    const std::string out = (dir_ / "long.mp4").string();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      execl(OMOKAGE_BINARY, OMOKAGE_BINARY, "render", timeline.c_str(), "-o", out.c_str(),
+            "--quiet", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait until the render has started writing (its temporary file exists).
+    bool started = false;
+    for (int i = 0; i < 600 && !started; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      started = !Files().empty();
+    }
+    EXPECT_TRUE(started);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(pid, signal);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(Files().empty());
+  }
+}
+
+}  // namespace
+}  // namespace omokage

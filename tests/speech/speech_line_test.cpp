@@ -1,0 +1,198 @@
+// The timeline's speech: list, its errors located at file:line:col with a fix.
+#include "speech/speech_line.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "speech/wav_file.h"
+#include "speech_test_util.h"
+
+namespace omokage {
+namespace {
+
+using SpeechLineTest = SpeechTest;
+
+std::vector<float> Tone(int rate, double seconds) {
+  std::vector<float> s(static_cast<size_t>(rate * seconds));
+  for (size_t i = 0; i < s.size(); ++i) s[i] = 0.3f * std::sin(0.05f * i);
+  return s;
+}
+
+TEST_F(SpeechLineTest, ReadsTextLinesWithDefaultsAndOptions) {
+  const auto lines = Parse(
+      "speech:\n"
+      "  - time: 2.0\n"
+      "    text: \"Goodbye.\"\n"
+      "    voice: en-us\n"
+      "    rate: 140\n"
+      "    pitch: 70\n"
+      "  - {time: 0.5, text: \"Hello.\"}\n");
+  ASSERT_EQ(lines.size(), 2u);
+  // Sorted by time.
+  EXPECT_EQ(lines[0].text, "Hello.");
+  EXPECT_EQ(lines[0].voice, "en");
+  EXPECT_FALSE(lines[0].rate.has_value());
+  EXPECT_EQ(lines[0].loc.line, 7);
+  EXPECT_EQ(lines[1].voice, "en-us");
+  EXPECT_EQ(lines[1].rate, 140);
+  EXPECT_EQ(lines[1].pitch, 70);
+  EXPECT_DOUBLE_EQ(lines[1].time, 2.0);
+}
+
+TEST_F(SpeechLineTest, UnknownKeySuggestsTheKnownOne) {
+  const InputError e = ParseError("speech:\n  - time: 0\n    txet: hi\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_EQ(e.loc().column, 5);
+  EXPECT_NE(e.detail().find("did you mean 'text'"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, EmptyTextIsAnError) {
+  const InputError e = ParseError("speech:\n  - {time: 1, text: \"  \"}\n");
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_EQ(e.loc().column, 21);
+  EXPECT_NE(e.detail().find("empty text"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, NegativeTimeIsAnError) {
+  const InputError e = ParseError("speech:\n  - time: -0.5\n    text: hi\n");
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_EQ(e.loc().column, 11);
+  EXPECT_NE(e.detail().find("negative time"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, UnknownVoiceIsAnErrorWithASuggestion) {
+  const InputError e = ParseError("speech:\n  - time: 0\n    text: hi\n    voice: en-uss\n");
+  EXPECT_EQ(e.loc().line, 4);
+  EXPECT_EQ(e.loc().column, 12);
+  EXPECT_NE(e.detail().find("unknown voice 'en-uss'"), std::string::npos) << e.what();
+  EXPECT_NE(e.detail().find("did you mean"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, RateAndPitchOutOfRangeAreErrors) {
+  EXPECT_NE(ParseError("speech:\n  - {time: 0, text: hi, rate: 20}\n").detail().find("80 to 450"),
+            std::string::npos);
+  EXPECT_NE(ParseError("speech:\n  - {time: 0, text: hi, pitch: 1.5}\n").detail().find("0 to 100"),
+            std::string::npos);
+}
+
+TEST_F(SpeechLineTest, TextAndAudioTogetherOrNeitherAreErrors) {
+  EXPECT_NE(ParseError("speech:\n  - {time: 0}\n").detail().find("needs text"), std::string::npos);
+  WriteWavMono((dir_ / "a.wav").string(), Tone(22050, 0.5), 22050);
+  Write("a.txt", "0 mouth_a\n");
+  EXPECT_NE(ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, timing: a.txt}\n")
+                .detail()
+                .find("both"),
+            std::string::npos);
+}
+
+TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {
+  Write("a.txt", "0 mouth_a\n");
+  const InputError e =
+      ParseError("speech:\n  - time: 0\n    audio: nowhere.wav\n    timing: a.txt\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_EQ(e.loc().column, 12);
+  EXPECT_NE(e.detail().find("does not exist"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, RecordedLinesResolvePathsAndNeedTiming) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
+  Write("a.txt", "0 rest\n0.1 m\n0.2 a\n");
+  const auto lines = Parse("speech:\n  - {time: 1, audio: a.wav, timing: a.txt}\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(lines[0].audio_file), dir_ / "a.wav");
+  EXPECT_EQ(std::filesystem::path(lines[0].timing_file), dir_ / "a.txt");
+  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav}\n").detail().find("timing"),
+            std::string::npos);
+}
+
+TEST_F(SpeechLineTest, WavWithAnotherRateIsAnError) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
+  WriteWavMono((dir_ / "b.wav").string(), Tone(44100, 0.5), 44100);
+  Write("t.txt", "0 a\n");
+  const InputError e = ParseError(
+      "speech:\n"
+      "  - {time: 0, audio: a.wav, timing: t.txt}\n"
+      "  - {time: 1, audio: b.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_NE(e.detail().find("44100 Hz"), std::string::npos) << e.what();
+  EXPECT_NE(e.detail().find("16000 Hz"), std::string::npos) << e.what();
+}
+
+TEST_F(SpeechLineTest, UnsupportedWavFormatIsAnError) {
+  // A valid RIFF header announcing 8 kHz A-law (format tag 6).
+  std::string wav = std::string("RIFF") + std::string("\x28\0\0\0", 4) + "WAVEfmt " +
+                    std::string("\x10\0\0\0\x06\0\x01\0\x40\x1f\0\0\x40\x1f\0\0\x01\0\x08\0", 20) +
+                    "data" + std::string("\x04\0\0\0\0\0\0\0", 8);
+  Write("alaw.wav", wav);
+  Write("t.txt", "0 a\n");
+  const InputError e = ParseError("speech:\n  - {time: 0, audio: alaw.wav, timing: t.txt}\n");
+  EXPECT_NE(e.detail().find("unsupported sample format"), std::string::npos) << e.what();
+  Write("text.wav", "not a wav at all");
+  EXPECT_NE(ParseError("speech:\n  - {time: 0, audio: text.wav, timing: t.txt}\n")
+                .detail()
+                .find("not a RIFF WAVE"),
+            std::string::npos);
+}
+
+TEST_F(SpeechLineTest, OverlappingRecordingsAreErrors) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 1.0), 16000);
+  Write("t.txt", "0 a\n");
+  const InputError e = ParseError(
+      "speech:\n"
+      "  - {time: 0, audio: a.wav, timing: t.txt}\n"
+      "  - {time: 0.5, audio: a.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_NE(e.detail().find("still speaking"), std::string::npos) << e.what();
+  // Two lines at the same time overlap whatever they say.
+  EXPECT_NE(ParseError("speech:\n  - {time: 1, text: a}\n  - {time: 1, text: b}\n")
+                .detail()
+                .find("still speaking"),
+            std::string::npos);
+}
+
+TEST_F(SpeechLineTest, TimingFileErrorsPointIntoTheTimingFile) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 1.0), 16000);
+  const std::string timing = Write("t.txt", "# when\n0.0 rest\n0.5 a\n0.3 m\n");
+  InputError e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().file, timing);
+  EXPECT_EQ(e.loc().line, 4);
+  EXPECT_EQ(e.loc().column, 1);
+  EXPECT_NE(e.detail().find("time order"), std::string::npos) << e.what();
+  Write("t.txt", "0.0 rest\n  2.5 a\n");
+  e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().line, 2);
+  EXPECT_EQ(e.loc().column, 3);
+  EXPECT_NE(e.detail().find("end of the WAV"), std::string::npos) << e.what();
+  Write("t.txt", "0.0 rest extra\n");
+  e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().column, 10);
+}
+
+TEST_F(SpeechLineTest, NotAListIsAnError) {
+  const InputError e = ParseError("speech: {time: 0, text: hi}\n");
+  EXPECT_EQ(e.loc().line, 1);
+  EXPECT_NE(e.detail().find("must be a list"), std::string::npos);
+}
+
+// Every prefix of a speech list parses or fails with an InputError, never anything else.
+TEST_F(SpeechLineTest, EveryPrefixParsesOrFailsCleanly) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
+  Write("t.txt", "0 a\n0.2 m\n");
+  const std::string full =
+      "speech:\n  - time: 0.5\n    text: \"Hello there.\"\n    voice: en\n"
+      "  - {time: 3, audio: a.wav, timing: t.txt}\n";
+  for (size_t n = 0; n <= full.size(); ++n) {
+    try {
+      Parse(full.substr(0, n));
+    } catch (const InputError&) {
+    } catch (const YAML::Exception&) {
+      // Malformed YAML is the timeline loader's to report.
+    }
+  }
+}
+
+}  // namespace
+}  // namespace omokage

@@ -1,0 +1,174 @@
+// The photos and their points agree: each point lies on the rendered feature it names.
+// Checked against the renderer's own per-sample buffers (visible part, skin parameters).
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "synthetic/head_model.h"
+#include "synthetic/head_render.h"
+
+namespace omokage::synthetic {
+namespace {
+
+constexpr int kSize = 512;
+constexpr int kSs = 3;
+
+Eigen::VectorXd Weights(int expression) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ExpressionNames().size()));
+  w[expression] = 1;
+  return w;
+}
+
+Eigen::Vector2d SampleToPixel(int i, int j) {
+  return {(i + 0.5) / kSs - 0.5, (j + 0.5) / kSs - 0.5};
+}
+
+Eigen::Vector2f ParamOf(const FeaturePoint& f) {
+  const MeshPart& skin = Head().parts[0];
+  const std::array<int, 3>& t = skin.triangles[f.triangle];
+  return static_cast<float>(f.bary[0]) * skin.uv[t[0]] + static_cast<float>(f.bary[1]) * skin.uv[t[1]] +
+         static_cast<float>(f.bary[2]) * skin.uv[t[2]];
+}
+
+// Of the skin samples within `radius` pixels of `p`, the one showing the surface point
+// nearest (in parameters) to `param`: its pixel position and parameter distance.
+std::pair<Eigen::Vector2d, double> NearestSurfaceSample(const HeadRender& r, const Eigen::Vector2d& p,
+                                                        const Eigen::Vector2f& param,
+                                                        double radius) {
+  std::pair<Eigen::Vector2d, double> best{p, 1e9};
+  const int i0 = static_cast<int>(std::floor((p.x() - radius + 0.5) * kSs));
+  const int j0 = static_cast<int>(std::floor((p.y() - radius + 0.5) * kSs));
+  for (int j = std::max(0, j0); j <= std::min(r.param.rows - 1, j0 + int(2 * radius * kSs) + 1); ++j) {
+    for (int i = std::max(0, i0); i <= std::min(r.param.cols - 1, i0 + int(2 * radius * kSs) + 1); ++i) {
+      const cv::Vec2f st = r.param.at<cv::Vec2f>(j, i);
+      if (st[0] < 0) continue;
+      const double d = std::hypot(st[0] - param.x(), st[1] - param.y());
+      if (d < best.second) best = {SampleToPixel(i, j), d};
+    }
+  }
+  return best;
+}
+
+int FeatureIndex(const std::string& name, int nth = 0) {
+  for (size_t i = 0; i < Head().features.size(); ++i) {
+    if (Head().features[i].name == name && nth-- == 0) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no feature " << name;
+  return 0;
+}
+
+struct Case {
+  Pose pose;
+  int expression;
+};
+
+class FeatureTruth : public ::testing::TestWithParam<Case> {};
+
+// Every visible point is where the renderer draws the surface point it stands for.
+TEST_P(FeatureTruth, VisiblePointsSitOnTheirSurfacePoints) {
+  const Case c = GetParam();
+  const HeadRender r = RenderHead(c.pose, Weights(c.expression), {kSize, kSs, true});
+  int visible = 0;
+  double worst = 0;
+  for (size_t i = 0; i < Head().features.size(); ++i) {
+    const Eigen::Vector2d p = r.points.row(static_cast<Eigen::Index>(i)).transpose();
+    const auto [at, param_distance] = NearestSurfaceSample(r, p, ParamOf(Head().features[i]), 1.5);
+    if (param_distance > 0.004) continue;  // hidden in this view
+    ++visible;
+    worst = std::max(worst, (at - p).norm());
+    EXPECT_LT((at - p).norm(), 0.5) << Head().features[i].name << " at " << p.transpose();
+  }
+  EXPECT_GE(visible, 70);
+  std::printf("pose %s, %s: %d visible points, farthest %.3f px from their surface points\n",
+              ([&] { std::ostringstream s; s << c.pose; return s.str(); })().c_str(),
+              ExpressionNames()[c.expression].c_str(), visible, worst);
+}
+
+// The eye corners are the ends of the visible eyeball.
+TEST_P(FeatureTruth, EyeCornersAreTheEndsOfTheOpenEye) {
+  const Case c = GetParam();
+  const HeadRender r = RenderHead(c.pose, Weights(c.expression), {kSize, kSs, true});
+  for (const char* side : {"left_", "right_"}) {
+    const int outer = FeatureIndex(std::string(side) + "eye_outer");
+    const int inner = FeatureIndex(std::string(side) + "eye_inner");
+    const Eigen::Vector2d po = r.points.row(outer).transpose(), pi = r.points.row(inner).transpose();
+    const Eigen::Vector2d axis = (po - pi).normalized();
+    // Eyeball samples of this eye: near the segment between its corners.
+    double lo = 1e9, hi = -1e9;
+    for (int j = 0; j < r.part.rows; ++j) {
+      for (int i = 0; i < r.part.cols; ++i) {
+        if (r.part.at<unsigned char>(j, i) != static_cast<unsigned char>(Part::kEyeball)) continue;
+        const Eigen::Vector2d q = SampleToPixel(i, j);
+        const double along = (q - pi).dot(axis);
+        const double across = std::abs((q - pi).x() * axis.y() - (q - pi).y() * axis.x());
+        if (along < -10 || along > (po - pi).norm() + 10 || across > 20) continue;
+        lo = std::min(lo, along);
+        hi = std::max(hi, along);
+      }
+    }
+    const auto visible = [&](int k) {
+      return NearestSurfaceSample(r, r.points.row(k).transpose(), ParamOf(Head().features[k]), 1.5)
+                 .second <= 0.004;
+    };
+    if (visible(outer)) {
+      EXPECT_NEAR(hi, (po - pi).norm(), 0.5) << side << "outer " << c.pose;
+    }
+    if (visible(inner)) {
+      EXPECT_NEAR(lo, 0.0, 0.5) << side << "inner " << c.pose;
+    }
+  }
+}
+
+// With the mouth open, the mouth corners are the ends of the visible mouth interior, and
+// the inner lip points are on its border.
+TEST(FeatureTruthMouth, MouthPointsBoundTheOpenMouth) {
+  const int mouth_a = 4;
+  ASSERT_EQ(ExpressionNames()[mouth_a], "mouth_a");
+  const HeadRender r = RenderHead({12, 4, 0}, Weights(mouth_a), {kSize, kSs, true});
+  auto interior = [&](int i, int j) {
+    const auto p = static_cast<Part>(r.part.at<unsigned char>(j, i));
+    return p == Part::kMouth || p == Part::kUpperTeeth || p == Part::kLowerTeeth ||
+           p == Part::kTongue;
+  };
+  const Eigen::Vector2d left = r.points.row(FeatureIndex("left_mouth_corner")).transpose();
+  const Eigen::Vector2d right = r.points.row(FeatureIndex("right_mouth_corner")).transpose();
+  const Eigen::Vector2d axis = (right - left).normalized();
+  double lo = 1e9, hi = -1e9;
+  for (int j = 0; j < r.part.rows; ++j) {
+    for (int i = 0; i < r.part.cols; ++i) {
+      if (!interior(i, j)) continue;
+      const double along = (SampleToPixel(i, j) - left).dot(axis);
+      lo = std::min(lo, along);
+      hi = std::max(hi, along);
+    }
+  }
+  EXPECT_NEAR(lo, 0.0, 0.5);
+  EXPECT_NEAR(hi, (right - left).norm(), 0.5);
+  for (const char* name : {"upper_lip_inner", "lower_lip_inner"}) {
+    for (int nth = 0; nth < 3; ++nth) {
+      const Eigen::Vector2d p = r.points.row(FeatureIndex(name, nth)).transpose();
+      bool skin = false, hole = false;
+      for (int dj = -2; dj <= 2; ++dj) {
+        for (int di = -2; di <= 2; ++di) {
+          const int i = static_cast<int>(std::lround((p.x() + 0.5) * kSs - 0.5)) + di;
+          const int j = static_cast<int>(std::lround((p.y() + 0.5) * kSs - 0.5)) + dj;
+          if (interior(i, j)) hole = true;
+          if (r.part.at<unsigned char>(j, i) == static_cast<unsigned char>(Part::kSkin)) skin = true;
+        }
+      }
+      EXPECT_TRUE(skin && hole) << name << " " << nth << " is not on the lip's inner edge";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Photos, FeatureTruth,
+                         ::testing::Values(Case{{-30, 5, 0}, 0}, Case{{30, -5, 0}, 0},
+                                           Case{{-30, 5, 0}, 1}, Case{{30, -5, 0}, 3},
+                                           Case{{0, 0, 0}, 2}, Case{{30, -5, 0}, 4}));
+
+}  // namespace
+}  // namespace omokage::synthetic

@@ -1,0 +1,66 @@
+#include "texture/composite.h"
+
+#include <gtest/gtest.h>
+
+#include "texture/warp.h"
+#include "texture_test_util.h"
+
+namespace omokage {
+namespace {
+
+FaceLayer SquareLayer(cv::Rect roi, cv::Rect square, cv::Scalar colour) {
+  FaceLayer layer;
+  layer.roi = roi;
+  layer.colour = cv::Mat(roi.size(), CV_8UC3, colour);
+  layer.coverage = cv::Mat::zeros(roi.size(), CV_8U);
+  layer.coverage(square - roi.tl()).setTo(255);
+  return layer;
+}
+
+TEST(FaceAlpha, RampsFromTheBorderInwards) {
+  const FaceLayer layer = SquareLayer({10, 10, 80, 80}, {20, 20, 60, 60}, cv::Scalar::all(255));
+  const cv::Mat alpha = FaceAlpha(layer, 4.0);
+  const auto at = [&](int x, int y) { return alpha.at<float>(y - 10, x - 10); };
+  EXPECT_EQ(at(19, 50), 0.0f);       // outside
+  EXPECT_NEAR(at(20, 50), 0.125, 1e-3);  // border pixel: (1 - 0.5) / 4
+  EXPECT_EQ(at(50, 50), 1.0f);       // deep inside
+  EXPECT_EQ(at(24, 50), 1.0f);       // 4.5 pixels in
+  for (int x = 20; x < 25; ++x) EXPECT_LE(at(x, 50), at(x + 1, 50)) << x;  // monotone
+  // Symmetric on the far side.
+  EXPECT_NEAR(at(79, 50), at(20, 50), 1e-6);
+  // Hard edge without feather.
+  const cv::Mat hard = FaceAlpha(layer, 0);
+  EXPECT_EQ(hard.at<float>(10, 10), 1.0f);
+  EXPECT_EQ(hard.at<float>(9, 9), 0.0f);
+}
+
+TEST(FaceAlpha, TheCanvasEdgeIsNotASeam) {
+  const FaceLayer layer = SquareLayer({0, 0, 60, 60}, {0, 0, 40, 60}, cv::Scalar::all(255));
+  const cv::Mat alpha = FaceAlpha(layer, 3.0);
+  EXPECT_EQ(alpha.at<float>(30, 0), 1.0f);   // left canvas edge: opaque
+  EXPECT_EQ(alpha.at<float>(0, 10), 1.0f);   // top canvas edge
+  EXPECT_LT(alpha.at<float>(30, 39), 0.5f);  // the real border at x = 40 is feathered
+}
+
+TEST(Composite, BlendsOverTheBackgroundAndLeavesTheRestAlone) {
+  const cv::Size canvas(100, 80);
+  cv::Mat background = testing::MakePhoto(canvas, 21);
+  const FaceLayer layer = SquareLayer({30, 20, 50, 40}, {35, 25, 40, 30}, cv::Scalar(0, 0, 255));
+  const cv::Mat out = Composite(layer, background, 3.0);
+  ASSERT_EQ(out.size(), canvas);
+  EXPECT_EQ(out.at<cv::Vec3b>(40, 55), cv::Vec3b(0, 0, 255));  // inside
+  EXPECT_EQ(out.at<cv::Vec3b>(5, 5), background.at<cv::Vec3b>(5, 5));
+  EXPECT_EQ(out.at<cv::Vec3b>(40, 34), background.at<cv::Vec3b>(40, 34));  // just outside
+  // The border pixel is a mix, between background and face.
+  const cv::Vec3b mixed = out.at<cv::Vec3b>(40, 35), bg = background.at<cv::Vec3b>(40, 35);
+  EXPECT_GE(mixed[2], std::min<int>(bg[2], 255));
+  EXPECT_LE(mixed[0], bg[0]);
+  cv::Mat diff;
+  cv::absdiff(out, background, diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)(cv::Rect(0, 0, 3 * 100, 20))), 0);
+  // The background passed in is untouched.
+  EXPECT_NE(out.at<cv::Vec3b>(40, 55), background.at<cv::Vec3b>(40, 55));
+}
+
+}  // namespace
+}  // namespace omokage
