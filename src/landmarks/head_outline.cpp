@@ -12,10 +12,9 @@ namespace {
 // below the ear line (jaw ends 0-16): the face's thirds put the hair line about 0.7 of
 // the eye-to-chin depth above the eyes; a little less keeps the arc on skin.
 constexpr double kForeheadHeight = 0.62;
-// The arc is an half ellipse over the jaw points' positions along the ear line, drawn
-// in towards the middle at the temples, so that its ends stay clear of the jaw's first
-// points even when a turned head crowds them together.
-constexpr double kTempleNarrowing = 0.12;
+// The arc is a squared-off half ellipse ((1 - t^2)^(1/4), t along the ear line): high
+// at the temples, so that it stays above the brows' outer ends, and its ends clear of the
+// jaw's first points even when a turned head crowds them.
 
 Eigen::RowVector2d Row(const Eigen::MatrixX2d& p, int i) { return p.row(i); }
 
@@ -38,8 +37,8 @@ Eigen::MatrixX2d ExtendIbugPoints(const Eigen::MatrixX2d& ibug) {
   for (int k = 1; k <= kForeheadPointCount; ++k) {
     const double side = (Row(ibug, k) - middle).dot(along);
     const double t = std::clamp(2.0 * side / width, -1.0, 1.0);  // -1 at point 0, +1 at 16
-    const Eigen::RowVector2d foot = middle + side * (1.0 - kTempleNarrowing * t * t) * along;
-    const double height = kForeheadHeight * chin_depth * std::sqrt(std::max(1.0 - t * t, 0.04));
+    const Eigen::RowVector2d foot = middle + side * along;
+    const double height = kForeheadHeight * chin_depth * std::pow(std::max(1.0 - t * t, 0.01), 0.25);
     out.row(67 + k) = foot + height * up;
   }
   return out;

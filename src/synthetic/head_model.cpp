@@ -215,6 +215,16 @@ std::vector<MeshPart> MakeOuterParts() {
 void AddDisplacements(HeadModel* head) {
   const int expressions = static_cast<int>(ExpressionNames().size());
   const Eigen::MatrixX3d features = FeaturePositions(*head, head->parts[0].neutral);
+  // Each stable point's field vanishes over a ball holding its whole skin triangle, so
+  // the barycentric point cannot move at all.
+  std::vector<double> still_radius;
+  for (int k : head->stable) {
+    double r = 0;
+    for (int v : head->parts[0].triangles[head->features[k].triangle]) {
+      r = std::max(r, (head->parts[0].neutral[v] - features.row(k).transpose()).norm());
+    }
+    still_radius.push_back(1.05 * r + 0.005);
+  }
   for (MeshPart& part : head->parts) {
     part.displacement.assign(expressions, {});
     for (int e = 0; e < expressions; ++e) {
@@ -228,8 +238,10 @@ void AddDisplacements(HeadModel* head) {
         Eigen::Vector3d d = ExpressionDisplacement(e, part.part, p, design);
         if (part.part == Part::kSkin && !d.isZero()) {
           // Stable points do not move: the field vanishes near each of them.
-          for (int k : head->stable) {
-            d *= SmoothStep(0.02, 0.09, (p - features.row(k).transpose()).norm());
+          for (size_t k = 0; k < head->stable.size(); ++k) {
+            const double r = still_radius[k];
+            d *= SmoothStep(r, r + 0.07,
+                            (p - features.row(head->stable[k]).transpose()).norm());
           }
         }
         part.displacement[e][v] = d;

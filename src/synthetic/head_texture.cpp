@@ -388,10 +388,10 @@ const cv::Mat& EyeTexture() {
         c = Mix(c, {0.88, 0.66, 0.64}, SmoothStep(0.55, 0.95, std::abs(dx)) * 0.6);
         const double fibres = Noise({std::cos(angle) * 18, std::sin(angle) * 18, r * 6}, kSeed + 21);
         Eigen::Vector3d iris = Mix({0.42, 0.28, 0.15}, {0.2, 0.13, 0.07}, fibres);
-        iris = Mix(iris, {0.52, 0.4, 0.22}, 0.5 * SmoothStep(0.26, 0.16, r));
-        iris *= 1 - 0.55 * SmoothStep(0.33, 0.4, r);
-        c = Mix(c, iris, SmoothStep(0.41, 0.395, r));
-        c = Mix(c, {0.03, 0.03, 0.03}, SmoothStep(0.165, 0.15, r));
+        iris = Mix(iris, {0.52, 0.4, 0.22}, 0.5 * SmoothStep(0.23, 0.14, r));
+        iris *= 1 - 0.55 * SmoothStep(0.29, 0.35, r);
+        c = Mix(c, iris, SmoothStep(0.36, 0.345, r));
+        c = Mix(c, {0.03, 0.03, 0.03}, SmoothStep(0.145, 0.13, r));
         c *= 0.5 + 0.5 * SmoothStep(-0.5, -0.05, dy);  // the upper lid's shadow
         Eigen::Vector3f bgr = ShadeToBgr(normal, c.cast<float>());
         const double glint = SmoothStep(0.06, 0.035, std::hypot(dx + 0.14, dy + 0.16));

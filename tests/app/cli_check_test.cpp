@@ -85,7 +85,7 @@ TEST(CliCheck, SeveralFilesStopAtTheFirstBadOne) {
   const auto run = RunOmokage({"check", actor.manifest(), dir.File("bad.yaml"), actor.manifest()}, dir);
   EXPECT_EQ(run.status, 2);
   EXPECT_EQ(run.out, "ok: actor exact, 4 views, 2 expressions, 12 points\n");
-  EXPECT_NE(run.err.find("bad.yaml:1:1: missing key 'triangles'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("bad.yaml:1:1: missing key 'stable'"), std::string::npos) << run.err;
 }
 
 TEST(CliCheck, Help) {

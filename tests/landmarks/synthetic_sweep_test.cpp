@@ -63,8 +63,9 @@ TEST(SyntheticSweepTest, FoundFacesGiveValidMeshes) {
   std::vector<Eigen::MatrixX2d> shapes;
   for (const Found& f : found) shapes.push_back(f.points);
   const TriangleMesh mesh = DelaunayMesh(MeanShape(shapes));
-  // Lip triangles thin out to nothing where the lips' outer and inner lines meet, and the
-  // nose's sides turn away at 30 degrees (the engine's depth order handles that).
+  // Lip triangles thin out to nothing where the lips' outer and inner lines meet; at 30
+  // degrees the nose's sides and the far temple (the forehead arc's two end points) turn
+  // away from the camera as they do on a head (back-facing, culled by the engine).
   std::vector<int> lips_and_mouth(20), nose(9);
   std::iota(lips_and_mouth.begin(), lips_and_mouth.end(), 48);
   std::iota(nose.begin(), nose.end(), 27);
@@ -75,8 +76,13 @@ TEST(SyntheticSweepTest, FoundFacesGiveValidMeshes) {
     const double eyes = (f.points.row(45) - f.points.row(36)).norm();
     for (size_t t = 0; t < mesh.size(); ++t) {
       if (std::find(lips.begin(), lips.end(), int(t)) != lips.end()) continue;
+      const Triangle& tri = mesh[t];
+      const bool temple = std::any_of(tri.begin(), tri.end(), [](int v) {
+        return v == 68 || v == 69 || v == kExtendedPointCount - 2 || v == kExtendedPointCount - 1;
+      });
       if (std::abs(f.yaw) >= 30 &&
-          std::find(nose_sides.begin(), nose_sides.end(), int(t)) != nose_sides.end()) {
+          (temple ||
+           std::find(nose_sides.begin(), nose_sides.end(), int(t)) != nose_sides.end())) {
         continue;
       }
       EXPECT_GT(ShapeTriangleArea2(f.points, mesh[t]), 1e-3 * eyes * eyes)

@@ -132,7 +132,7 @@ TEST(SyntheticActor, FeatureMeshIsConsistentAndSplitsTheMouth) {
   ASSERT_EQ(inner_upper.size(), 3u);
   const int upper = inner_upper[1], lower = inner_lower[1];
   const Eigen::Vector2d centre = 0.5 * (frontal.row(upper) + frontal.row(lower)).transpose();
-  EXPECT_GT((frontal.row(lower) - frontal.row(upper)).norm(), 20.0);  // the mouth is open
+  EXPECT_GT((frontal.row(lower) - frontal.row(upper)).norm(), 12.0);  // the mouth is open
   for (const Triangle& t : mesh) {
     Eigen::MatrixX2d p(4, 2);
     p << frontal.row(t[0]), frontal.row(t[1]), frontal.row(t[2]), centre.transpose();

@@ -115,10 +115,19 @@ void BenchSpeed(const fs::path& dir, int w, int h, int frames, int runs) {
       encode.push_back(EncodeOnly(pool_, w, h, frames, dir / "encode.mp4"));
     }
   }
-  const double mr = Median(render), me = Median(encode);
+  // Start-up (loading the timeline, building the actor and its engine) measured apart:
+  // a render of a single frame.
+  std::vector<double> startup;
+  for (int r = 0; r < runs; ++r) {
+    startup.push_back(RunOmokage({"render", timeline, "-o", out, "--quiet", "--frames", "0:1"})
+                          .seconds);
+  }
+  const double mr = Median(render), me = Median(encode), ms = Median(startup);
   std::printf("%dx%d, %d frames, medium crf 18: render %.2f s (%.1f fps), libx264 alone %.2f s "
+              "(%.1f fps), ratio %.2f; start-up %.2f s, render without start-up %.2f s "
               "(%.1f fps), ratio %.2f\n",
-              w, h, frames, mr, frames / mr, me, frames / me, mr / me);
+              w, h, frames, mr, frames / mr, me, frames / me, mr / me, ms, mr - ms,
+              frames / (mr - ms), (mr - ms) / me);
   std::fflush(stdout);
   pool_.clear();
 }
