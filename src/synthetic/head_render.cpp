@@ -183,13 +183,38 @@ Eigen::MatrixX3d HeadFeaturePoints(const Eigen::VectorXd& weights, int size) {
   return points;
 }
 
+namespace {
+
+// Head frame (pixels) → view at `pose`: rotation about the image centre.
+struct ViewTransform {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d centre;
+  ViewTransform(const Pose& pose, int size)
+      : rotation(CameraFromHead(pose)), centre(size / 2.0, size / 2.0, 0) {}
+  Eigen::Vector3d operator()(const Eigen::Vector3d& q) const {
+    return rotation * (q - centre) + centre;
+  }
+};
+
+Eigen::MatrixX2d ProjectPoints(const Eigen::MatrixX3d& points3d, const ViewTransform& view) {
+  Eigen::MatrixX2d points(points3d.rows(), 2);
+  for (Eigen::Index i = 0; i < points3d.rows(); ++i) {
+    points.row(i) = view(points3d.row(i).transpose()).head<2>().transpose();
+  }
+  return points;
+}
+
+}  // namespace
+
+Eigen::MatrixX2d HeadViewPoints(const Pose& pose, const Eigen::VectorXd& weights, int size) {
+  return ProjectPoints(HeadFeaturePoints(weights, size), ViewTransform(pose, size));
+}
+
 HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
                       const RenderOptions& options) {
   const HeadModel& head = Head();
   const int size = options.size, ss = options.supersample;
-  const Eigen::Matrix3d rotation = CameraFromHead(pose);
-  const Eigen::Vector3d centre(size / 2.0, size / 2.0, 0);
-  auto view = [&](const Eigen::Vector3d& q) { return (rotation * (q - centre) + centre).eval(); };
+  const ViewTransform view(pose, size);
   SampleBuffer buf;
   buf.width = size * ss;
   const size_t samples = static_cast<size_t>(buf.width) * buf.width;
@@ -211,10 +236,7 @@ HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
   }
   HeadRender out;
   out.points3d = HeadFeaturePoints(weights, size);
-  out.points.resize(out.points3d.rows(), 2);
-  for (Eigen::Index i = 0; i < out.points3d.rows(); ++i) {
-    out.points.row(i) = view(out.points3d.row(i).transpose()).head<2>().transpose();
-  }
+  out.points = ProjectPoints(out.points3d, view);
   const cv::Mat skin = MixedSkinTexture(weights);
   out.image.create(size, size, CV_8UC3);
   for (int y = 0; y < size; ++y) {

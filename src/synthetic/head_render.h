@@ -37,6 +37,10 @@ Eigen::Vector3d HeadFromModel(const Eigen::Vector3d& model, int size);
 HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
                       const RenderOptions& options = {});
 
+/// The feature points as RenderHead(pose, weights, {size}).points gives them, without
+/// rendering.
+Eigen::MatrixX2d HeadViewPoints(const Pose& pose, const Eigen::VectorXd& weights, int size);
+
 /// The feature points (#P by 3, pixels, head frame) with expression weights.
 Eigen::MatrixX3d HeadFeaturePoints(const Eigen::VectorXd& weights, int size);
 

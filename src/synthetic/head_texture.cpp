@@ -13,6 +13,7 @@
 
 #include "synthetic/head_expressions.h"
 #include "synthetic/head_shape.h"
+#include "synthetic/photo_cache.h"
 
 namespace omokage::synthetic {
 namespace {
@@ -263,6 +264,8 @@ struct Crease {
   double width, strength;
 };
 
+constexpr double kCreaseReach = 6;  // a crease's reach, in widths
+
 // An expression's own wrinkles, as short segments in design coordinates.
 std::vector<Crease> Creases(int expression) {
   std::vector<Crease> out;
@@ -323,9 +326,12 @@ cv::Mat AddCreases(const cv::Mat& base, const std::vector<Crease>& creases) {
       double dark = 0, light = 0;
       for (const Crease& c : creases) {
         const double dist = SegmentDistance(d, c.a, c.b);
+        // Beyond this both terms are below 1e-6 and cannot change a texel.
+        if (dist > kCreaseReach * c.width) continue;
         dark = std::max(dark, c.strength * std::exp(-std::pow(dist / c.width, 2)));
         light = std::max(light, 0.4 * c.strength * std::exp(-std::pow(dist / c.width - 2.2, 2)));
       }
+      if (dark == 0 && light == 0) continue;
       cv::Vec3b& px = out.at<cv::Vec3b>(j, i);
       for (int k = 0; k < 3; ++k) {
         px[k] = cv::saturate_cast<uchar>(px[k] * (1 - 0.45 * dark + 0.12 * light));
@@ -335,24 +341,30 @@ cv::Mat AddCreases(const cv::Mat& base, const std::vector<Crease>& creases) {
   return out;
 }
 
-struct SkinTextures {
-  std::vector<cv::Mat> by_expression;
-};
-
-const SkinTextures& AllSkinTextures() {
-  static const SkinTextures textures = [] {
-    SkinTextures t;
-    const cv::Mat base = BaseSkin(SkinTexels());
-    for (size_t e = 0; e < ExpressionNames().size(); ++e) {
-      const std::vector<Crease> creases = Creases(static_cast<int>(e));
-      t.by_expression.push_back(creases.empty() ? base : AddCreases(base, creases));
-    }
-    return t;
-  }();
-  return textures;
+const cv::Mat& NeutralSkin() {
+  static const cv::Mat skin = BaseSkin(SkinTexels());
+  return skin;
 }
 
+// Each expression's skin is built when first asked for: most renders need one or two.
+struct LazySkin {
+  std::once_flag once;
+  cv::Mat texture;
+};
+
 }  // namespace
+
+const cv::Mat& SkinTexture(int expression) {
+  static std::vector<LazySkin> skins(ExpressionNames().size());
+  LazySkin& skin = skins.at(static_cast<size_t>(expression));
+  std::call_once(skin.once, [&] {
+    skin.texture = CachedPhoto("skin-" + ExpressionNames().at(static_cast<size_t>(expression)), [&] {
+      const std::vector<Crease> creases = Creases(expression);
+      return creases.empty() ? NeutralSkin() : AddCreases(NeutralSkin(), creases);
+    });
+  });
+  return skin.texture;
+}
 
 Eigen::Vector3f ShadeToBgr(const Eigen::Vector3d& normal, const Eigen::Vector3f& albedo_rgb) {
   static const Eigen::Vector3d key = Eigen::Vector3d(-0.35, -0.55, -0.76).normalized();
@@ -368,10 +380,6 @@ Eigen::Vector3f ShadeToBgr(const Eigen::Vector3d& normal, const Eigen::Vector3f&
       albedo_rgb.cast<double>().cwiseProduct(warm) * shade + Eigen::Vector3d::Constant(spec);
   return Eigen::Vector3f(static_cast<float>(rgb.z()), static_cast<float>(rgb.y()),
                          static_cast<float>(rgb.x()));
-}
-
-const cv::Mat& SkinTexture(int expression) {
-  return AllSkinTextures().by_expression.at(static_cast<size_t>(expression));
 }
 
 const cv::Mat& EyeTexture() {

@@ -11,6 +11,7 @@
 #include "synthetic/head_expressions.h"
 #include "synthetic/head_model.h"
 #include "synthetic/head_render.h"
+#include "synthetic/photo_cache.h"
 #include "util/did_you_mean.h"
 #include "util/error.h"
 
@@ -80,6 +81,31 @@ double ParseAngle(const std::string& text, const std::string& item) {
                      "' is not a number; write NAME:YAW:PITCH[:ROLL] in degrees, e.g. neutral:-30:5");
   }
   return v;
+}
+
+// The cache key of a photo: its size, exact angles and exact weights.
+std::string PhotoKey(const SyntheticView& view, int size) {
+  std::string key = std::to_string(size);
+  char number[40];
+  for (double angle : {view.pose.yaw, view.pose.pitch, view.pose.roll}) {
+    std::snprintf(number, sizeof number, "_%a", angle);
+    key += number;
+  }
+  for (const auto& [name, weight] : view.expression) {
+    std::snprintf(number, sizeof number, "=%a", weight);
+    key += "_" + name + number;
+  }
+  return key;
+}
+
+cv::Mat PhotoOf(const SyntheticView& view, int size) {
+  cv::Mat image = synthetic::CachedPhoto(PhotoKey(view, size), [&] {
+    return RenderTrueView(view.pose, view.expression, size).image;
+  });
+  if (image.size() != cv::Size(size, size)) {  // a foreign file in the cache
+    image = RenderTrueView(view.pose, view.expression, size).image;
+  }
+  return image;
 }
 
 }  // namespace
@@ -182,9 +208,9 @@ Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
   auto worker = [&] {
     try {
       for (size_t i; (i = next++) < views.size();) {
-        TrueView t = RenderTrueView(views[i].pose, views[i].expression, options.size);
-        actor.views[i].image = t.image;
-        actor.views[i].points = t.points;
+        actor.views[i].image = PhotoOf(views[i], options.size);
+        actor.views[i].points =
+            synthetic::HeadViewPoints(views[i].pose, WeightsOf(views[i].expression), options.size);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);
