@@ -56,6 +56,7 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
     }
   }
   if (found.shape.ibug) found.shape.points = ExtendIbugPoints(found.shape.points);
+  found.shape.image = found.image;
   return found;
 }
 

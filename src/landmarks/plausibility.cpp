@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "landmarks/head_outline.h"
+#include "landmarks/mirror_check.h"
 #include "landmarks/shape_mesh.h"
 
 namespace omokage {
@@ -54,6 +56,26 @@ std::optional<Finding> OutsideBox(const PhotoShape& photo, int index) {
                  "check them on 'omokage actor sheet' and correct the .pts"};
 }
 
+// Photos whose picture is mirrored against most others (each needs two others to
+// outvote; a pair's evidence cannot say which of the two is flipped).
+std::vector<bool> FlippedByPicture(const std::vector<PhotoShape>& photos) {
+  std::vector<bool> flipped(photos.size(), false);
+  if (photos.size() < 3) return flipped;
+  std::vector<cv::Mat> images;
+  std::vector<Eigen::MatrixX2d> points;
+  for (const PhotoShape& p : photos) {
+    if (!p.ibug || p.image.empty() || p.points.rows() != kExtendedPointCount) return flipped;
+    images.push_back(p.image);
+    points.push_back(p.points);
+  }
+  const Eigen::MatrixXd evidence = MirrorEvidence(images, points);
+  for (size_t i = 0; i < photos.size(); ++i) {
+    const Eigen::Index votes = (evidence.row(static_cast<Eigen::Index>(i)).array() > kMirrorEvidence).count();
+    flipped[i] = 2 * votes > static_cast<Eigen::Index>(photos.size()) - 1;
+  }
+  return flipped;
+}
+
 }  // namespace
 
 int IbugOrientation(const Eigen::MatrixX2d& p) {
@@ -75,8 +97,15 @@ std::vector<Finding> CheckPlausible(const std::vector<PhotoShape>& photos) {
                           "the other photos); fix the .pts or leave the photo out"});
     }
   }
+  const std::vector<bool> flipped = FlippedByPicture(photos);
   for (size_t i = 0; i < photos.size(); ++i) {
     if (mirrored[i]) continue;
+    if (flipped[i]) {
+      findings.push_back({static_cast<int>(i), false,
+                          "the photo looks mirrored against the others (its shading matches "
+                          "theirs better flipped left to right); if it was flipped, flip it "
+                          "back or leave it out"});
+    }
     if (auto finding = OutsideBox(photos[i], static_cast<int>(i))) findings.push_back(*finding);
     std::vector<Eigen::MatrixX2d> others;
     for (size_t j = 0; j < photos.size(); ++j) {

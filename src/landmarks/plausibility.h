@@ -1,6 +1,8 @@
 // Checks that one photo's feature points agree with the other photos' (issue: a
 // mirrored or badly detected face is flagged before it spoils the actor).
 //   mirrored  (error)   the face's left and right are swapped relative to the others
+//   flipped   (warning) the picture itself looks mirrored against the others
+//                       (mirror_check.h), though its points are labelled as usual
 //   outlier   (warning) after similarity alignment the shape is far from the others',
 //                       or detected points fall well outside the detector's face box
 #pragma once
@@ -19,6 +21,7 @@ struct PhotoShape {
   Eigen::MatrixX2d points;       ///< #P by 2, pixels
   std::optional<cv::Rect> box;   ///< the detector's face box, when detected
   bool ibug = false;             ///< rows 0..67 follow the iBUG 68-point scheme
+  cv::Mat image;                 ///< the photo (BGR), when its picture may be compared
 };
 
 /// A shape after alignment farther than this from the others' mean (ShapeDistance) is

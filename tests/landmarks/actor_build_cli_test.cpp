@@ -144,6 +144,25 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
   EXPECT_NE(err.find("flipped.png: the face's points are mirrored"), std::string::npos) << err;
 }
 
+// A flipped photo whose points dlib found (and so labelled as usual): only its picture
+// tells, which is a warning, not a stop.
+TEST(ActorBuildCliTest, FlippedPhotoWithFoundPointsIsAWarningNamingIt) {
+  TempDir dir;
+  const std::vector<std::string> photos = WritePhotos(dir);
+  cv::imwrite(dir / "flipped.png",
+              testing::Mirrored(testing::Rotated(testing::AstronautPhoto(), 5)));
+  std::string err;
+  ASSERT_EQ(Build(photos[0] + " " + photos[1] + " " + photos[2] + " " + (dir / "flipped.png") +
+                      " -o " + (dir / "out"),
+                  &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("flipped.png: the photo looks mirrored"), std::string::npos) << err;
+  EXPECT_EQ(err.find("front.png: the photo looks mirrored"), std::string::npos) << err;
+  EXPECT_EQ(err.find("left.png: the photo looks mirrored"), std::string::npos) << err;
+  EXPECT_EQ(err.find("right.png: the photo looks mirrored"), std::string::npos) << err;
+}
+
 // Photos of any scheme: 12 points per photo in .pts files beside them.
 TEST(ActorBuildCliTest, ImportsPtsFilesAsTheyAre) {
   TempDir dir;

@@ -161,7 +161,7 @@ TEST(DefaultMeshTest, ValidOnTheRealPhotoMirroredAndRotated) {
   for (const auto& [name, points] : shapes) ExpectMeshValid(points, mesh, name);
   for (const Finding& f : CheckPlausible([&] {
          std::vector<PhotoShape> ps;
-         for (const auto& [name, points] : shapes) ps.push_back({name, points, {}, true});
+         for (const auto& [name, points] : shapes) ps.push_back({name, points, {}, true, {}});
          return ps;
        }())) {
     ADD_FAILURE() << "photo " << f.photo << ": " << f.message;
@@ -213,9 +213,9 @@ TEST(PlausibilityTest, MirroredPointsAreAnError) {
   const Eigen::MatrixX2d p = ExtendIbugPoints(Detector().Detect(photo, "a").points);
   Eigen::MatrixX2d flipped = p;
   flipped.col(0) = (photo.cols - 1) - flipped.col(0).array();  // image flipped, labels kept
-  const std::vector<PhotoShape> photos = {{"a", p, {}, true},
-                                          {"b", Similar(p, 0.9, 5, 3, 4), {}, true},
-                                          {"c", flipped, {}, true}};
+  const std::vector<PhotoShape> photos = {{"a", p, {}, true, {}},
+                                          {"b", Similar(p, 0.9, 5, 3, 4), {}, true, {}},
+                                          {"c", flipped, {}, true, {}}};
   const std::vector<Finding> findings = CheckPlausible(photos);
   ASSERT_EQ(findings.size(), 1u);
   EXPECT_EQ(findings[0].photo, 2);
@@ -223,7 +223,7 @@ TEST(PlausibilityTest, MirroredPointsAreAnError) {
   EXPECT_NE(findings[0].message.find("mirrored"), std::string::npos);
   // The same without the iBUG labels: found by comparing with the other photos.
   std::vector<PhotoShape> generic = photos;
-  generic.push_back({"d", Similar(p, 1.1, -4, -8, 2), {}, false});
+  generic.push_back({"d", Similar(p, 1.1, -4, -8, 2), {}, false, {}});
   for (PhotoShape& s : generic) s.ibug = false;
   const std::vector<Finding> by_vote = CheckPlausible(generic);
   ASSERT_EQ(by_vote.size(), 1u);
@@ -238,10 +238,10 @@ TEST(PlausibilityTest, ScrambledShapeIsAWarning) {
   Eigen::MatrixX2d bad = p;
   bad.middleRows(48, 20).rowwise() += Eigen::RowVector2d(0, 90);  // mouth on the neck
   bad.middleRows(0, 17).rowwise() += Eigen::RowVector2d(0, 60);
-  const std::vector<PhotoShape> photos = {{"a", p, {}, true},
-                                          {"b", Similar(p, 0.9, 5, 3, 4), {}, true},
-                                          {"c", Similar(p, 1.2, -3, 9, 1), {}, true},
-                                          {"bad", bad, {}, true}};
+  const std::vector<PhotoShape> photos = {{"a", p, {}, true, {}},
+                                          {"b", Similar(p, 0.9, 5, 3, 4), {}, true, {}},
+                                          {"c", Similar(p, 1.2, -3, 9, 1), {}, true, {}},
+                                          {"bad", bad, {}, true, {}}};
   const std::vector<Finding> findings = CheckPlausible(photos);
   ASSERT_EQ(findings.size(), 1u);
   EXPECT_EQ(findings[0].photo, 3);
