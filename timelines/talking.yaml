@@ -1,6 +1,7 @@
 # A talking head: the built-in synthetic actor says two lines while turning its head.
 # The mouth follows the phonemes (espeak-ng); the voice is the MP4's AAC audio track.
-# The video lasts until the later of the last keyframe and the end of the speech.
+# No duration is written, so the video lasts until the later of the last keyframe (4.5 s)
+# and the end of the speech (about 7.2 s): the head holds its last pose while it talks on.
 #   omokage render timelines/talking.yaml -o talking.mp4
 format: omokage-timeline/1
 actor: builtin:synthetic
@@ -16,7 +17,7 @@ keyframes:
     pitch: 5
     expression: {smiling: 0.6, neutral: 0.4}   # smiling while talking stays partly smiling
     ease: ease-in-out
-  - time: 5.0
+  - time: 4.5
     yaw: 0
     expression: {neutral: 1}
 speech:
@@ -24,6 +25,6 @@ speech:
     text: "Hello, I am a virtual actor."
     voice: en
   - time: 2.8
-    text: "My mouth moves with every word I say."
+    text: "My mouth moves with every word I say, and the video lasts until I stop."
     voice: en-us
     rate: 160

@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
@@ -22,7 +25,8 @@ const char kUsage[] =
     "Renders a timeline to an MP4 (H.264, yuv420p, faststart).\n"
     "  -o OUT.mp4     output file (default: the timeline's `output:`, else TIMELINE.mp4)\n"
     "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
-    "                 the piece's timestamps start at 0, so pieces join without re-encoding:\n"
+    "                 the piece's timestamps start at 0 and its voice is cut to the same\n"
+    "                 frames, so pieces join without re-encoding:\n"
     "                 printf \"file '%%s'\\n\" part*.mp4 > list.txt\n"
     "                 ffmpeg -f concat -safe 0 -i list.txt -c copy whole.mp4\n"
     "  --threads N    synthesis threads (default: one per core)\n"
@@ -31,8 +35,7 @@ const char kUsage[] =
     "  --quiet        no progress on stderr\n"
     "Ctrl-C stops the render and leaves no output file (exit status 130).\n";
 
-int ParseFrameNumber(const std::string& text, const std::string& spec, int fallback) {
-  if (text.empty()) return fallback;
+int ParseFrameNumber(const std::string& text, const std::string& spec) {
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
   if (*end != '\0' || value < 0 || value > 1000000000L) {
@@ -42,17 +45,30 @@ int ParseFrameNumber(const std::string& text, const std::string& spec, int fallb
   return static_cast<int>(value);
 }
 
-/// "A:B", "A:" or ":B" -> [A, B) within [0, count).
-std::pair<int, int> ParseFrames(const std::string& spec, int count) {
+/// A `--frames` range as written: A:B, A: or :B (frame numbers; an end left out is open).
+struct FrameSpec {
+  std::string text;
+  std::optional<int> first, end;
+};
+
+FrameSpec ParseFrameSpec(const std::string& spec) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos) {
     throw InputError("--frames wants A:B (half-open: frames A to B-1), e.g. 0:300; got '" + spec +
                      "'");
   }
-  const int a = ParseFrameNumber(spec.substr(0, colon), spec, 0);
-  const int b = ParseFrameNumber(spec.substr(colon + 1), spec, count);
+  FrameSpec parsed{spec, std::nullopt, std::nullopt};
+  if (colon > 0) parsed.first = ParseFrameNumber(spec.substr(0, colon), spec);
+  if (colon + 1 < spec.size()) parsed.end = ParseFrameNumber(spec.substr(colon + 1), spec);
+  return parsed;
+}
+
+/// [A, B) within the video's `count` frames.
+std::pair<int, int> FrameRange(const FrameSpec& spec, int count) {
+  const int a = spec.first.value_or(0);
+  const int b = spec.end.value_or(count);
   if (a >= b || b > count) {
-    throw InputError("--frames " + spec + " is not a range within the video's " +
+    throw InputError("--frames " + spec.text + " is not a range within the video's " +
                      std::to_string(count) + " frames; give A:B with 0 <= A < B <= " +
                      std::to_string(count));
   }
@@ -108,8 +124,7 @@ int RunRender(const Args& argv) {
   job.output = args.Get("output").value_or(DefaultOutput(timeline));
   CheckOutputPath(job.output);
   job.encoder = EncoderFor(timeline, args);
-  std::tie(job.first_frame, job.end_frame) =
-      ParseFrames(args.Get("frames").value_or(":"), timeline.FrameCount());
+  const FrameSpec frame_spec = ParseFrameSpec(args.Get("frames").value_or(":"));
   if (auto threads = args.GetInt("threads")) {
     if (*threads < 1 || *threads > 256) {
       throw InputError("--threads wants 1..256, got " + std::to_string(*threads));
@@ -117,7 +132,10 @@ int RunRender(const Args& argv) {
     job.threads = *threads;
   }
   job.quiet = args.Has("quiet");
+  // The speech is spoken here, and the video's length depends on where it ends.
   const FrameRenderer frames(timeline);
+  std::tie(job.first_frame, job.end_frame) =
+      FrameRange(frame_spec, VideoLengthOf(frames).FrameCount());
   return RenderVideo(frames, job);
 }
 

@@ -6,6 +6,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/frame_renderer.h"
+#include "render/render_video.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
 #include "video/output_file.h"
@@ -16,7 +17,8 @@ namespace {
 const char kUsage[] =
     "usage: omokage still TIMELINE.yaml --time SEC -o OUT.png\n\n"
     "Writes the frame 'render' encodes at SEC seconds, before encoding: frame\n"
-    "round(SEC * fps) of the video (SEC from 0 to the timeline's duration).\n";
+    "round(SEC * fps) of the video. SEC runs from 0 to the end of the video: the\n"
+    "timeline's duration, or else the later of its last keyframe and the end of its speech.\n";
 
 }  // namespace
 
@@ -38,13 +40,14 @@ int RunStill(const Args& argv) {
     throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png name");
   }
   const Timeline timeline = LoadTimeline(args.positional[0]);
+  // The speech is spoken here, and the video's length depends on where it ends.
+  const FrameRenderer frames(timeline);
   int frame = 0;
   try {
-    frame = timeline.FrameAtTime(*seconds);
+    frame = VideoLengthOf(frames).FrameAtTime(*seconds);
   } catch (const InputError& e) {
     throw InputError("--time: " + e.detail());
   }
-  const FrameRenderer frames(timeline);
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const cv::Mat image = frames.Render(frame, threads);
   OutputFile out(*output);

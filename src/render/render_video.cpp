@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <exception>
 #include <map>
 #include <mutex>
 #include <optional>
-#include <cmath>
-#include <cstdio>
 #include <thread>
 #include <vector>
 
@@ -114,27 +114,36 @@ int SynthesisThreads(int requested) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-/// The timeline's audio from frame `first` on (a range's file starts there), if any.
-std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first) {
+/// The timeline's voice during frames [first, end), starting at frame `first` (a
+/// range's file starts there), if it has one.
+std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, int end) {
   const AudioTrack* full = frames.audio();
   if (!full) return std::nullopt;
+  const auto sample_at = [&](int frame) {
+    const double seconds = frames.timeline().FrameTime(frame);
+    return std::min(full->samples.size(),
+                    static_cast<size_t>(std::lround(seconds * full->sample_rate)));
+  };
   AudioTrack part;
   part.sample_rate = full->sample_rate;
-  const auto skip = std::min(full->samples.size(),
-                             static_cast<size_t>(std::lround(frames.timeline().FrameTime(first) *
-                                                             full->sample_rate)));
-  part.samples.assign(full->samples.begin() + static_cast<std::ptrdiff_t>(skip),
-                      full->samples.end());
+  part.samples.assign(full->samples.begin() + static_cast<std::ptrdiff_t>(sample_at(first)),
+                      full->samples.begin() + static_cast<std::ptrdiff_t>(sample_at(end)));
   return part;
 }
 
 }  // namespace
 
+VideoLength VideoLengthOf(const FrameRenderer& frames) {
+  const AudioTrack* voice = frames.audio();
+  const double voice_end = voice ? double(voice->samples.size()) / voice->sample_rate : 0;
+  return VideoLength(frames.timeline(), voice_end);
+}
+
 int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
   const int threads = SynthesisThreads(job.threads);
   const int total = job.end_frame - job.first_frame;
   OutputFile out(job.output);
-  const std::optional<AudioTrack> audio = AudioOfRange(frames, job.first_frame);
+  const std::optional<AudioTrack> audio = AudioOfRange(frames, job.first_frame, job.end_frame);
   Mp4Writer writer(out.temp_path(), job.encoder, audio ? &*audio : nullptr);
   ReorderQueue queue(job.first_frame, job.end_frame, threads * kFramesInFlightPerThread);
   Progress progress(Progress::StyleForStderr(job.quiet), total);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/frame_renderer.h"
+#include "timeline/video_length.h"
 #include "video/mp4_writer.h"
 
 namespace omokage {
@@ -19,13 +20,18 @@ struct RenderJob {
   bool quiet = false;    ///< no progress on stderr
 };
 
+/// How long the video of `frames` lasts: VideoLength's rule with the end of the
+/// timeline's voice. `render`, `still` and `--frames` all take the length from here.
+VideoLength VideoLengthOf(const FrameRenderer& frames);
+
 /// Frames in flight between synthesis and the encoder, per synthesis thread.
 inline constexpr int kFramesInFlightPerThread = 2;
 
 /// Renders `job`'s frames of `frames` to job.output; timestamps start at 0 at
-/// job.first_frame, so ranges rendered apart can be concatenated. The file appears only
-/// when complete. Returns 0, or 128 + the signal when SIGINT/SIGTERM arrived (after
-/// InstallInterruptHandlers), with nothing written at the destination.
+/// job.first_frame and the voice is cut to the same frames, so ranges rendered apart can
+/// be concatenated. The file appears only when complete. Returns 0, or 128 + the signal
+/// when SIGINT/SIGTERM arrived (after InstallInterruptHandlers), with nothing written at
+/// the destination.
 int RenderVideo(const FrameRenderer& frames, const RenderJob& job);
 
 }  // namespace omokage

@@ -12,11 +12,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
+#include "speech/yaml_node.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {
@@ -25,25 +27,12 @@ namespace {
 const std::vector<std::string> kKeys = {"time",  "text",  "voice", "rate",
                                         "pitch", "audio", "timing"};
 
-FileLoc Loc(const YAML::Node& node, const std::string& file) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return FileLoc{file};
-  return FileLoc{file, mark.line + 1, mark.column + 1};
-}
-
-std::string Shown(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "nothing";
-}
-
 void CheckKeys(const YAML::Node& entry, const std::string& file) {
   for (const auto& kv : entry) {
     const std::string key = kv.first.Scalar();
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
     const std::string guess = DidYouMean(key, kKeys);
-    throw InputError(Loc(kv.first, file),
+    throw InputError(YamlLoc(kv.first, file),
                      "unknown key '" + key + "' in a speech line" +
                          (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                          " (known keys: time, text, voice, rate, pitch, audio, timing)");
@@ -51,33 +40,27 @@ void CheckKeys(const YAML::Node& entry, const std::string& file) {
 }
 
 double Number(const YAML::Node& node, const std::string& key, const std::string& file) {
-  double value = NAN;
-  if (node.IsScalar()) {
-    const std::string& text = node.Scalar();
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') value = NAN;
+  const std::optional<double> value = YamlNumber(node);
+  if (!value) {
+    throw InputError(YamlLoc(node, file), key + " must be a number, got " + YamlShown(node));
   }
-  if (!std::isfinite(value)) {
-    throw InputError(Loc(node, file), key + " must be a number, got " + Shown(node));
-  }
-  return value;
+  return *value;
 }
 
 int Integer(const YAML::Node& node, const std::string& key, int lo, int hi,
             const std::string& file) {
   const double value = Number(node, key, file);
   if (value != std::floor(value) || value < lo || value > hi) {
-    throw InputError(Loc(node, file), key + " is " + Shown(node) +
-                                          "; it must be a whole number from " + std::to_string(lo) +
-                                          " to " + std::to_string(hi));
+    throw InputError(YamlLoc(node, file), key + " is " + YamlShown(node) +
+                                              "; it must be a whole number from " +
+                                              std::to_string(lo) + " to " + std::to_string(hi));
   }
   return static_cast<int>(value);
 }
 
 std::string Text(const YAML::Node& node, const std::string& key, const std::string& file) {
   if (!node.IsScalar()) {
-    throw InputError(Loc(node, file), key + " must be a text value, got " + Shown(node));
+    throw InputError(YamlLoc(node, file), key + " must be a text value, got " + YamlShown(node));
   }
   return node.Scalar();
 }
@@ -93,7 +76,7 @@ void ReadVoice(const YAML::Node& entry, const std::string& file, SpeechLine& lin
     line.voice = Text(entry["voice"], "voice", file);
     if (!EspeakHasVoice(line.voice)) {
       const std::string guess = DidYouMean(line.voice, EspeakVoiceNames());
-      throw InputError(Loc(entry["voice"], file),
+      throw InputError(YamlLoc(entry["voice"], file),
                        "unknown voice '" + line.voice + "'" +
                            (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                            " (an espeak-ng voice: en, en-us, en-gb, fr, de, es, it, ja, zh, ...)");
@@ -108,13 +91,13 @@ void ReadRecording(const YAML::Node& entry, const std::string& file, SpeechLine&
                    double* seconds, int* rate) {
   for (const char* key : {"voice", "rate", "pitch"}) {
     if (entry[key]) {
-      throw InputError(Loc(entry[key], file), std::string(key) +
-                                                  " applies to text lines only; remove it from "
-                                                  "this recorded (audio:) line");
+      throw InputError(YamlLoc(entry[key], file), std::string(key) +
+                                                      " applies to text lines only; remove it from "
+                                                      "this recorded (audio:) line");
     }
   }
   if (!entry["timing"]) {
-    throw InputError(Loc(entry, file),
+    throw InputError(YamlLoc(entry, file),
                      "a recorded line needs timing: FILE too (when each "
                      "phoneme or viseme is said; see the README)");
   }
@@ -124,17 +107,17 @@ void ReadRecording(const YAML::Node& entry, const std::string& file, SpeechLine&
   try {
     info = ReadWavInfo(line.audio_file);
   } catch (const InputError& e) {
-    throw InputError(Loc(entry["audio"], file), e.detail());
+    throw InputError(YamlLoc(entry["audio"], file), e.detail());
   }
   if (info.frames == 0) {
-    throw InputError(Loc(entry["audio"], file),
+    throw InputError(YamlLoc(entry["audio"], file),
                      "the WAV file " + line.audio_file + " is empty; record some speech");
   }
   try {
     ReadTimingFile(line.timing_file, info.Duration());
   } catch (const InputError& e) {
     if (!e.loc().file.empty()) throw;
-    throw InputError(Loc(entry["timing"], file), e.detail());
+    throw InputError(YamlLoc(entry["timing"], file), e.detail());
   }
   *seconds = info.Duration();
   *rate = info.sample_rate;
@@ -143,17 +126,17 @@ void ReadRecording(const YAML::Node& entry, const std::string& file, SpeechLine&
 SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* seconds, int* rate) {
   if (!entry.IsMap()) {
     throw InputError(
-        Loc(entry, file),
-        "a speech line must be a map like {time: 0.5, text: \"Hello\"}, got " + Shown(entry));
+        YamlLoc(entry, file),
+        "a speech line must be a map like {time: 0.5, text: \"Hello\"}, got " + YamlShown(entry));
   }
   CheckKeys(entry, file);
   SpeechLine line;
-  line.loc = Loc(entry, file);
+  line.loc = YamlLoc(entry, file);
   if (!entry["time"])
     throw InputError(line.loc, "a speech line needs time: SECONDS (when it starts)");
   line.time = Number(entry["time"], "time", file);
   if (line.time < 0) {
-    throw InputError(Loc(entry["time"], file),
+    throw InputError(YamlLoc(entry["time"], file),
                      "negative time " + entry["time"].Scalar() + "; speech starts at 0 s or later");
   }
   const bool text = static_cast<bool>(entry["text"]);
@@ -170,7 +153,7 @@ SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* se
   if (text) {
     line.text = Text(entry["text"], "text", file);
     if (line.text.find_first_not_of(" \t\r\n") == std::string::npos) {
-      throw InputError(Loc(entry["text"], file),
+      throw InputError(YamlLoc(entry["text"], file),
                        "empty text; write what is said, or remove the line");
     }
     ReadVoice(entry, file, line);
@@ -185,9 +168,9 @@ SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* se
 std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::string& file) {
   if (!speech.IsDefined() || speech.IsNull()) return {};
   if (!speech.IsSequence()) {
-    throw InputError(
-        Loc(speech, file),
-        "speech must be a list of lines like - {time: 0.5, text: \"Hello\"}, got " + Shown(speech));
+    throw InputError(YamlLoc(speech, file),
+                     "speech must be a list of lines like - {time: 0.5, text: \"Hello\"}, got " +
+                         YamlShown(speech));
   }
   struct Parsed {
     SpeechLine line;
@@ -203,12 +186,12 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
     if (recording_rate == 0) {
       recording_rate = rate;
     } else if (rate != recording_rate) {
-      throw InputError(Loc(entry["audio"], file), "the WAV file " + parsed.back().line.audio_file +
-                                                      " is at " + std::to_string(rate) +
-                                                      " Hz but an earlier recording is at " +
-                                                      std::to_string(recording_rate) +
-                                                      " Hz; convert it, e.g. ffmpeg -i IN -ar " +
-                                                      std::to_string(recording_rate) + " OUT.wav");
+      throw InputError(YamlLoc(entry["audio"], file),
+                       "the WAV file " + parsed.back().line.audio_file + " is at " +
+                           std::to_string(rate) + " Hz but an earlier recording is at " +
+                           std::to_string(recording_rate) +
+                           " Hz; convert it, e.g. ffmpeg -i IN -ar " +
+                           std::to_string(recording_rate) + " OUT.wav");
     }
   }
   std::stable_sort(parsed.begin(), parsed.end(),

@@ -1,5 +1,6 @@
 #include "speech/timing_file.h"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -15,6 +16,16 @@ int ColumnOf(const std::string& line, const std::string& token, size_t from = 0)
   return at == std::string::npos ? 1 : static_cast<int>(at) + 1;
 }
 
+// `line` without its comment: a '#' that starts a word starts one. A '#' inside a word is
+// part of it, as in espeak-ng's mnemonics a#, I# and e#.
+std::string WithoutComment(const std::string& line) {
+  for (size_t at = line.find('#'); at != std::string::npos; at = line.find('#', at + 1)) {
+    const bool starts_word = at == 0 || std::isspace(static_cast<unsigned char>(line[at - 1]));
+    if (starts_word) return line.substr(0, at);
+  }
+  return line;
+}
+
 }  // namespace
 
 std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_seconds) {
@@ -27,7 +38,7 @@ std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_sec
   std::vector<PhonemeEvent> events;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    const std::string content = line.substr(0, line.find('#'));
+    const std::string content = WithoutComment(line);
     std::istringstream fields(content);
     std::string time_text, symbol, extra;
     if (!(fields >> time_text)) continue;  // blank or comment

@@ -1,6 +1,7 @@
 // Timing files: when each phoneme or viseme of a recorded WAV is said.
 //
-// Format (text, one entry a line; '#' starts a comment; blank lines are ignored):
+// Format (text, one entry a line; a '#' at the start of a word starts a comment, so
+// mnemonics such as a# keep theirs; blank lines are ignored):
 //
 //     # seconds from the start of the WAV, then a viseme name or an espeak-ng phoneme
 //     0.00  rest

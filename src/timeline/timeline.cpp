@@ -163,6 +163,21 @@ void ReadBackground(const YamlReader& r, const YAML::Node& node, Timeline& t,
   if (node["color"]) colour = r.Colour(node["color"], "background color");
 }
 
+// A written duration cuts speech that runs past it; a line starting at or after the end
+// would not be heard at all, which is more likely a slip than a wish.
+void CheckSpeechStartsBeforeTheEnd(const Timeline& t) {
+  if (!t.duration) return;
+  for (const SpeechLine& line : t.speech) {
+    if (line.time < *t.duration) continue;
+    std::ostringstream os;
+    os << "this line starts at " << line.time << " s, when the video has ended (duration "
+       << *t.duration << " s at " << t.duration_loc
+       << "); start it earlier, or lengthen or remove the duration (without one, the video "
+          "lasts until the speech ends)";
+    throw InputError(line.loc, os.str());
+  }
+}
+
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
@@ -180,26 +195,6 @@ const std::vector<std::string>& X264Presets() {
                                                    "slow",      "slower",    "veryslow",
                                                    "placebo"};
   return presets;
-}
-
-double Timeline::Duration() const {
-  return duration ? *duration : keyframes.back().time;
-}
-
-int Timeline::FrameCount() const {
-  return std::max(1, static_cast<int>(std::lround(Duration() * video.fps)));
-}
-
-int Timeline::FrameAtTime(double seconds) const {
-  const int count = FrameCount();
-  const double end = std::max(Duration(), FrameTime(count - 1));
-  if (!(seconds >= 0) || seconds > end + 1e-9) {
-    std::ostringstream os;
-    os << "time " << seconds << " s is outside the video, which lasts " << Duration()
-       << " s; give a time from 0 to " << end;
-    throw InputError(os.str());
-  }
-  return std::min(count - 1, static_cast<int>(std::lround(seconds * video.fps)));
 }
 
 std::ostream& operator<<(std::ostream& os, const VideoSettings& v) {
@@ -252,6 +247,7 @@ Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
     }
   }
   if (root["speech"]) t.speech = ParseSpeechLines(root["speech"], file);
+  CheckSpeechStartsBeforeTheEnd(t);
   return t;
 }
 

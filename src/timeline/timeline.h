@@ -50,7 +50,7 @@ struct Timeline {
   FileLoc actor_loc;
   VideoSettings video;
   std::string output;      ///< resolved path, empty when not given
-  std::optional<double> duration;  ///< seconds, when written
+  std::optional<double> duration;  ///< seconds, when written (see VideoLength)
   FileLoc duration_loc;
   bool smooth = false;     ///< angles and framing through a smooth curve (see Track)
   std::string background_image;  ///< resolved path, empty for a plain colour
@@ -58,15 +58,9 @@ struct Timeline {
   std::vector<Keyframe> keyframes;  ///< at least one, strictly increasing times
   std::vector<SpeechLine> speech;
 
-  /// `duration:` when given, else the last keyframe's time (seconds).
-  double Duration() const;
-  /// Frames in the video: round(Duration() * fps), at least 1.
-  int FrameCount() const;
-  /// Frame i is shown at i / fps seconds.
+  /// Frame i is shown at i / fps seconds. How many frames there are depends on the
+  /// speech too: see VideoLength (timeline/video_length.h).
   double FrameTime(int frame) const { return frame / video.fps; }
-  /// The frame `still --time` makes: round(seconds * fps), the last frame for times in
-  /// (its time, Duration()]; InputError for times outside [0, Duration()].
-  int FrameAtTime(double seconds) const;
 };
 std::ostream& operator<<(std::ostream& os, const VideoSettings& video);
 

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "speech/yaml_node.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {
@@ -15,20 +17,9 @@ std::string Joined(const std::vector<std::string>& words) {
   return s;
 }
 
-std::string Shown(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "nothing";
-}
-
 }  // namespace
 
-FileLoc YamlReader::Loc(const YAML::Node& node) const {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return FileLoc{file_};
-  return FileLoc{file_, mark.line + 1, mark.column + 1};
-}
+FileLoc YamlReader::Loc(const YAML::Node& node) const { return YamlLoc(node, file_); }
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& what_and_fix) const {
   throw InputError(Loc(node), what_and_fix);
@@ -36,7 +27,7 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& what_and_fix) c
 
 void YamlReader::CheckMap(const YAML::Node& node, const std::string& what,
                           const std::vector<std::string>& known) const {
-  if (!node.IsMap()) Fail(node, what + " must be a map of key: value, got " + Shown(node));
+  if (!node.IsMap()) Fail(node, what + " must be a map of key: value, got " + YamlShown(node));
   for (const auto& entry : node) {
     const std::string key = entry.first.Scalar();
     bool ok = false;
@@ -55,14 +46,9 @@ void YamlReader::CheckMap(const YAML::Node& node, const std::string& what,
 
 double YamlReader::Number(const YAML::Node& node, const std::string& key, double lo,
                           double hi) const {
-  double value = NAN;
-  if (node.IsScalar()) {
-    const std::string& text = node.Scalar();
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') value = NAN;
-  }
-  if (!std::isfinite(value)) Fail(node, key + " must be a number, got " + Shown(node));
+  const std::optional<double> number = YamlNumber(node);
+  if (!number) Fail(node, key + " must be a number, got " + YamlShown(node));
+  const double value = *number;
   if (value < lo || value > hi) {
     std::ostringstream os;
     os << key << " is " << value << "; it must be between " << lo << " and " << hi;
@@ -73,13 +59,15 @@ double YamlReader::Number(const YAML::Node& node, const std::string& key, double
 
 int YamlReader::Integer(const YAML::Node& node, const std::string& key, int lo, int hi) const {
   const double value = Number(node, key, lo, hi);
-  if (value != std::floor(value)) Fail(node, key + " must be a whole number, got " + Shown(node));
+  if (value != std::floor(value)) {
+    Fail(node, key + " must be a whole number, got " + YamlShown(node));
+  }
   return static_cast<int>(value);
 }
 
 std::string YamlReader::String(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar() || node.Scalar().empty()) {
-    Fail(node, key + " must be a text value, got " + Shown(node));
+    Fail(node, key + " must be a text value, got " + YamlShown(node));
   }
   return node.Scalar();
 }
@@ -90,12 +78,12 @@ bool YamlReader::Bool(const YAML::Node& node, const std::string& key) const {
     if (s == "true" || s == "yes" || s == "on") return true;
     if (s == "false" || s == "no" || s == "off") return false;
   }
-  Fail(node, key + " must be true or false, got " + Shown(node));
+  Fail(node, key + " must be true or false, got " + YamlShown(node));
 }
 
 Eigen::Vector2d YamlReader::Pair(const YAML::Node& node, const std::string& key) const {
   if (!node.IsSequence() || node.size() != 2) {
-    Fail(node, key + " must be a pair [x, y], got " + Shown(node));
+    Fail(node, key + " must be a pair [x, y], got " + YamlShown(node));
   }
   return {Number(node[0], key + " x", -1e6, 1e6), Number(node[1], key + " y", -1e6, 1e6)};
 }
@@ -116,7 +104,7 @@ Eigen::Vector3d YamlReader::Colour(const YAML::Node& node, const std::string& ke
       return {double(r), double(g), double(b)};
     }
   }
-  Fail(node, fix + ", got " + Shown(node));
+  Fail(node, fix + ", got " + YamlShown(node));
 }
 
 }  // namespace omokage

@@ -11,9 +11,7 @@ extern "C" {
 #include <string>
 
 #include "util/error.h"
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
 #include "video/audio_stream.h"
-#endif
 
 namespace omokage {
 namespace {
@@ -59,9 +57,7 @@ struct Mp4Writer::Impl {
   AVStream* stream = nullptr;  // owned by format
   std::string path;
   bool header_written = false;
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
-  std::unique_ptr<AudioStream> audio;
-#endif
+  std::unique_ptr<AudioStream> audio;  // null without an audio track
 };
 
 std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
@@ -106,7 +102,7 @@ std::unique_ptr<AVCodecContext, CodecDeleter> OpenEncoder(const EncoderSettings&
 }  // namespace
 
 Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
-                     [[maybe_unused]] const AudioTrack* audio)
+                     const AudioTrack* audio)
     : settings_(settings), impl_(std::make_unique<Impl>()) {
   // libx264 and the muxer report their settings and statistics at the default level;
   // the program's own progress is enough.
@@ -125,9 +121,7 @@ Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
   m.stream->avg_frame_rate = m.codec->framerate;
   Check(avcodec_parameters_from_context(m.stream->codecpar, m.codec.get()),
         "cannot copy the encoder parameters to the stream");
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
   if (audio) m.audio = std::make_unique<AudioStream>(m.format.get(), *audio);
-#endif
   Check(avio_open(&m.format->pb, path.c_str(), AVIO_FLAG_WRITE), "cannot write " + path);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);  // moov before mdat: plays while loading
@@ -135,9 +129,7 @@ Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
   av_dict_free(&options);
   Check(header, "cannot write the MP4 header to " + path);
   m.header_written = true;
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
   if (m.audio) m.audio->Open();
-#endif
 
   m.frame.reset(av_frame_alloc());
   m.packet.reset(av_packet_alloc());
@@ -163,9 +155,7 @@ void Mp4Writer::WriteBgr(const std::uint8_t* bgr, int stride) {
   sws_scale(m.sws.get(), src, src_stride, 0, settings_.height, m.frame->data, m.frame->linesize);
   m.frame->pts = next_pts_++;
   Encode(false);
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
   if (m.audio) m.audio->WriteUntil(next_pts_ / settings_.fps);
-#endif
 }
 
 void Mp4Writer::Encode(bool flush) {
@@ -188,9 +178,7 @@ void Mp4Writer::Encode(bool flush) {
 void Mp4Writer::Finish() {
   Impl& m = *impl_;
   Encode(true);
-#ifdef OMOKAGE_HAS_AUDIO_STREAM
   if (m.audio) m.audio->Finish(next_pts_ / settings_.fps);
-#endif
   Check(av_write_trailer(m.format.get()), "cannot finish " + m.path + " (disk full?)");
   Check(avio_closep(&m.format->pb), "cannot close " + m.path);
 }

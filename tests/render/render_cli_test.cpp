@@ -14,59 +14,15 @@
 #include <thread>
 
 #include "../video/mp4_probe.h"
+#include "render_cli.h"
 
 namespace omokage {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string err;
-};
-
-class RenderCliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("omokage-render-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-
-  Result Run(const std::string& args) {
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(OMOKAGE_BINARY) + " " + args + " 2> " + err;
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(err);
-    std::stringstream s;
-    s << in.rdbuf();
-    r.err = s.str();
-    fs::remove(err);
-    return r;
-  }
-
-  // Files in the test folder other than `keep`.
-  std::vector<std::string> Files() {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) {
-      if (e.path().extension() != ".yaml") names.push_back(e.path().filename().string());
-    }
-    return names;
-  }
-
-  fs::path dir_;
-};
+using RenderCliTest = testing::RenderCliFixture;
+using testing::Result;
 
 const char kSmall[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic

@@ -5,6 +5,7 @@
 
 #include "render/check_timeline.h"
 #include "render/frame_renderer.h"
+#include "render/render_video.h"
 #include "timeline/timeline.h"
 
 namespace omokage {
@@ -19,9 +20,10 @@ TEST(TimelinesTest, EveryShippedTimelineChecksAndRenders) {
     SCOPED_TRACE(path);
     ASSERT_NO_THROW(CheckTimelineFile(path));
     const Timeline t = LoadTimeline(path);
-    EXPECT_GE(t.Duration(), 5);
     const FrameRenderer frames(t);
-    const cv::Mat mid = frames.Render(t.FrameCount() / 2, 2);
+    const VideoLength length = VideoLengthOf(frames);
+    EXPECT_GE(length.seconds(), 5);
+    const cv::Mat mid = frames.Render(length.FrameCount() / 2, 2);
     EXPECT_EQ(mid.cols, t.video.width);
     EXPECT_EQ(mid.rows, t.video.height);
     ++count;

@@ -5,9 +5,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "speech/timing_file.h"
 #include "speech/wav_file.h"
+#include "speech/yaml_node.h"
 #include "speech_test_util.h"
 
 namespace omokage {
@@ -169,6 +174,35 @@ TEST_F(SpeechLineTest, TimingFileErrorsPointIntoTheTimingFile) {
   Write("t.txt", "0.0 rest extra\n");
   e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
   EXPECT_EQ(e.loc().column, 10);
+}
+
+TEST_F(SpeechLineTest, TimingFileCommentsStartAtAWordButMnemonicsKeepTheirHash) {
+  const std::string timing =
+      Write("t.txt", "# espeak-ng's own symbols\n0.0 a# # the a of 'about'\n0.2 I#\n0.3 m #lips\n");
+  const std::vector<PhonemeEvent> events = ReadTimingFile(timing, 1.0);
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0].phoneme, "a#");
+  EXPECT_EQ(events[1].phoneme, "I#");
+  EXPECT_EQ(events[2].phoneme, "m");
+  EXPECT_DOUBLE_EQ(events[0].end, 0.2);
+  EXPECT_DOUBLE_EQ(events[2].end, 1.0);
+}
+
+// The one number reader of every YAML file (speech lines and the timeline around them).
+TEST(YamlNumberTest, OnlyWholeFiniteNumbers) {
+  for (const auto& [text, value] : std::vector<std::pair<std::string, double>>{
+           {"2", 2}, {"-0.5", -0.5}, {"1e3", 1000}, {"+4.25", 4.25}}) {
+    const std::optional<double> read = YamlNumber(YAML::Load(text));
+    ASSERT_TRUE(read.has_value()) << text;
+    EXPECT_EQ(*read, value) << text;
+  }
+  for (const char* text : {"abc", "1.5x", "inf", "nan", "\"\"", "[1, 2]", "{a: 1}", "~"}) {
+    EXPECT_FALSE(YamlNumber(YAML::Load(text)).has_value()) << text;
+  }
+  const YAML::Node doc = YAML::Load("a: 1\nb:   oops\n");
+  EXPECT_EQ(YamlLoc(doc["b"], "f.yaml").ToString(), "f.yaml:2:6");
+  EXPECT_EQ(YamlShown(doc["b"]), "'oops'");
+  EXPECT_EQ(YamlShown(YAML::Load("[1]")), "a list");
 }
 
 TEST_F(SpeechLineTest, NotAListIsAnError) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "timeline/timeline_sampler.h"
+#include "timeline/video_length.h"
 
 namespace omokage {
 namespace {
@@ -61,8 +62,8 @@ keyframes:
   EXPECT_EQ(t.video.preset, "fast");
   EXPECT_EQ(t.output, "dir/out/demo.mp4");  // relative to the timeline
   ASSERT_EQ(t.keyframes.size(), 2u);
-  EXPECT_EQ(t.Duration(), 2.0);
-  EXPECT_EQ(t.FrameCount(), 50);
+  EXPECT_EQ(VideoLength(t, 0).seconds(), 2.0);
+  EXPECT_EQ(VideoLength(t, 0).FrameCount(), 50);
 
   const TimelineSampler s(t, kExpressions);
   const Easing in_out = Easing::Parse("ease-in-out");
@@ -99,19 +100,47 @@ TEST(TimelineTest, DefaultsWhenNothingIsSet) {
   EXPECT_EQ(st.pose.yaw, 0);
   EXPECT_EQ(st.expression_weights, Eigen::Vector3d(1, 0, 0));
   EXPECT_EQ(st.scale, 1);
-  EXPECT_EQ(t.FrameCount(), 1);
+  EXPECT_EQ(VideoLength(t, 0).FrameCount(), 1);
 }
 
 TEST(TimelineTest, DurationAndFrameTimes) {
   const Timeline t = ParseTimeline(Header() + "duration: 3.05\nkeyframes:\n  - {time: 1}\n",
                                    "t.yaml");
-  EXPECT_EQ(t.FrameCount(), 31);  // round(3.05 * 10)
+  const VideoLength length(t, 0);
+  EXPECT_EQ(length.FrameCount(), 31);  // round(3.05 * 10)
   EXPECT_DOUBLE_EQ(t.FrameTime(7), 0.7);
-  EXPECT_EQ(t.FrameAtTime(0.74), 7);
-  EXPECT_EQ(t.FrameAtTime(0.76), 8);
-  EXPECT_EQ(t.FrameAtTime(3.05), 30);  // the end of the video shows the last frame
-  EXPECT_THROW(t.FrameAtTime(3.2), InputError);
-  EXPECT_THROW(t.FrameAtTime(-0.1), InputError);
+  EXPECT_EQ(length.FrameAtTime(0.74), 7);
+  EXPECT_EQ(length.FrameAtTime(0.76), 8);
+  EXPECT_EQ(length.FrameAtTime(3.05), 30);  // the end of the video shows the last frame
+  EXPECT_THROW(length.FrameAtTime(3.2), InputError);
+  EXPECT_THROW(length.FrameAtTime(-0.1), InputError);
+}
+
+TEST(TimelineTest, SpeechPastTheLastKeyframeLengthensTheVideoUnlessADurationIsWritten) {
+  const std::string keyframes = "keyframes:\n  - {time: 0}\n  - {time: 1.5}\n";
+  const Timeline open = ParseTimeline(Header() + keyframes, "t.yaml");
+  EXPECT_EQ(VideoLength(open, 0).seconds(), 1.5);
+  EXPECT_EQ(VideoLength(open, 1.2).seconds(), 1.5);  // speech ends before the last keyframe
+  const VideoLength extended(open, 2.34);
+  EXPECT_EQ(extended.seconds(), 2.34);
+  EXPECT_EQ(extended.FrameCount(), 23);  // round(23.4)
+  EXPECT_EQ(extended.FrameAtTime(2.0), 20);
+  EXPECT_EQ(extended.FrameAtTime(2.34), 22);
+  EXPECT_THROW(extended.FrameAtTime(2.4), InputError);
+
+  const Timeline fixed = ParseTimeline(Header() + "duration: 1.8\n" + keyframes, "t.yaml");
+  const VideoLength cut(fixed, 2.34);  // the written duration cuts the speech
+  EXPECT_EQ(cut.seconds(), 1.8);
+  EXPECT_EQ(cut.FrameCount(), 18);
+  EXPECT_THROW(cut.FrameAtTime(2.0), InputError);
+}
+
+TEST(TimelineTest, SpeechStartingAfterAWrittenDurationIsAnError) {
+  const std::string h = Header() + "duration: 2\nkeyframes:\n  - {time: 0}\n";  // six lines
+  ExpectError(h + "speech:\n  - {time: 0.5, text: hi}\n  - {time: 2, text: late}\n", 9, 5,
+              "when the video has ended (duration 2 s at t.yaml:4:11)");
+  EXPECT_NO_THROW(ParseTimeline(h + "speech:\n  - {time: 1.9, text: \"runs past the end\"}\n",
+                                "t.yaml"));
 }
 
 TEST(TimelineTest, FramingAndBackground) {

@@ -14,6 +14,8 @@ extern "C" {
 #include <string>
 #include <vector>
 
+#include "mp4_probe.h"
+
 namespace omokage {
 namespace {
 
@@ -63,62 +65,8 @@ void WriteMp4(const std::string& path, const AudioTrack& track, double step, dou
   avformat_free_context(format);
 }
 
-struct Decoded {
-  int audio_streams = 0;
-  int other_streams = 0;
-  std::string codec;
-  int sample_rate = 0;
-  double container_seconds = 0;
-  std::vector<float> samples;  // first channel
-};
-
-Decoded Decode(const std::string& path) {
-  Decoded d;
-  AVFormatContext* format = nullptr;
-  if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) return d;
-  avformat_find_stream_info(format, nullptr);
-  int index = -1;
-  for (unsigned i = 0; i < format->nb_streams; ++i) {
-    if (format->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_AUDIO) {
-      ++d.audio_streams;
-      index = static_cast<int>(i);
-    } else {
-      ++d.other_streams;
-    }
-  }
-  d.container_seconds = format->duration / double(AV_TIME_BASE);
-  if (index >= 0) {
-    const AVCodecParameters* par = format->streams[index]->codecpar;
-    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
-    d.codec = codec->name;
-    d.sample_rate = par->sample_rate;
-    AVCodecContext* c = avcodec_alloc_context3(codec);
-    avcodec_parameters_to_context(c, par);
-    avcodec_open2(c, codec, nullptr);
-    AVPacket* packet = av_packet_alloc();
-    AVFrame* frame = av_frame_alloc();
-    auto drain = [&] {
-      while (avcodec_receive_frame(c, frame) >= 0) {
-        const auto* plane = reinterpret_cast<const float*>(frame->extended_data[0]);
-        d.samples.insert(d.samples.end(), plane, plane + frame->nb_samples);
-      }
-    };
-    while (av_read_frame(format, packet) >= 0) {
-      if (packet->stream_index == index && avcodec_send_packet(c, packet) >= 0) drain();
-      av_packet_unref(packet);
-    }
-    avcodec_send_packet(c, nullptr);
-    drain();
-    av_frame_free(&frame);
-    av_packet_free(&packet);
-    avcodec_free_context(&c);
-  }
-  avformat_close_input(&format);
-  return d;
-}
-
 // Time (seconds) of the first decoded sample louder than `level`.
-double Onset(const Decoded& d, float level) {
+double Onset(const testing::ProbedAudio& d, float level) {
   for (size_t i = 0; i < d.samples.size(); ++i) {
     if (std::abs(d.samples[i]) > level) return double(i) / d.sample_rate;
   }
@@ -129,13 +77,13 @@ TEST_F(AudioStreamTest, RoundTripKeepsDurationAndTiming) {
   const std::string path = (dir_ / "tone.mp4").string();
   const AudioTrack track = ToneBurst(22050, 2.0, 0.5, 0.3);
   WriteMp4(path, track, 1.0 / 30, 2.0);
-  const Decoded d = Decode(path);
-  EXPECT_EQ(d.audio_streams, 1);
-  EXPECT_EQ(d.other_streams, 0);
+  const testing::ProbedAudio d = testing::ProbeAudio(path);
+  EXPECT_EQ(d.streams.audio, 1);
+  EXPECT_EQ(d.streams.video + d.streams.other, 0);
   EXPECT_EQ(d.codec, "aac");
   ASSERT_GT(d.sample_rate, 0);
   // Within one AAC frame (1024 samples) of the track's 2 s.
-  EXPECT_NEAR(double(d.samples.size()) / d.sample_rate, 2.0, 1024.0 / d.sample_rate);
+  EXPECT_NEAR(d.DecodedSeconds(), 2.0, 1024.0 / d.sample_rate);
   EXPECT_NEAR(d.container_seconds, 2.0, 1024.0 / d.sample_rate);
   // The burst starts at 0.5 s in the file too (sync): within 5 ms.
   EXPECT_NEAR(Onset(d, 0.1f), 0.5, 0.005);
@@ -145,10 +93,10 @@ TEST_F(AudioStreamTest, ResamplesRatesTheEncoderDoesNotTake) {
   const std::string path = (dir_ / "odd-rate.mp4").string();
   const AudioTrack track = ToneBurst(30000, 1.5, 1.0, 0.2);
   WriteMp4(path, track, 0.04, 1.5);
-  const Decoded d = Decode(path);
-  ASSERT_EQ(d.audio_streams, 1);
+  const testing::ProbedAudio d = testing::ProbeAudio(path);
+  ASSERT_EQ(d.streams.audio, 1);
   EXPECT_TRUE(d.sample_rate == 48000 || d.sample_rate == 44100) << d.sample_rate;
-  EXPECT_NEAR(double(d.samples.size()) / d.sample_rate, 1.5, 1024.0 / d.sample_rate);
+  EXPECT_NEAR(d.DecodedSeconds(), 1.5, 1024.0 / d.sample_rate);
   EXPECT_NEAR(Onset(d, 0.1f), 1.0, 0.005);
 }
 
@@ -157,19 +105,19 @@ TEST_F(AudioStreamTest, FinishCutsTheTrackAtTheEnd) {
   // A tone all along: the cut must remove what lies after 0.8 s.
   const AudioTrack track = ToneBurst(22050, 3.0, 0.0, 3.0);
   WriteMp4(path, track, 0.1, 0.8);
-  const Decoded d = Decode(path);
-  ASSERT_EQ(d.audio_streams, 1);
-  EXPECT_NEAR(double(d.samples.size()) / d.sample_rate, 0.8, 1024.0 / d.sample_rate);
+  const testing::ProbedAudio d = testing::ProbeAudio(path);
+  ASSERT_EQ(d.streams.audio, 1);
+  EXPECT_NEAR(d.DecodedSeconds(), 0.8, 1024.0 / d.sample_rate);
 }
 
 TEST_F(AudioStreamTest, TrackShorterThanVideoEndsWithTheTrack) {
   const std::string path = (dir_ / "short.mp4").string();
   const AudioTrack track = ToneBurst(44100, 0.5, 0.1, 0.2);
   WriteMp4(path, track, 1.0 / 25, 2.0);
-  const Decoded d = Decode(path);
-  ASSERT_EQ(d.audio_streams, 1);
+  const testing::ProbedAudio d = testing::ProbeAudio(path);
+  ASSERT_EQ(d.streams.audio, 1);
   EXPECT_EQ(d.sample_rate, 44100);
-  EXPECT_NEAR(double(d.samples.size()) / d.sample_rate, 0.5, 1024.0 / d.sample_rate);
+  EXPECT_NEAR(d.DecodedSeconds(), 0.5, 1024.0 / d.sample_rate);
   // Decoded audio is finite and in range: no NaN reaches the file.
   for (float s : d.samples) ASSERT_TRUE(std::isfinite(s) && std::abs(s) <= 1.5f);
 }

@@ -1,5 +1,6 @@
-// Test helper: decodes an MP4 with libavformat/libavcodec (the real thing, no mocks)
-// and lists its top-level boxes. Header-only, so other stages' tests can include it.
+// Test helper: decodes an MP4's video or audio with libavformat/libavcodec (the real
+// thing, no mocks) and lists its top-level boxes. Header-only, so other stages' tests
+// can include it.
 #pragma once
 
 extern "C" {
@@ -23,37 +24,127 @@ struct DecodedFrame {
   std::vector<std::uint8_t> bgr;  ///< height rows of width BGR pixels, packed
 };
 
+/// How many streams of each kind a file has.
+struct StreamCounts {
+  int video = 0;
+  int audio = 0;
+  int other = 0;
+};
+
 struct ProbedVideo {
+  StreamCounts streams;
   std::string codec;       ///< e.g. "h264"
   std::string pixel_format;  ///< e.g. "yuv420p"
   int width = 0, height = 0;
   double duration = 0;     ///< seconds (container)
   double frame_rate = 0;   ///< avg_frame_rate
-  bool has_audio = false;
-  std::string audio_codec;
   std::vector<DecodedFrame> frames;  ///< in presentation order
 };
 
+struct ProbedAudio {
+  StreamCounts streams;
+  std::string codec;           ///< of the first audio stream, e.g. "aac"
+  int sample_rate = 0;         ///< Hz
+  double container_seconds = 0;  ///< the whole file's duration
+  double stream_seconds = 0;     ///< the audio stream's duration as the file states it (its
+                                 ///< edit list hides the encoder's priming and padding)
+  std::vector<float> samples;  ///< the first audio stream decoded (first channel); libav
+                               ///< drops the encoder's priming but keeps the last frame's
+                               ///< padding, so this may run up to 1024 samples long
+
+  double DecodedSeconds() const {
+    return sample_rate > 0 ? double(samples.size()) / sample_rate : 0;
+  }
+};
+
+/// An open input file, closed on destruction. Throws std::runtime_error.
+class OpenedMp4 {
+ public:
+  explicit OpenedMp4(const std::string& path) {
+    if (avformat_open_input(&format_, path.c_str(), nullptr, nullptr) < 0) {
+      throw std::runtime_error("cannot open " + path);
+    }
+    if (avformat_find_stream_info(format_, nullptr) < 0) {
+      avformat_close_input(&format_);
+      throw std::runtime_error("no stream info in " + path);
+    }
+  }
+  ~OpenedMp4() { avformat_close_input(&format_); }
+  OpenedMp4(const OpenedMp4&) = delete;
+  OpenedMp4& operator=(const OpenedMp4&) = delete;
+
+  AVFormatContext* get() const { return format_; }
+
+  StreamCounts Counts() const {
+    StreamCounts counts;
+    for (unsigned i = 0; i < format_->nb_streams; ++i) {
+      const AVMediaType type = format_->streams[i]->codecpar->codec_type;
+      if (type == AVMEDIA_TYPE_VIDEO) {
+        ++counts.video;
+      } else if (type == AVMEDIA_TYPE_AUDIO) {
+        ++counts.audio;
+      } else {
+        ++counts.other;
+      }
+    }
+    return counts;
+  }
+
+ private:
+  AVFormatContext* format_ = nullptr;
+};
+
+/// Decodes the first audio stream of `path` (the file may have no video). Throws
+/// std::runtime_error when the file cannot be read; no audio stream gives no samples.
+inline ProbedAudio ProbeAudio(const std::string& path) {
+  const OpenedMp4 file(path);
+  AVFormatContext* fmt = file.get();
+  ProbedAudio out;
+  out.streams = file.Counts();
+  out.container_seconds = fmt->duration > 0 ? fmt->duration / double(AV_TIME_BASE) : 0;
+  const int ai = av_find_best_stream(fmt, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
+  if (ai < 0) return out;
+  const AVStream* stream = fmt->streams[ai];
+  if (stream->duration > 0) out.stream_seconds = stream->duration * av_q2d(stream->time_base);
+  const AVCodecParameters* par = stream->codecpar;
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  if (codec == nullptr) throw std::runtime_error("no decoder for the audio of " + path);
+  out.codec = codec->name;
+  out.sample_rate = par->sample_rate;
+  AVCodecContext* dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(dec, par);
+  if (avcodec_open2(dec, codec, nullptr) < 0) {
+    avcodec_free_context(&dec);
+    throw std::runtime_error("cannot open the audio decoder");
+  }
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto drain = [&] {
+    while (avcodec_receive_frame(dec, frame) >= 0) {
+      const auto* plane = reinterpret_cast<const float*>(frame->extended_data[0]);
+      out.samples.insert(out.samples.end(), plane, plane + frame->nb_samples);
+    }
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == ai && avcodec_send_packet(dec, pkt) >= 0) drain();
+    av_packet_unref(pkt);
+  }
+  avcodec_send_packet(dec, nullptr);
+  drain();
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  return out;
+}
+
 /// Decodes every video frame of `path` (converted to BGR). Throws std::runtime_error.
 inline ProbedVideo ProbeVideo(const std::string& path) {
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) {
-    throw std::runtime_error("cannot open " + path);
-  }
-  struct Closer {
-    AVFormatContext*& f;
-    ~Closer() { avformat_close_input(&f); }
-  } closer{fmt};
-  if (avformat_find_stream_info(fmt, nullptr) < 0) throw std::runtime_error("no stream info");
+  const OpenedMp4 file(path);
+  AVFormatContext* fmt = file.get();
   const int vi = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (vi < 0) throw std::runtime_error("no video stream");
   ProbedVideo out;
-  for (unsigned i = 0; i < fmt->nb_streams; ++i) {
-    if (fmt->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_AUDIO) {
-      out.has_audio = true;
-      out.audio_codec = avcodec_get_name(fmt->streams[i]->codecpar->codec_id);
-    }
-  }
+  out.streams = file.Counts();
   AVStream* st = fmt->streams[vi];
   out.codec = avcodec_get_name(st->codecpar->codec_id);
   const char* pf = av_get_pix_fmt_name(static_cast<AVPixelFormat>(st->codecpar->format));

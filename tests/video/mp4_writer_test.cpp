@@ -70,7 +70,8 @@ TEST_F(Mp4WriterTest, WritesH264Yuv420pWithTheFramesAtTheirTimes) {
   EXPECT_EQ(v.height, 48);
   EXPECT_NEAR(v.frame_rate, 10, 1e-6);
   EXPECT_NEAR(v.duration, 1.2, 0.01);
-  EXPECT_FALSE(v.has_audio);
+  EXPECT_EQ(v.streams.video, 1);
+  EXPECT_EQ(v.streams.audio, 0);
   ASSERT_EQ(v.frames.size(), 12u);
   for (int k = 0; k < 12; ++k) {
     EXPECT_NEAR(v.frames[k].time, k / 10.0, 1e-6) << k;
@@ -119,6 +120,38 @@ TEST_F(Mp4WriterTest, FractionalFrameRateKeepsTimestamps) {
   const testing::ProbedVideo v = testing::ProbeVideo(path);
   ASSERT_EQ(v.frames.size(), 6u);
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(v.frames[k].time, k / 29.97, 1e-4) << k;
+}
+
+TEST_F(Mp4WriterTest, AudioTrackIsTheOneAudioStreamAndEndsWithTheVideo) {
+  const std::string path = (dir_ / "talk.mp4").string();
+  EncoderSettings s;
+  s.width = 32;
+  s.height = 32;
+  s.fps = 10;
+  s.preset = "ultrafast";
+  AudioTrack voice;  // 3 s of tone, three times longer than the video
+  voice.sample_rate = 22050;
+  voice.samples.resize(3 * 22050);
+  for (size_t i = 0; i < voice.samples.size(); ++i) {
+    voice.samples[i] = 0.4f * static_cast<float>(std::sin(0.1 * double(i)));
+  }
+  {
+    Mp4Writer w(path, s, &voice);
+    for (int k = 0; k < 10; ++k) {
+      const auto frame = Pattern(32, 32, k);
+      w.WriteBgr(frame.data(), 32 * 3);
+    }
+    w.Finish();
+  }
+  const testing::ProbedVideo v = testing::ProbeVideo(path);
+  EXPECT_EQ(v.streams.video, 1);
+  EXPECT_EQ(v.streams.audio, 1);
+  EXPECT_EQ(v.streams.other, 0);
+  EXPECT_EQ(v.frames.size(), 10u);
+  const testing::ProbedAudio a = testing::ProbeAudio(path);
+  EXPECT_EQ(a.codec, "aac");
+  ASSERT_GT(a.sample_rate, 0);
+  EXPECT_NEAR(a.DecodedSeconds(), 1.0, 1024.0 / a.sample_rate);
 }
 
 TEST_F(Mp4WriterTest, CrfChangesTheSize) {
