@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what it needs, builds once, runs every test in
-# parallel. With --sanitize, the same tests in an AddressSanitizer +
-# UndefinedBehaviorSanitizer build; with --all, both.
+# The whole test suite: installs what it needs, builds, runs every test in parallel,
+# first in the normal build, then in an AddressSanitizer + UndefinedBehaviorSanitizer
+# build. --quick runs the normal build only, --sanitize the sanitizer build only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,8 +13,8 @@ run_suite() {
 }
 
 case "${1:-}" in
-  --all) run_suite && run_suite --sanitize ;;
+  "") run_suite && run_suite --sanitize ;;
+  --quick) run_suite ;;
   --sanitize) run_suite --sanitize ;;
-  "") run_suite ;;
-  *) echo "usage: tools/run-tests.sh [--sanitize|--all]" >&2; exit 2 ;;
+  *) echo "usage: tools/run-tests.sh [--quick|--sanitize]" >&2; exit 2 ;;
 esac
