@@ -43,7 +43,6 @@ cv::Size CanvasOf(const Actor& actor, const FaceRequest& request) {
 }
 
 cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
-  if (background.image.empty()) return cv::Mat(canvas, CV_8UC3, background.colour);
   cv::Mat image = background.image;
   if (image.type() == CV_8UC1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
   if (image.type() == CV_8UC4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
@@ -102,16 +101,50 @@ Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   return request.texture == TextureMode::kNearest ? NearestWeights(blend) : blend;
 }
 
-cv::Mat FaceEngine::Render(const FaceRequest& request) const {
-  const cv::Size canvas = CanvasOf(actor_, request);
+cv::Rect FaceEngine::RenderOnto(const FaceRequest& request, cv::Mat& canvas) const {
+  const cv::Size size = CanvasOf(actor_, request);
+  if (canvas.size() != size || canvas.type() != CV_8UC3) {
+    throw Failure("RenderOnto: the canvas must be the request's size and 8-bit colour");
+  }
   WarpRequest warp;
   warp.points = Points(request);
   warp.weights = TextureWeights(request);
   warp.depth = geometry_.RoughDepth(request.target);
-  warp.canvas = canvas;
+  warp.canvas = size;
   warp.threads = request.threads;
-  const FaceLayer layer = WarpFace(texture_, warp);
-  return Composite(layer, BackgroundImage(request.background, canvas), request.feather);
+  thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
+  WarpFace(texture_, warp, layer);
+  CompositeOnto(layer, request.feather, canvas);
+  return layer.roi;
+}
+
+void FaceEngine::FillBackground(const FaceRequest& request, cv::Mat& canvas) const {
+  const cv::Size size = CanvasOf(actor_, request);
+  if (request.background.image.empty()) {
+    canvas.create(size, CV_8UC3);
+    canvas.setTo(request.background.colour);
+  } else {
+    BackgroundImage(request.background, size).copyTo(canvas);
+  }
+}
+
+void FaceEngine::RestoreBackground(const FaceRequest& request, const cv::Rect& area,
+                                   cv::Mat& canvas) const {
+  const cv::Rect inside = area & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  if (inside.area() == 0) return;
+  cv::Mat part = canvas(inside);
+  if (request.background.image.empty()) {
+    part.setTo(request.background.colour);
+  } else {
+    BackgroundImage(request.background, canvas.size())(inside).copyTo(part);
+  }
+}
+
+cv::Mat FaceEngine::Render(const FaceRequest& request) const {
+  cv::Mat canvas;
+  FillBackground(request, canvas);
+  RenderOnto(request, canvas);
+  return canvas;
 }
 
 }  // namespace omokage

@@ -44,7 +44,7 @@ Face WarpedFace(const TextureSource& source, const Eigen::MatrixX2d& shape, int 
   request.weights = Eigen::VectorXd::Unit(source.view_count(), view);
   request.canvas = cv::Size(kCanvas, kCanvas);
   const FaceLayer layer = WarpFace(source, request);
-  cv::Mat colour(request.canvas, CV_8UC3, cv::Scalar::all(0));
+  cv::Mat colour(request.canvas, layer.colour.type(), cv::Scalar::all(0));
   Face face{cv::Mat(), cv::Mat(request.canvas, CV_8U, cv::Scalar(0))};
   layer.colour.copyTo(colour(layer.roi), layer.coverage);
   // Only what this photo shows itself (the warp fills its hidden triangles from others).
@@ -62,7 +62,7 @@ Face WarpedFace(const TextureSource& source, const Eigen::MatrixX2d& shape, int 
   cv::Mat coverage(request.canvas, CV_8U, cv::Scalar(0));
   layer.coverage.copyTo(coverage(layer.roi));
   cv::bitwise_and(face.mask, coverage, face.mask);
-  cv::cvtColor(colour, face.grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(colour, face.grey, colour.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
   face.grey.convertTo(face.grey, CV_32F);
   // Blur inside the mask only (normalised), so the background does not bleed in.
   cv::Mat weight;

@@ -103,8 +103,48 @@ FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   return r;
 }
 
+// At most this many frames are kept for reuse (more are only in flight when a caller
+// keeps frames; those then get buffers of their own).
+constexpr size_t kMaxPooledFrames = 16;
+
+FrameRenderer::PooledFrame* FrameRenderer::TakeFrame(cv::Size size, cv::Mat& held) const {
+  std::lock_guard lock(pool_mutex_);
+  for (PooledFrame& frame : pool_) {
+    // Only the pool's reference left: the caller it went to has let it go. (cv::Mat
+    // changes the count atomically, so it is read so too.)
+    if (CV_XADD(&frame.image.u->refcount, 0) == 1) {
+      held = frame.image;
+      return &frame;
+    }
+  }
+  held.create(size, CV_8UC3);
+  if (pool_.size() >= kMaxPooledFrames) return nullptr;
+  PooledFrame& frame = pool_.emplace_back();
+  frame.image = held;  // set before the lock goes: others then see it taken
+  return &frame;
+}
+
 cv::Mat FrameRenderer::Render(int index, int threads) const {
-  return engine_->Render(RequestAt(index, threads));
+  const FaceRequest request = RequestAt(index, threads);
+  cv::Mat held;
+  PooledFrame* frame = TakeFrame(request.canvas, held);
+  // Only the holder of a frame touches its record until it lets the frame go.
+  if (frame && frame->shows_background &&
+      frame->background_image == request.background.image.data &&
+      (request.background.image.data || frame->colour == request.background.colour)) {
+    engine_->RestoreBackground(request, frame->face, held);
+  } else {
+    engine_->FillBackground(request, held);
+  }
+  if (frame) frame->shows_background = false;  // until drawn: an error may stop it half way
+  const cv::Rect face = engine_->RenderOnto(request, held);
+  if (frame) {
+    frame->shows_background = true;
+    frame->face = face;
+    frame->colour = request.background.colour;
+    frame->background_image = request.background.image.data;
+  }
+  return held;
 }
 
 }  // namespace omokage

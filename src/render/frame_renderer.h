@@ -2,7 +2,9 @@
 // their frames here, so a still is exactly the frame the video encodes.
 #pragma once
 
+#include <list>
 #include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <optional>
 
@@ -30,7 +32,9 @@ class FrameRenderer {
   /// The request for the engine at frame `index`; `threads` bands render in parallel
   /// (the image does not depend on it).
   FaceRequest RequestAt(int index, int threads) const;
-  /// Frame `index`: CV_8UC3 BGR, video width by height.
+  /// Frame `index`: CV_8UC3 BGR, video width by height. Read-only: once released, its
+  /// buffer is reused for a later frame (only the face's rectangle is redrawn), which
+  /// saves a frame's worth of fresh memory and background fill per frame.
   cv::Mat Render(int index, int threads) const;
 
   /// The voice of the timeline's speech lines, or null when it has none.
@@ -44,6 +48,22 @@ class FrameRenderer {
   cv::Mat background_image_;  // canvas sized, or empty
   std::optional<SpeechTrack> speech_;
   std::optional<AudioTrack> audio_;
+
+  // A buffer handed out before and what it shows: its background and, over it, a face
+  // within `face`.
+  struct PooledFrame {
+    cv::Mat image;
+    bool shows_background = false;  // false: not drawn yet
+    cv::Rect face;
+    cv::Scalar colour;
+    const void* background_image = nullptr;  // data of the background image, if any
+  };
+  /// In `held`, a `size` buffer no one else holds: a pooled one let go by its last
+  /// caller, or a new one (pooled while the pool has room: then the result is not
+  /// null). `held` marks it taken until the caller lets it go.
+  PooledFrame* TakeFrame(cv::Size size, cv::Mat& held) const;
+  mutable std::mutex pool_mutex_;
+  mutable std::list<PooledFrame> pool_;  // stable addresses while it grows
 };
 
 }  // namespace omokage

@@ -2,29 +2,278 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <cstring>
+#include <vector>
 
 #include "util/error.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define OMOKAGE_HAVE_AVX2_PATH 1
+#endif
+
 namespace omokage {
+namespace {
+
+// Alpha from the box sum S of the coverage (0 or 255 per pixel) over (2r+1)^2 pixels.
+// At a straight border the box mean is (r + 1 + d) / (2r + 1) for the pixel d pixels in.
+class SeamAlpha {
+ public:
+  explicit SeamAlpha(double feather)
+      : radius_(static_cast<int>(std::lround(std::clamp(feather, 0.0, 1000.0)))) {
+    if (radius_ < 1) return;
+    const int64_t side = 2 * radius_ + 1;
+    scale_ = 1.0f / static_cast<float>(255 * side * side);
+    gain_ = static_cast<float>(side) / static_cast<float>(radius_);
+    // The smallest sum that is fully opaque (alpha rises with the sum).
+    int64_t lo = 0, hi = 255 * side * side;
+    while (lo < hi) {
+      const int64_t mid = (lo + hi) / 2;
+      if (At(mid) >= 1.0f) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    opaque_from_ = lo;
+  }
+  /// Box width is 2 radius + 1; 0: no seam (the hard edge of the coverage).
+  int radius() const { return radius_; }
+  float At(int64_t sum) const {
+    return std::clamp((static_cast<float>(sum) * scale_ - 0.5f) * gain_, 0.0f, 1.0f);
+  }
+  int64_t opaque_from() const { return opaque_from_; }
+
+ private:
+  int radius_;
+  float scale_ = 0, gain_ = 0;
+  int64_t opaque_from_ = 0;
+};
+
+bool HasAvx2() {
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return has;
+#else
+  return false;
+#endif
+}
+
+// Box sums of the coverage over (2r+1)^2 pixels, one roi row at a time: the column sums
+// (over 2r+1 rows) are kept and moved down a row, a row's sums add 2r+1 neighbouring
+// columns. The roi keeps an undrawn margin where it is inside the canvas, so replicating
+// its border (as the sums do) adds undrawn pixels there and drawn ones where the canvas
+// edge cuts the face. Sum: uint16_t while 255 (2r+1)^2 fits, else int64_t.
+template <typename Sum>
+class BoxSums {
+ public:
+  BoxSums(const cv::Mat& coverage, int radius)
+      : coverage_(coverage), radius_(radius), columns_(coverage.cols + 2 * radius, 0) {
+    for (int dy = -radius; dy <= radius; ++dy) Move(RowAt(dy), nullptr);
+  }
+
+  /// Row y's sums (y = 0, 1, ... in turn), in `sums` (roi wide).
+  void Next(int y, Sum* sums) {
+    if (y > 0) Move(RowAt(y + radius_), RowAt(y - radius_ - 1));
+    const int w = coverage_.cols, side = 2 * radius_ + 1;
+    std::fill(columns_.begin(), columns_.begin() + radius_, columns_[radius_]);
+    std::fill(columns_.end() - radius_, columns_.end(), columns_[radius_ + w - 1]);
+    int x = 0;
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+    if constexpr (sizeof(Sum) == 2) {
+      if (HasAvx2()) x = RowSums16(columns_.data(), side, w, sums);
+    }
+#endif
+    for (; x < w; ++x) {
+      Sum total = 0;
+      for (int j = 0; j < side; ++j) total = static_cast<Sum>(total + columns_[x + j]);
+      sums[x] = total;
+    }
+  }
+
+ private:
+  const uint8_t* RowAt(int y) const {
+    return coverage_.ptr<uint8_t>(std::clamp(y, 0, coverage_.rows - 1));
+  }
+  // Adds row `in` to the column sums and takes row `out` (or nothing) away.
+  void Move(const uint8_t* in, const uint8_t* out) {
+    Sum* columns = columns_.data() + radius_;
+    int x = 0;
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+    if constexpr (sizeof(Sum) == 2) {
+      if (HasAvx2() && out) x = MoveColumns16(columns, in, out, coverage_.cols);
+    }
+#endif
+    for (; x < coverage_.cols; ++x) {
+      columns[x] = static_cast<Sum>(columns[x] + in[x] - (out ? out[x] : 0));
+    }
+  }
+
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+  // The vector part of Move and Next: the pixels done.
+  __attribute__((target("avx2"))) static int MoveColumns16(Sum* columns, const uint8_t* in,
+                                                           const uint8_t* out, int w) {
+    int x = 0;
+    for (; x + 16 <= w; x += 16) {
+      auto* at = reinterpret_cast<__m256i*>(columns + x);
+      const __m256i add =
+          _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(in + x)));
+      const __m256i sub =
+          _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(out + x)));
+      _mm256_storeu_si256(at, _mm256_sub_epi16(_mm256_add_epi16(_mm256_loadu_si256(at), add), sub));
+    }
+    return x;
+  }
+  __attribute__((target("avx2"))) static int RowSums16(const Sum* columns, int side, int w,
+                                                       Sum* sums) {
+    int x = 0;
+    for (; x + 16 <= w; x += 16) {
+      __m256i total = _mm256_setzero_si256();
+      for (int j = 0; j < side; ++j) {
+        total = _mm256_add_epi16(
+            total, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(columns + x + j)));
+      }
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(sums + x), total);
+    }
+    return x;
+  }
+#endif
+
+  const cv::Mat& coverage_;
+  int radius_;
+  std::vector<Sum> columns_;  // padded by radius replicated columns on both sides
+};
+
+inline void BlendPixel(const uint8_t* face, float alpha, uint8_t* dst) {
+  for (int ch = 0; ch < 3; ++ch) {
+    const float mixed = dst[ch] + alpha * (face[ch] - dst[ch]);
+    dst[ch] = static_cast<uint8_t>(std::clamp(mixed + 0.5f, 0.0f, 255.0f));
+  }
+}
+
+// One pixel of a row: covered and opaque is the face, partly opaque a mix.
+template <typename Sum>
+inline void CompositePixel(const uint8_t* face, uint8_t cover, Sum sum, const SeamAlpha& seam,
+                           uint8_t* dst) {
+  if (cover == 0) return;
+  if (seam.radius() == 0 || sum >= seam.opaque_from()) {
+    std::memcpy(dst, face, 3);
+    return;
+  }
+  BlendPixel(face, seam.At(sum), dst);
+}
+
+template <typename Sum>
+void CompositeRowPortable(const uint8_t* face, const uint8_t* cover, const Sum* sums, int n,
+                          const SeamAlpha& seam, uint8_t* dst) {
+  for (int x = 0; x < n; ++x) {
+    CompositePixel(face + 4 * x, cover[x], sums ? sums[x] : Sum{0}, seam, dst + 3 * x);
+  }
+}
+
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+// Eight 4-byte face pixels as 24 bytes of BGR.
+__attribute__((target("avx2"), always_inline)) inline void StoreBgr8(const uint8_t* face,
+                                                                     uint8_t* dst) {
+  const __m256i bgrx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(face));
+  const __m256i drop = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0,
+                                        1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  const __m256i packed = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(bgrx, drop),
+                                                     _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(dst), _mm256_castsi256_si128(packed));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(dst + 16), _mm256_extracti128_si256(packed, 1));
+}
+
+// Whether all eight sums reach `threshold`.
+__attribute__((target("avx2"), always_inline)) inline bool AllOpaque(const uint16_t* sums,
+                                                                     int64_t threshold) {
+  const __m128i s = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sums));
+  const __m128i t = _mm_set1_epi16(static_cast<int16_t>(std::min<int64_t>(threshold, 65535)));
+  return _mm_movemask_epi8(_mm_cmpeq_epi16(_mm_max_epu16(s, t), s)) == 0xffff;
+}
+inline bool AllOpaque(const int64_t* sums, int64_t threshold) {
+  for (int k = 0; k < 8; ++k) {
+    if (sums[k] < threshold) return false;
+  }
+  return true;
+}
+
+// Blocks of eight: all covered and opaque are copied, none covered are skipped, the
+// rest (the seam) go pixel by pixel; the same pixels as the portable row.
+template <typename Sum>
+__attribute__((target("avx2"))) void CompositeRowAvx2(const uint8_t* face, const uint8_t* cover,
+                                                      const Sum* sums, int n, const SeamAlpha& seam,
+                                                      uint8_t* dst) {
+  int x = 0;
+  for (; x + 8 <= n; x += 8) {
+    uint64_t block;
+    std::memcpy(&block, cover + x, 8);
+    if (block == 0) continue;
+    if (block == ~uint64_t{0} && (!sums || AllOpaque(sums + x, seam.opaque_from()))) {
+      StoreBgr8(face + 4 * x, dst + 3 * x);
+      continue;
+    }
+    CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, 8, seam, dst + 3 * x);
+  }
+  CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, n - x, seam,
+                       dst + 3 * x);
+}
+#endif
+
+template <typename Sum>
+void CompositeRow(const uint8_t* face, const uint8_t* cover, const Sum* sums, int n,
+                  const SeamAlpha& seam, uint8_t* dst) {
+#ifdef OMOKAGE_HAVE_AVX2_PATH
+  if (HasAvx2()) return CompositeRowAvx2(face, cover, sums, n, seam, dst);
+#endif
+  CompositeRowPortable(face, cover, sums, n, seam, dst);
+}
+
+// The layer over `canvas`, whose roi holds the background already.
+template <typename Sum>
+void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, cv::Mat& canvas) {
+  cv::Mat region = canvas(layer.roi);
+  if (seam.radius() < 1) {
+    for (int y = 0; y < region.rows; ++y) {
+      CompositeRow<Sum>(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), nullptr,
+                        region.cols, seam, region.ptr<uint8_t>(y));
+    }
+    return;
+  }
+  BoxSums<Sum> box(layer.coverage, seam.radius());
+  std::vector<Sum> sums(region.cols);
+  for (int y = 0; y < region.rows; ++y) {
+    box.Next(y, sums.data());
+    CompositeRow(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), sums.data(),
+                 region.cols, seam, region.ptr<uint8_t>(y));
+  }
+}
+
+// Whether the box sums of this seam fit 16 bits.
+bool SumsFit16(const SeamAlpha& seam) {
+  const int64_t side = 2 * seam.radius() + 1;
+  return 255 * side * side <= 65535;
+}
+
+}  // namespace
 
 void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha) {
-  layer.coverage.convertTo(alpha, CV_32F, 1.0 / 255);
-  const int r = static_cast<int>(std::lround(std::min(feather, 1000.0)));
-  if (layer.roi.area() == 0 || r < 1) return;
-  // The roi keeps an undrawn margin where it is inside the canvas, so replicating its
-  // border adds undrawn pixels there and drawn ones where the canvas edge cuts the face.
-  thread_local cv::Mat blurred;
-  cv::boxFilter(alpha, blurred, CV_32F, cv::Size(2 * r + 1, 2 * r + 1), cv::Point(-1, -1), true,
-                cv::BORDER_REPLICATE);
-  // At a straight border, blurred = (r + 1 + d) / (2r + 1) for the pixel d pixels in.
-  const float gain = (2.0f * r + 1) / r;
+  const SeamAlpha seam(feather);
+  if (seam.radius() < 1 || layer.roi.area() == 0) {
+    layer.coverage.convertTo(alpha, CV_32F, 1.0 / 255);
+    return;
+  }
+  alpha.create(layer.coverage.size(), CV_32F);
+  BoxSums<int64_t> box(layer.coverage, seam.radius());
+  std::vector<int64_t> sums(alpha.cols);
   for (int y = 0; y < alpha.rows; ++y) {
+    box.Next(y, sums.data());
+    const uint8_t* cover = layer.coverage.ptr<uint8_t>(y);
     float* a = alpha.ptr<float>(y);
-    const float* b = blurred.ptr<float>(y);
-    for (int x = 0; x < alpha.cols; ++x) {
-      a[x] = a[x] > 0 ? std::clamp((b[x] - 0.5f) * gain, 0.0f, 1.0f) : 0.0f;
-    }
+    for (int x = 0; x < alpha.cols; ++x) a[x] = cover[x] ? seam.At(sums[x]) : 0.0f;
   }
 }
 
@@ -34,29 +283,27 @@ cv::Mat FaceAlpha(const FaceLayer& layer, double feather) {
   return alpha;
 }
 
+void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas) {
+  if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
+      (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
+    throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
+  }
+  if (layer.roi.area() == 0) return;
+  const SeamAlpha seam(feather);
+  if (SumsFit16(seam)) {
+    CompositeRoi<uint16_t>(layer, seam, canvas);
+  } else {
+    CompositeRoi<int64_t>(layer, seam, canvas);
+  }
+}
+
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
                    cv::Mat& out) {
-  if (background.type() != CV_8UC3 ||
-      (layer.roi & cv::Rect(0, 0, background.cols, background.rows)) != layer.roi) {
-    throw Failure("Composite: the background must be 8-bit colour and hold the face layer");
+  if (background.type() != CV_8UC3) {
+    throw Failure("Composite: the background must be 8-bit colour");
   }
   background.copyTo(out);
-  if (layer.roi.area() == 0) return;
-  thread_local cv::Mat alpha;
-  FaceAlpha(layer, feather, alpha);
-  cv::Mat region = out(layer.roi);
-  for (int y = 0; y < region.rows; ++y) {
-    const float* a = alpha.ptr<float>(y);
-    const uint8_t* face = layer.colour.ptr<uint8_t>(y);
-    uint8_t* dst = region.ptr<uint8_t>(y);
-    for (int x = 0; x < region.cols; ++x) {
-      if (a[x] <= 0) continue;
-      for (int ch = 0; ch < 3; ++ch) {
-        const float mixed = dst[3 * x + ch] + a[x] * (face[3 * x + ch] - dst[3 * x + ch]);
-        dst[3 * x + ch] = static_cast<uint8_t>(std::clamp(mixed + 0.5f, 0.0f, 255.0f));
-      }
-    }
-  }
+  CompositeOnto(layer, feather, out);
 }
 
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather) {

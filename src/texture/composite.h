@@ -13,9 +13,13 @@ namespace omokage {
 /// in gets alpha = min(1, (d + 0.5) / r), r = round(feather); it comes from a
 /// (2r+1)-wide box filter of the coverage (cheap at any r). feather < 0.5: alpha is the
 /// coverage itself (hard edge). The canvas edge is not a seam: a face cut by it stays
-/// opaque there.
+/// opaque there. The compositing below uses exactly these values.
 void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha);
 cv::Mat FaceAlpha(const FaceLayer& layer, double feather);
+
+/// The face layer blended into `canvas` (CV_8UC3 BGR, holding the background already),
+/// in place; only the layer's roi is touched.
+void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas);
 
 /// The face layer over `background` (CV_8UC3, canvas-sized) into `out` (its buffer is
 /// reused when it has the size already).

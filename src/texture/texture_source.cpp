@@ -1,9 +1,11 @@
 #include "texture/texture_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "texture/span_kernel.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -11,6 +13,8 @@ namespace {
 
 // Triangles smaller than this (pixels²) show no usable texture and no usable front side.
 constexpr double kMinArea2 = 1e-6;
+// The warp addresses texels with 32-bit integers (16.16 positions).
+constexpr int kMaxPhotoSide = 16384;
 
 void CheckInputs(const std::vector<cv::Mat>& images, const std::vector<Eigen::MatrixX2d>& points,
                  const TriangleMesh& mesh) {
@@ -22,6 +26,11 @@ void CheckInputs(const std::vector<cv::Mat>& images, const std::vector<Eigen::Ma
     if (images[v].empty() || images[v].type() != CV_8UC3) {
       throw InputError("photo " + std::to_string(v) + " is empty or not 8-bit colour; "
                        "give a readable colour image");
+    }
+    if (images[v].cols > kMaxPhotoSide || images[v].rows > kMaxPhotoSide) {
+      throw InputError("photo " + std::to_string(v) + " is " + std::to_string(images[v].cols) +
+                       "x" + std::to_string(images[v].rows) + " pixels; give photos of at most " +
+                       std::to_string(kMaxPhotoSide) + " pixels a side");
     }
     if (points[v].rows() != count || !points[v].allFinite()) {
       throw InputError("photo " + std::to_string(v) + " has " + std::to_string(points[v].rows()) +
@@ -39,6 +48,48 @@ void CheckInputs(const std::vector<cv::Mat>& images, const std::vector<Eigen::Ma
   }
 }
 
+// Levels stop before a side would drop below this.
+constexpr int kSmallestLevelSide = 8;
+
+// Plain loops below: they run once per photo, and OpenCV's would first start its
+// thread pool.
+
+// The photo as padded 4-byte texels, in one pass.
+cv::Mat TexelsOf(const cv::Mat& image) {
+  const int w = image.cols, h = image.rows;
+  cv::Mat texels(h + span::kTexelPaddingBelow, w + span::kTexelPaddingRight, CV_8UC4);
+  for (int y = 0; y < texels.rows; ++y) {
+    const uint8_t* in = image.ptr<uint8_t>(std::min(y, h - 1));
+    uint8_t* out = texels.ptr<uint8_t>(y);
+    for (int x = 0; x < texels.cols; ++x) {
+      const uint8_t* p = in + 3 * std::min(x, w - 1);
+      out[4 * x] = p[0], out[4 * x + 1] = p[1], out[4 * x + 2] = p[2], out[4 * x + 3] = 0;
+    }
+  }
+  return texels;
+}
+
+// The next level: each texel the rounded mean of a 2x2 block (an odd last row or column
+// pairs with its replicated padding), padded again.
+cv::Mat HalfOf(const cv::Mat& texels, cv::Size size, cv::Size half) {
+  cv::Mat out(half.height + span::kTexelPaddingBelow, half.width + span::kTexelPaddingRight,
+              CV_8UC4);
+  for (int y = 0; y < out.rows; ++y) {
+    const int y0 = std::min(2 * y, size.height - 1), y1 = std::min(2 * y + 1, size.height);
+    const uint8_t* top = texels.ptr<uint8_t>(y0);
+    const uint8_t* bottom = texels.ptr<uint8_t>(y1);
+    uint8_t* row = out.ptr<uint8_t>(y);
+    for (int x = 0; x < out.cols; ++x) {
+      const int x0 = 4 * std::min(2 * x, size.width - 1), x1 = 4 * std::min(2 * x + 1, size.width);
+      for (int c = 0; c < 4; ++c) {
+        row[4 * x + c] = static_cast<uint8_t>(
+            (top[x0 + c] + top[x1 + c] + bottom[x0 + c] + bottom[x1 + c] + 2) >> 2);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double SignedTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t) {
@@ -52,12 +103,17 @@ TextureSource::TextureSource(const std::vector<cv::Mat>& images,
   CheckInputs(images, points, mesh_);
   point_count_ = static_cast<int>(points[0].rows());
   const size_t views = images.size(), triangles = mesh_.size();
-  padded_.resize(views);
+  levels_.resize(views);
   visible_.assign(views, std::vector<char>(triangles, 0));
   area_.assign(views, std::vector<double>(triangles, 0.0));
   for (size_t v = 0; v < views; ++v) {
-    cv::copyMakeBorder(images[v], padded_[v], 0, 1, 0, 2, cv::BORDER_REPLICATE);
-    sizes_.push_back(images[v].size());
+    levels_[v].push_back({TexelsOf(images[v]), images[v].size()});
+    for (;;) {
+      const Level& last = levels_[v].back();
+      const cv::Size half((last.size.width + 1) / 2, (last.size.height + 1) / 2);
+      if (std::min(half.width, half.height) < kSmallestLevelSide) break;
+      levels_[v].push_back({HalfOf(last.texels, last.size, half), half});
+    }
   }
   front_sign_.assign(triangles, 1);
   for (size_t t = 0; t < triangles; ++t) {

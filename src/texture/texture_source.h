@@ -12,8 +12,9 @@ namespace omokage {
 
 class TextureSource {
  public:
-  /// Throws InputError on images that are empty or not 8-bit BGR, point matrices of
-  /// different sizes or with non-finite values, or triangle indices out of range.
+  /// Throws InputError on images that are empty, not 8-bit BGR or over 16384 pixels a
+  /// side, point matrices of different sizes or with non-finite values, or triangle
+  /// indices out of range.
   ///   images  #V, CV_8UC3 BGR
   ///   points  #V, each #P by 2, pixels in its image
   ///   mesh    #T triangles over the #P points
@@ -24,10 +25,18 @@ class TextureSource {
   int point_count() const { return point_count_; }
   const TriangleMesh& mesh() const { return mesh_; }
   const Eigen::MatrixX2d& points(int view) const { return points_[view]; }
-  /// The image with one replicated row at the bottom and two columns at the right, so
-  /// that a bilinear sample at the last pixel (read 8 bytes at a time) stays inside.
-  const cv::Mat& padded_image(int view) const { return padded_[view]; }
-  cv::Size image_size(int view) const { return sizes_[view]; }
+  /// How many levels photo `view` has: level 0 is the photo, each next one half the size
+  /// of the one before (2x2 averages), down to at least 8 pixels a side. A face drawn
+  /// much smaller than a photo shows it samples a smaller level: smooth instead of
+  /// aliased, and fewer texels to read.
+  int level_count(int view) const { return static_cast<int>(levels_[view].size()); }
+  /// Level `level` of photo `view` as 4-byte texels (B, G, R, unused: one 32-bit load per
+  /// texel), CV_8UC4, with replicated rows below and columns at the right
+  /// (span_kernel.h: a bilinear sample at the last pixel reads its neighbours).
+  const cv::Mat& texels(int view, int level = 0) const { return levels_[view][level].texels; }
+  /// The size of a level, without the padding.
+  cv::Size level_size(int view, int level) const { return levels_[view][level].size; }
+  cv::Size image_size(int view) const { return level_size(view, 0); }
 
   /// +1 or -1: the sign of triangle t's area in most photos (its front side).
   int front_sign(int t) const { return front_sign_[t]; }
@@ -40,8 +49,11 @@ class TextureSource {
   int point_count_ = 0;
   TriangleMesh mesh_;
   std::vector<Eigen::MatrixX2d> points_;
-  std::vector<cv::Mat> padded_;
-  std::vector<cv::Size> sizes_;
+  struct Level {
+    cv::Mat texels;
+    cv::Size size;
+  };
+  std::vector<std::vector<Level>> levels_;
   std::vector<int> front_sign_;
   std::vector<std::vector<char>> visible_;
   std::vector<std::vector<double>> area_;

@@ -24,7 +24,7 @@ struct WarpRequest {
 /// The warped face: only the part of the canvas it can touch is stored.
 struct FaceLayer {
   cv::Rect roi;       ///< where colour and coverage sit on the canvas
-  cv::Mat colour;     ///< roi-sized CV_8UC3 BGR; undefined where coverage is 0
+  cv::Mat colour;     ///< roi-sized CV_8UC4: B, G, R, unused; undefined where coverage is 0
   cv::Mat coverage;   ///< roi-sized CV_8U: 255 where a triangle was drawn, 0 elsewhere
 };
 

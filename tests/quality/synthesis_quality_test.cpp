@@ -14,8 +14,8 @@ namespace omokage {
 namespace {
 
 // Floors a little under what this code measures (see the printed table).
-constexpr double kWorstPsnrFloor = 26.0;  // measured worst: 27.0 dB (mean 29.9)
-constexpr double kWorstSsimFloor = 0.88;  // measured worst: 0.896
+constexpr double kWorstPsnrFloor = 26.0;  // measured worst: 26.7 dB (mean 29.5)
+constexpr double kWorstSsimFloor = 0.88;  // measured worst: 0.895
 
 struct Score {
   double psnr, ssim;

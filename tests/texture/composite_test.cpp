@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
 #include "texture/warp.h"
 #include "texture_test_util.h"
 
@@ -11,7 +14,7 @@ namespace {
 FaceLayer SquareLayer(cv::Rect roi, cv::Rect square, cv::Scalar colour) {
   FaceLayer layer;
   layer.roi = roi;
-  layer.colour = cv::Mat(roi.size(), CV_8UC3, colour);
+  layer.colour = cv::Mat(roi.size(), CV_8UC4, colour);
   layer.coverage = cv::Mat::zeros(roi.size(), CV_8U);
   layer.coverage(square - roi.tl()).setTo(255);
   return layer;
@@ -60,6 +63,49 @@ TEST(Composite, BlendsOverTheBackgroundAndLeavesTheRestAlone) {
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)(cv::Rect(0, 0, 3 * 100, 20))), 0);
   // The background passed in is untouched.
   EXPECT_NE(out.at<cv::Vec3b>(40, 55), background.at<cv::Vec3b>(40, 55));
+}
+
+// A blob with holes and notches, so the seam has every direction and short runs.
+FaceLayer BlobLayer(cv::Rect roi, uint64_t seed) {
+  FaceLayer layer;
+  layer.roi = roi;
+  cv::Mat bgr = testing::MakePhoto(roi.size(), seed);
+  cv::cvtColor(bgr, layer.colour, cv::COLOR_BGR2BGRA);
+  layer.coverage = cv::Mat::zeros(roi.size(), CV_8U);
+  const cv::Point centre(roi.width / 2, roi.height / 2);
+  cv::ellipse(layer.coverage, centre, cv::Size(roi.width / 2 - 3, roi.height / 2 - 3), 15, 0, 360,
+              cv::Scalar(255), cv::FILLED);
+  cv::circle(layer.coverage, centre + cv::Point(7, -5), 6, cv::Scalar(0), cv::FILLED);
+  cv::rectangle(layer.coverage, cv::Rect(0, roi.height / 3, roi.width / 4, 3), cv::Scalar(0),
+                cv::FILLED);
+  return layer;
+}
+
+TEST(Composite, IsTheBlendByFaceAlphaAtAnyFeather) {
+  const cv::Size canvas(160, 120);
+  const cv::Mat background = testing::MakePhoto(canvas, 22);
+  const FaceLayer layer = BlobLayer({13, 9, 117, 93}, 23);
+  for (double feather : {0.0, 1.0, 3.0, 7.0, 8.0, 12.4}) {
+    const cv::Mat out = Composite(layer, background, feather);
+    const cv::Mat alpha = FaceAlpha(layer, feather);
+    cv::Mat expected = background.clone();
+    for (int y = 0; y < layer.roi.height; ++y) {
+      for (int x = 0; x < layer.roi.width; ++x) {
+        const float a = alpha.at<float>(y, x);
+        if (layer.coverage.at<uint8_t>(y, x) == 0) continue;
+        cv::Vec3b& px = expected.at<cv::Vec3b>(y + layer.roi.y, x + layer.roi.x);
+        const cv::Vec4b face = layer.colour.at<cv::Vec4b>(y, x);
+        for (int ch = 0; ch < 3; ++ch) {
+          px[ch] = a >= 1 ? face[ch]
+                          : static_cast<uint8_t>(
+                                std::clamp(px[ch] + a * (face[ch] - px[ch]) + 0.5f, 0.0f, 255.0f));
+        }
+      }
+    }
+    cv::Mat diff;
+    cv::absdiff(out, expected, diff);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "feather " << feather;
+  }
 }
 
 }  // namespace

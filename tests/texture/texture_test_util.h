@@ -50,6 +50,19 @@ inline cv::Mat MakePhoto(cv::Size size, uint64_t seed) {
   return image;
 }
 
+/// A face layer's colour (4-byte pixels: B, G, R, unused) as a BGR image.
+inline cv::Mat Bgr(const cv::Mat& bgrx) {
+  cv::Mat bgr;
+  cv::cvtColor(bgrx, bgr, cv::COLOR_BGRA2BGR);
+  return bgr;
+}
+
+/// One pixel of a face layer's colour as BGR.
+inline cv::Vec3b BgrAt(const cv::Mat& bgrx, cv::Point p) {
+  const cv::Vec4b c = bgrx.at<cv::Vec4b>(p);
+  return {c[0], c[1], c[2]};
+}
+
 /// Peak signal-to-noise ratio (dB) of `a` against `b` over the pixels where `mask` != 0.
 inline double Psnr(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
   cv::Mat diff;

@@ -12,6 +12,8 @@
 namespace omokage {
 namespace {
 
+using testing::Bgr;
+using testing::BgrAt;
 using testing::Grid;
 using testing::MakeGrid;
 using testing::MakePhoto;
@@ -38,7 +40,7 @@ TEST(WarpFace, IdentityIsBitExact) {
   const cv::Mat photo = MakePhoto(kSize, 1), other = MakePhoto(kSize, 2);
   const TextureSource source({photo, other}, {g.points, g.points}, g.mesh);
   const FaceLayer layer = WarpFace(source, Request(g.points, Eigen::Vector2d(1, 0), kSize));
-  const cv::Mat colour = OnCanvas(layer.colour, layer.roi, kSize);
+  const cv::Mat colour = OnCanvas(Bgr(layer.colour), layer.roi, kSize);
   const cv::Mat coverage = OnCanvas(layer.coverage, layer.roi, kSize);
   // Every pixel centre inside the rectangle, by the top-left rule: x in [11, 140], y in [8, 107].
   EXPECT_EQ(cv::countNonZero(coverage), 130 * 100);
@@ -67,14 +69,14 @@ TEST(WarpFace, IntegerTranslationIsBitExactAndHalfPixelIsTheAverage) {
     for (int x = 38; x < 117; ++x) {
       const cv::Point in_shifted(x - shifted.roi.x, y - shifted.roi.y);
       ASSERT_EQ(shifted.coverage.at<uint8_t>(in_shifted), 255) << x << "," << y;
-      EXPECT_EQ(shifted.colour.at<cv::Vec3b>(in_shifted), photo.at<cv::Vec3b>(y + 9, x - 17));
+      EXPECT_EQ(BgrAt(shifted.colour, in_shifted), photo.at<cv::Vec3b>(y + 9, x - 17));
       // Output x samples source x - 17.5: the mean of two neighbours, within rounding.
       const cv::Point in_half(x - half.roi.x, y - half.roi.y);
       ASSERT_EQ(half.coverage.at<uint8_t>(in_half), 255);
       for (int ch = 0; ch < 3; ++ch) {
         const double mean = (photo.at<cv::Vec3b>(y + 9, x - 18)[ch] +
                              photo.at<cv::Vec3b>(y + 9, x - 17)[ch]) / 2.0;
-        EXPECT_NEAR(half.colour.at<cv::Vec3b>(in_half)[ch], mean, 0.51);
+        EXPECT_NEAR(BgrAt(half.colour, in_half)[ch], mean, 0.51);
       }
       ++checked;
     }
@@ -91,7 +93,7 @@ TEST(WarpFace, WeightsAverageThePhotos) {
   for (int y = 0; y < layer.roi.height; ++y) {
     for (int x = 0; x < layer.roi.width; ++x) {
       if (layer.coverage.at<uint8_t>(y, x)) {
-        ASSERT_EQ(layer.colour.at<cv::Vec3b>(y, x), expected);
+        ASSERT_EQ(BgrAt(layer.colour, {x, y}), expected);
       }
     }
   }
@@ -130,7 +132,7 @@ TEST(WarpFace, FlatInputGivesAFlatFaceWithoutCracksOrDoubleCover) {
     const TextureSource source({photo}, {g.points}, g.mesh);
     const FaceLayer layer = WarpFace(source, Request(out, Eigen::VectorXd::Ones(1), size));
     cv::Mat off;
-    cv::inRange(layer.colour, flat, flat, off);
+    cv::inRange(Bgr(layer.colour), flat, flat, off);
     EXPECT_EQ(cv::countNonZero(layer.coverage & ~off), 0) << "trial " << trial;
     // The composited face has no background inside the mesh.
     const cv::Mat composed = Composite(layer, cv::Mat(size, CV_8UC3, cv::Scalar(0, 0, 255)), 0);
@@ -177,7 +179,7 @@ TEST(WarpFace, DepthOrderLetsTheNearSurfaceWin) {
   WarpRequest request = Request(out, Eigen::VectorXd::Ones(1), kSize);
   const cv::Point overlap(40, 30);  // inside both
   const auto colour_at = [&](const FaceLayer& l) {
-    return l.colour.at<cv::Vec3b>(overlap - l.roi.tl());
+    return BgrAt(l.colour, overlap - l.roi.tl());
   };
   EXPECT_EQ(colour_at(WarpFace(source, request)), cv::Vec3b(0, 0, 255));  // no depth: last wins
   request.depth = (Eigen::VectorXd(6) << 0, 0, 0, 10, 10, 10).finished();
@@ -197,8 +199,8 @@ TEST(WarpFace, TrianglesHiddenInAWeightedPhotoComeFromThePhotosThatSeeThem) {
   EXPECT_TRUE(source.Visible(0, 0));
   // Red alone is wanted; where red cannot see, blue (the only other) must fill in.
   const FaceLayer layer = WarpFace(source, Request(g.points, Eigen::Vector3d(1, 0, 0), kSize));
-  EXPECT_EQ(layer.colour.at<cv::Vec3b>(cv::Point(30, 30) - layer.roi.tl()), cv::Vec3b(0, 0, 255));
-  EXPECT_EQ(layer.colour.at<cv::Vec3b>(cv::Point(90, 30) - layer.roi.tl()), cv::Vec3b(255, 0, 0));
+  EXPECT_EQ(BgrAt(layer.colour, cv::Point(30, 30) - layer.roi.tl()), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(BgrAt(layer.colour, cv::Point(90, 30) - layer.roi.tl()), cv::Vec3b(255, 0, 0));
   EXPECT_EQ(cv::countNonZero(layer.coverage), 100 * 50);
 }
 
@@ -214,10 +216,28 @@ TEST(WarpFace, ThreadsGiveTheSameImage) {
   request.threads = 4;
   const FaceLayer four = WarpFace(source, request);
   cv::Mat diff;
-  cv::absdiff(one.colour, four.colour, diff);
+  cv::absdiff(Bgr(one.colour), Bgr(four.colour), diff);
   diff.setTo(0, one.coverage == 0);
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
   EXPECT_EQ(cv::countNonZero(one.coverage != four.coverage), 0);
+}
+
+TEST(WarpFace, AFaceFarSmallerThanItsPhotoIsSmoothNotAliased) {
+  // Columns alternately black and white: sampled every fourth pixel without a
+  // smaller level, the face would come out all black or all white.
+  const cv::Size size(400, 300);
+  cv::Mat photo(size, CV_8UC3, cv::Scalar::all(0));
+  for (int x = 1; x < size.width; x += 2) photo.col(x).setTo(cv::Scalar::all(255));
+  const Grid g = MakeGrid(5, 4, {0, 0, 399, 299});
+  const TextureSource source({photo}, {g.points}, g.mesh);
+  ASSERT_GE(source.level_count(0), 3);
+  const Eigen::MatrixX2d small = g.points * 0.25;
+  const FaceLayer layer = WarpFace(source, Request(small, Eigen::VectorXd::Ones(1), {100, 75}));
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(Bgr(layer.colour), mean, deviation, layer.coverage);
+  EXPECT_GT(cv::countNonZero(layer.coverage), 5000);
+  EXPECT_NEAR(mean[0], 127.5, 2.0);
+  EXPECT_LT(deviation[0], 2.0);
 }
 
 TEST(WarpFace, FarOutsideTheCanvasIsClippedNotCrashed) {

@@ -4,7 +4,11 @@
 //      (from frames decoded beforehand, in memory); medians of --runs runs each;
 //   2. memory: peak RSS of a long render against a short one (--memory).
 // usage: bench_render [--sizes 640x640,1920x1080] [--frames 90] [--runs 3]
+//                     [--actor builtin|files]
 //                     [--memory SHORT_S:LONG_S] [--memory-size 320x320]
+// --actor files renders the same synthetic actor written out once by `omokage actor
+// synth --out` (its photos read from PNG files, as for any actor) instead of building
+// the built-in one at start-up.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,10 +64,13 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The timeline's actor: builtin:synthetic, or the manifest written by `actor synth`.
+std::string actor_ = "builtin:synthetic";
+
 std::string WriteTimeline(const fs::path& dir, int w, int h, double seconds) {
   const fs::path p = dir / ("bench-" + std::to_string(w) + "x" + std::to_string(h) + "-" +
                             std::to_string(static_cast<int>(seconds * 10)) + ".yaml");
-  std::ofstream(p) << "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+  std::ofstream(p) << "format: omokage-timeline/1\nactor: " << actor_ << "\n"
                    << "video: {width: " << w << ", height: " << h
                    << ", fps: 30, crf: 18, preset: medium}\n"
                    << "duration: " << seconds << "\nease: ease-in-out\nkeyframes:\n"
@@ -154,6 +161,7 @@ void BenchMemory(const fs::path& dir, int w, int h, double short_s, double long_
 int main(int argc, char** argv) {
   std::vector<std::pair<int, int>> sizes = {{640, 640}, {1920, 1080}};
   int frames = 90, runs = 3, mem_w = 320, mem_h = 320;
+  bool actor_files = false;
   double mem_short = 0, mem_long = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string opt = argv[i], val = argv[i + 1];
@@ -171,10 +179,20 @@ int main(int argc, char** argv) {
     }
     if (opt == "--memory") std::sscanf(val.c_str(), "%lf:%lf", &mem_short, &mem_long);
     if (opt == "--memory-size") std::sscanf(val.c_str(), "%dx%d", &mem_w, &mem_h);
+    if (opt == "--actor") actor_files = val == "files";
   }
   const fs::path dir = fs::temp_directory_path() / ("bench-render-" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::printf("cores: %u\n", std::max(1u, std::thread::hardware_concurrency()));
+  if (actor_files) {
+    const fs::path actor = dir / "actor";
+    if (RunOmokage({"actor", "synth", "--out", actor.string()}).status != 0) {
+      std::fprintf(stderr, "actor synth failed\n");
+      return 1;
+    }
+    actor_ = (actor / "actor.yaml").string();
+  }
+  std::printf("actor: %s\n", actor_.c_str());
   for (const auto& [w, h] : sizes) BenchSpeed(dir, w, h, frames, runs);
   if (mem_long > 0) BenchMemory(dir, mem_w, mem_h, mem_short, mem_long);
   fs::remove_all(dir);

@@ -3,9 +3,13 @@
 // same run: per triangle and photo, cv::warpAffine of the triangle's bounding box,
 // masked by the filled triangle, blended in float.
 //   bench_texture --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//                 --benchmark_enable_random_interleaving=true
+// (interleaving the repetitions makes a ratio of two benchmarks fair on a machine whose
+// speed drifts while other work runs).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
@@ -139,7 +143,12 @@ void Sizes(benchmark::internal::Benchmark* b, bool threads) {
       }
     }
   }
-  b->Unit(benchmark::kMillisecond)->UseRealTime();
+  // On a shared machine the fastest repetition is the least disturbed one.
+  b->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->ComputeStatistics("min", [](const std::vector<double>& v) {
+        return *std::min_element(v.begin(), v.end());
+      });
 }
 
 BENCHMARK(BM_Scanline)->Apply([](auto* b) { Sizes(b, true); })->ArgNames({"hd", "photos", "threads"});

@@ -1,0 +1,60 @@
+// The warp's inner loop: the rows of one output triangle, each pixel the weighted average
+// of bilinear samples from a few photos, behind a depth test.
+// Internal to src/texture; the tests compare its SIMD and portable paths.
+#pragma once
+
+#include <cstdint>
+
+namespace omokage::span {
+
+/// Source positions are 16.16 fixed point; bilinear weights keep 7 fraction bits, and a
+/// sample keeps 7 fraction bits of its value (255 << 7 at most).
+inline constexpr int kPositionBits = 16;
+inline constexpr int kWeightBits = 15;  ///< blend weights: 1 << 15 is the whole pixel
+/// At most this many photos per triangle (so the 16-bit sum of their shares cannot
+/// overflow).
+inline constexpr int kMaxSamplers = 64;
+/// The texels extend this far beyond the photo (replicated), for the right and lower
+/// neighbours of a bilinear sample at the last pixel.
+inline constexpr int kTexelPaddingRight = 1;
+inline constexpr int kTexelPaddingBelow = 1;
+
+/// f(x, y) = a x + b y + c over output pixel centres.
+struct Plane {
+  double a, b, c;
+};
+
+/// One photo's samples over a triangle.
+struct Sampler {
+  const uint8_t* texels;  ///< TextureSource::texels: 4-byte texels, padded right and below
+  int32_t stride;         ///< bytes from one texel row to the next
+  int32_t max_u, max_v;   ///< (width - 1) << 16, (height - 1) << 16: positions are clamped
+  Plane u, v;             ///< source position (pixels) of an output pixel centre
+  int16_t weight;         ///< share of the average out of 1 << 15; unused for a lone sampler
+};
+
+/// One row of a triangle: output pixels x0 .. x1 - 1 of row y, and where they go.
+struct Row {
+  int y, x0, x1;
+  uint8_t* colour;    ///< pixel x0's 4 bytes (B, G, R, unused)
+  uint8_t* coverage;  ///< pixel x0's coverage: 255 once drawn
+  float* depth;       ///< pixel x0's depth, or null: no depth test
+};
+
+/// Draws the rows. Pixel x of a row passes when its depth is null or z < depth (which
+/// then takes z), z = float(depth_plane at x0) + (x - x0) * float(depth_plane.a); a
+/// passing pixel gets coverage 255 and the average of the samplers' bilinear samples:
+/// a lone sampler's sample rounded, or the sum of sample * weight >> 15 (rounded) over
+/// two or more, whose weights sum to 1 << 15. The caller keeps the source positions
+/// (in 16.16) of every pixel within int32. Uses AVX2 when the CPU has it.
+void DrawRows(const Row* rows, int row_count, const Sampler* samplers, int count,
+              const Plane& depth_plane);
+
+/// The same without SIMD: the same integers and float operations, the same pixels.
+void DrawRowsPortable(const Row* rows, int row_count, const Sampler* samplers, int count,
+                      const Plane& depth_plane);
+
+/// Whether DrawRows takes the AVX2 path on this CPU.
+bool HasAvx2();
+
+}  // namespace omokage::span
