@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../speech/lag_correlation.h"
 #include "../video/mp4_probe.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
@@ -164,19 +165,6 @@ std::vector<double> Envelope(const testing::ProbedAudio& audio, double from) {
   return out;
 }
 
-// Pearson correlation of a[i] and b[i + lag] over the indices both have.
-double Correlation(const std::vector<double>& a, const std::vector<double>& b, int lag) {
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  int n = 0;
-  for (int i = std::max(0, -lag); i < int(a.size()) && i + lag < int(b.size()); ++i) {
-    const double x = a[i], y = b[i + lag];
-    sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
-    ++n;
-  }
-  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-  return cov / std::sqrt(va * vb);
-}
-
 TEST_F(TalkingCliTest, FrameRangesCutTheVoiceToMatch) {
   const std::string timeline = Write("talk.yaml", kTalking);
   const std::string whole = Path("whole.mp4");
@@ -200,7 +188,7 @@ TEST_F(TalkingCliTest, FrameRangesCutTheVoiceToMatch) {
   int best_lag = 99;
   double best = -1;
   for (int lag = -5; lag <= 5; ++lag) {
-    const double c = Correlation(piece, same_time, lag);
+    const double c = testing::LagCorrelation(piece, same_time, lag);
     if (c > best) best = c, best_lag = lag;
   }
   EXPECT_EQ(best_lag, 0) << "correlation " << best;

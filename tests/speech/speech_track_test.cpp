@@ -9,6 +9,7 @@
 
 #include "speech/visemes.h"
 #include "speech/wav_file.h"
+#include "lag_correlation.h"
 #include "speech_test_util.h"
 
 namespace omokage {
@@ -135,19 +136,6 @@ TEST_F(SpeechTrackTest, MouthShapeIsContinuousAndBounded) {
   EXPECT_EQ(MouthShapeAt(track, 3.8).amount, 0);
 }
 
-// Pearson correlation of a[i] and b[i + lag] over the indices both have.
-double Correlation(const std::vector<double>& a, const std::vector<double>& b, int lag) {
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  int n = 0;
-  for (int i = std::max(0, -lag); i < int(a.size()) && i + lag < int(b.size()); ++i) {
-    const double x = a[i], y = b[i + lag];
-    sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
-    ++n;
-  }
-  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-  return cov / std::sqrt(va * vb);
-}
-
 // Lip sync: the mouth opening follows the voice's loudness, best at (about) no delay.
 TEST_F(SpeechTrackTest, MouthOpeningFollowsTheVoiceEnergy) {
   const SpeechTrack track =
@@ -162,7 +150,7 @@ TEST_F(SpeechTrackTest, MouthOpeningFollowsTheVoiceEnergy) {
   int best_lag = 0;
   double best = -1;
   for (int lag = -15; lag <= 15; ++lag) {  // +-150 ms
-    const double r = Correlation(energy, opening, lag);
+    const double r = testing::LagCorrelation(energy, opening, lag);
     if (r > best) best = r, best_lag = lag;
   }
   RecordProperty("correlation", std::to_string(best));
@@ -171,7 +159,7 @@ TEST_F(SpeechTrackTest, MouthOpeningFollowsTheVoiceEnergy) {
   EXPECT_LE(std::abs(best_lag), 4)
       << "best correlation " << best << " at " << best_lag * 10 << " ms";
   std::printf("energy/opening correlation %.3f at lag %d ms (at 0 ms: %.3f)\n", best, best_lag * 10,
-              Correlation(energy, opening, 0));
+              testing::LagCorrelation(energy, opening, 0));
 }
 
 TEST_F(SpeechTrackTest, OverlappingTextLinesAreAnErrorAtTheLaterLine) {

@@ -1,0 +1,25 @@
+// Pearson correlation of two series at a lag, for lip-sync checks (loudness against
+// mouth opening). Header-only: the test build compiles *_test.cpp files only.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace omokage::testing {
+
+/// Correlation of a[i] and b[i + lag] over the indices both have.
+inline double LagCorrelation(const std::vector<double>& a, const std::vector<double>& b,
+                             int lag) {
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  int n = 0;
+  for (int i = std::max(0, -lag); i < int(a.size()) && i + lag < int(b.size()); ++i) {
+    const double x = a[i], y = b[i + lag];
+    sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
+    ++n;
+  }
+  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+  return cov / std::sqrt(va * vb);
+}
+
+}  // namespace omokage::testing
