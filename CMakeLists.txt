@@ -25,7 +25,7 @@ if(OMOKAGE_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(yaml-cpp REQUIRED)
 find_package(dlib REQUIRED)
 find_package(Threads REQUIRED)

@@ -6,7 +6,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev                         # linear algebra (geometry engine)
-  libopencv-dev                         # images: I/O, warping, drawing
+  libopencv-dev                         # images: matrices, warping, drawing
+  libpng-dev libturbojpeg0-dev          # image files: PNG and JPEG
+  libexif-dev                           # the orientation of camera JPEGs
   libyaml-cpp-dev                       # actor manifests and timelines
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev
   libx264-dev                           # H.264 through libavcodec

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "actor/actor_file.h"
@@ -13,6 +12,7 @@
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "util/did_you_mean.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -294,7 +294,7 @@ class ManifestLoader {
     const std::string file = ExistingFile(node, where + "image");
     view.image_file = node.Scalar();
     if (!options_.load_images) return;
-    view.image = cv::imread(file, cv::IMREAD_COLOR);
+    view.image = ReadImageFile(file);
     if (view.image.empty()) {
       Fail(node, "cannot read the image '" + view.image_file + "' (" + file +
                      "); give a PNG or JPEG photo");

@@ -3,12 +3,12 @@
 
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 
 #include "actor/actor_file.h"
 #include "actor/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -100,11 +100,7 @@ void SaveActor(const Actor& actor, const std::string& dir) {
   for (size_t i = 0; i < actor.views.size(); ++i) {
     const ActorView& view = actor.views[i];
     if (view.image.empty()) throw Failure("view " + std::to_string(i) + " has no image to save");
-    std::vector<uchar> png;
-    if (!cv::imencode(".png", view.image, png)) {
-      throw Failure("cannot encode view " + std::to_string(i) + " as PNG");
-    }
-    WriteInside(dir, files[i].image, std::string(png.begin(), png.end()));
+    WriteInside(dir, files[i].image, EncodeImage(view.image, ".png"));
     WriteInside(dir, files[i].points, FormatPts(view.points));
   }
   WriteInside(dir, "mesh.tri", FormatMesh(actor.triangles));

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 
@@ -54,6 +55,10 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
     std::remove(temp.c_str());
     throw Failure("cannot rename " + temp + " to " + path + ": " + reason);
   }
+}
+
+void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
+  WriteFileAtomically(path, EncodeImage(image, path));
 }
 
 }  // namespace omokage

@@ -1,6 +1,7 @@
-// Whole-file reading and all-or-nothing writing, for the actor's files.
+// Whole-file reading and all-or-nothing writing, for the actor's files and pictures.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 
 namespace omokage {
@@ -11,5 +12,9 @@ std::string ReadWholeFile(const std::string& path);
 /// Writes `bytes` to a temporary file beside `path`, then renames it onto `path`, so the
 /// destination is either untouched or complete. Failure when the disk refuses.
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
+
+/// Writes `image` (8-bit BGR or grey) the same way, as PNG or JPEG by `path`'s extension
+/// (util/image_file.h).
+void WriteImageAtomically(const std::string& path, const cv::Mat& image);
 
 }  // namespace omokage

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -13,6 +12,7 @@
 #include "app/commands.h"
 #include "landmarks/review_sheet.h"
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -58,9 +58,7 @@ int RunActorSheet(const Args& args) {
   }
   const Actor actor = LoadActor(manifest);
   const cv::Mat sheet = DrawReviewSheet(actor, options);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", sheet, png)) throw Failure("cannot encode the sheet as PNG");
-  WriteFileAtomically(*output, std::string(png.begin(), png.end()));
+  WriteFileAtomically(*output, EncodeImage(sheet, ".png"));  // PNG whatever the name
   std::cerr << "omokage: wrote " << *output << ": " << actor.views.size() << " photos, "
             << sheet.cols << "x" << sheet.rows << "\n";
   return 0;

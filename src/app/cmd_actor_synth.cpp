@@ -2,7 +2,6 @@
 // contact sheet of both (for the README).
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "landmarks/actor_folder.h"
 #include "synthetic/synthetic_actor.h"
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -38,11 +38,7 @@ constexpr const char* kUsage =
     "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
     "mouth_m, mouth_f, mouth_l.\n";
 
-std::string EncodePng(const cv::Mat& image) {
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png)) throw Failure("cannot encode a PNG image");
-  return std::string(png.begin(), png.end());
-}
+std::string EncodePng(const cv::Mat& image) { return EncodeImage(image, ".png"); }
 
 void CheckPngPath(const std::string& option, const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();

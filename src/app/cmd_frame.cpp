@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <set>
 #include <string>
@@ -19,6 +18,7 @@
 #include "engine/face_engine.h"
 #include "util/did_you_mean.h"
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -30,7 +30,7 @@ constexpr char kUsage[] =
     "\n"
     "  POSE                    --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts\n"
     "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
-    "  -o, --output OUT.png    the image to write (.png, .jpg, .bmp, .tif)\n"
+    "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
     "  --size WxH              canvas size (default: the actor's first photo's size)\n"
     "  --background COLOR|IMAGE  black (default), white, grey, #RRGGBB, R,G,B, or an image\n"
     "                          file (resized to the canvas), e.g. the sample photo\n"
@@ -73,7 +73,7 @@ Background ParseBackground(const std::string& text) {
     throw InputError("--background '" + text + "' is neither a colour (a name, #RRGGBB or "
                      "R,G,B) nor an image file; give one of those");
   }
-  background.image = cv::imread(text, cv::IMREAD_COLOR);
+  background.image = ReadImageFile(text);
   if (background.image.empty()) {
     throw InputError(FileLoc{text}, "cannot read this background image; give a PNG or JPEG");
   }
@@ -101,15 +101,12 @@ void SetTexture(const std::string& mode, const Actor& actor, FaceRequest& reques
   request.texture_expression = e;
 }
 
-// The image format comes from the extension; reject what OpenCV cannot write up front.
-std::string OutputExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}) {
-    if (ext == known) return ext;
-  }
-  throw InputError("-o " + path + ": unknown image type '" + ext +
-                   "'; end the name with .png, .jpg, .bmp or .tif");
+// The image format comes from the extension; an unknown one is refused before the work.
+void CheckImageName(const std::string& path) {
+  if (IsImageFileName(path)) return;
+  throw InputError("-o " + path + ": unknown image type '" +
+                   std::filesystem::path(path).extension().string() +
+                   "'; end the name with .png or .jpg");
 }
 
 int Threads(const ParsedArgs& parsed) {
@@ -135,7 +132,7 @@ int RunFrame(const Args& args) {
   }
   const auto output = parsed.Get("output");
   if (!output) throw InputError("frame needs -o OUT.png (see 'omokage frame --help')");
-  const std::string extension = OutputExtension(*output);
+  CheckImageName(*output);
   FaceRequest request;
   if (const auto size = parsed.Get("size")) {
     const auto [w, h] = ParseSize("--size", *size);
@@ -151,9 +148,7 @@ int RunFrame(const Args& args) {
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
   const cv::Mat image = engine.Render(request);
 
-  std::vector<uint8_t> bytes;
-  if (!cv::imencode(extension, image, bytes)) throw Failure("could not encode " + *output);
-  WriteFileAtomically(*output, std::string(bytes.begin(), bytes.end()));
+  WriteImageAtomically(*output, image);
   return 0;
 }
 

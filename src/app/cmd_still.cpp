@@ -1,6 +1,5 @@
 // omokage still TIMELINE.yaml --time SEC -o OUT.png
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "app/cli_args.h"
@@ -8,7 +7,9 @@
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "timeline/timeline.h"
+#include "actor/file_io.h"
 #include "util/error.h"
+#include "util/image_file.h"
 #include "video/output_file.h"
 
 namespace omokage {
@@ -36,8 +37,9 @@ int RunStill(const Args& argv) {
   const auto output = args.Get("output");
   if (!output) throw InputError("still needs -o OUT.png, the image to write");
   CheckOutputPath(*output);
-  if (!cv::haveImageWriter(*output)) {
-    throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png name");
+  if (!IsImageFileName(*output)) {
+    throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png or .jpg "
+                                       "name");
   }
   const Timeline timeline = LoadTimeline(args.positional[0]);
   // The speech is spoken here, and the video's length depends on where it ends.
@@ -50,9 +52,7 @@ int RunStill(const Args& argv) {
   }
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const cv::Mat image = frames.Render(frame, threads);
-  OutputFile out(*output);
-  if (!cv::imwrite(out.temp_path(), image)) throw Failure("cannot write " + *output);
-  out.Commit();
+  WriteImageAtomically(*output, image);
   return 0;
 }
 

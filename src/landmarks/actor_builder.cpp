@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "actor/file_io.h"
@@ -14,6 +13,7 @@
 #include "landmarks/plausibility.h"
 #include "landmarks/shape_mesh.h"
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -33,7 +33,7 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
   if (!fs::is_regular_file(photo.path, ec)) {
     throw InputError(FileLoc{photo.path}, "no such photo; check the path");
   }
-  found.image = cv::imread(photo.path, cv::IMREAD_COLOR);
+  found.image = ReadImageFile(photo.path);
   if (found.image.empty()) {
     throw InputError(FileLoc{photo.path}, "cannot read the photo; give a PNG or JPEG file");
   }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "actor/actor_file.h"
 #include "synthetic/synthetic_actor.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -28,7 +28,7 @@ const Actor& ActorOf(const Timeline& t, std::unique_ptr<Actor>& loaded) {
 
 cv::Mat LoadBackground(const Timeline& t) {
   if (t.background_image.empty()) return {};
-  cv::Mat image = cv::imread(t.background_image, cv::IMREAD_COLOR);
+  cv::Mat image = ReadImageFile(t.background_image);
   if (image.empty()) {
     throw InputError(t.background_image_loc, "cannot read the background image " +
                                                  t.background_image +

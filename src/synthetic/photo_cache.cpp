@@ -4,10 +4,11 @@
 #include <link.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -92,27 +93,128 @@ fs::path CacheFolder() {
   return dir;
 }
 
+// Files start with a tag naming their kind, then 32-bit sizes, then the data as it is in
+// memory: reading one is a copy, not a decode (PNG decoding had cost 0.1 s per start).
+constexpr char kImageTag[8] = {'o', 'm', 'k', 'i', 'm', 'g', '0', '1'};
+constexpr char kMatricesTag[8] = {'o', 'm', 'k', 'm', 'a', 't', '0', '1'};
+
+// Reads the cached file's bytes, or nothing (no cache, no file, unreadable).
+std::optional<std::string> ReadCached(const fs::path& file) {
+  std::error_code ec;
+  if (file.empty() || !fs::is_regular_file(file, ec)) return std::nullopt;
+  try {
+    return ReadWholeFile(file.string());
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void StoreCached(const fs::path& file, const std::string& bytes) {
+  if (file.empty()) return;
+  try {
+    WriteFileAtomically(file.string(), bytes);
+  } catch (...) {
+    // A full or read-only disk only costs the next process a render.
+  }
+}
+
+// Reads what the writer below appended, advancing `at`; false when `bytes` is too short.
+template <typename T>
+bool Take(const std::string& bytes, size_t& at, T* out, size_t count = 1) {
+  const size_t size = sizeof(T) * count;
+  if (bytes.size() - at < size) return false;
+  std::memcpy(out, bytes.data() + at, size);
+  at += size;
+  return true;
+}
+
+template <typename T>
+void Append(std::string& bytes, const T* data, size_t count = 1) {
+  bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * count);
+}
+
+std::string ImageBytes(const cv::Mat& image) {
+  std::string bytes(kImageTag, sizeof kImageTag);
+  const int32_t header[3] = {image.cols, image.rows, image.type()};
+  Append(bytes, header, 3);
+  for (int y = 0; y < image.rows; ++y) Append(bytes, image.ptr<char>(y), image.cols * image.elemSize());
+  return bytes;
+}
+
+cv::Mat ImageOf(const std::string& bytes) {
+  size_t at = sizeof kImageTag;
+  int32_t header[3];
+  if (bytes.compare(0, at, kImageTag, sizeof kImageTag) != 0 || !Take(bytes, at, header, 3) ||
+      header[0] < 1 || header[1] < 1 || header[0] > 65535 || header[1] > 65535 ||
+      header[2] != CV_8UC3) {
+    return {};
+  }
+  cv::Mat image(header[1], header[0], header[2]);
+  if (!Take(bytes, at, image.data, image.total() * image.elemSize()) || at != bytes.size()) return {};
+  return image;
+}
+
+std::string MatricesBytes(const std::vector<Eigen::MatrixXd>& matrices) {
+  std::string bytes(kMatricesTag, sizeof kMatricesTag);
+  const auto count = static_cast<int32_t>(matrices.size());
+  Append(bytes, &count);
+  for (const Eigen::MatrixXd& m : matrices) {
+    const int32_t shape[2] = {static_cast<int32_t>(m.rows()), static_cast<int32_t>(m.cols())};
+    Append(bytes, shape, 2);
+    Append(bytes, m.data(), static_cast<size_t>(m.size()));
+  }
+  return bytes;
+}
+
+std::optional<std::vector<Eigen::MatrixXd>> MatricesOf(const std::string& bytes) {
+  size_t at = sizeof kMatricesTag;
+  int32_t count = 0;
+  if (bytes.compare(0, at, kMatricesTag, sizeof kMatricesTag) != 0 || !Take(bytes, at, &count) ||
+      count < 0 || count > 1024) {
+    return std::nullopt;
+  }
+  std::vector<Eigen::MatrixXd> matrices;
+  for (int32_t k = 0; k < count; ++k) {
+    int32_t shape[2];
+    if (!Take(bytes, at, shape, 2) || shape[0] < 0 || shape[1] < 0 ||
+        int64_t(shape[0]) * shape[1] > int64_t(bytes.size())) {
+      return std::nullopt;
+    }
+    Eigen::MatrixXd m(shape[0], shape[1]);
+    if (!Take(bytes, at, m.data(), static_cast<size_t>(m.size()))) return std::nullopt;
+    matrices.push_back(std::move(m));
+  }
+  if (at != bytes.size()) return std::nullopt;
+  return matrices;
+}
+
+fs::path CacheFile(const std::string& key, const char* extension) {
+  const fs::path folder = CacheFolder();
+  return folder.empty() ? fs::path() : folder / (key + extension);
+}
+
 }  // namespace
 
 cv::Mat CachedPhoto(const std::string& key, const std::function<cv::Mat()>& render) {
-  const fs::path folder = CacheFolder();
-  if (folder.empty()) return render();
-  const fs::path file = folder / (key + ".png");
-  std::error_code ec;
-  if (fs::exists(file, ec)) {
-    cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+  const fs::path file = CacheFile(key, ".image");
+  if (const auto bytes = ReadCached(file)) {
+    cv::Mat image = ImageOf(*bytes);
     if (!image.empty()) return image;
   }
   cv::Mat image = render();
-  std::vector<unsigned char> png;
-  if (cv::imencode(".png", image, png)) {
-    try {
-      WriteFileAtomically(file.string(), std::string(png.begin(), png.end()));
-    } catch (...) {
-      // A full or read-only disk only costs the next process a render.
-    }
-  }
+  if (image.type() == CV_8UC3) StoreCached(file, ImageBytes(image));
   return image;
+}
+
+std::vector<Eigen::MatrixXd> CachedMatrices(
+    const std::string& key, const std::function<std::vector<Eigen::MatrixXd>()>& compute) {
+  const fs::path file = CacheFile(key, ".matrices");
+  if (const auto bytes = ReadCached(file)) {
+    if (auto matrices = MatricesOf(*bytes)) return *matrices;
+  }
+  std::vector<Eigen::MatrixXd> matrices = compute();
+  StoreCached(file, MatricesBytes(matrices));
+  return matrices;
 }
 
 }  // namespace omokage::synthetic

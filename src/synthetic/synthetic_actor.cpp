@@ -108,6 +108,61 @@ cv::Mat PhotoOf(const SyntheticView& view, int size) {
   return image;
 }
 
+Eigen::MatrixX2d PointsOf(const SyntheticView& view, int size) {
+  const auto compute = [&] {
+    return std::vector<Eigen::MatrixXd>{
+        synthetic::HeadViewPoints(view.pose, WeightsOf(view.expression), size)};
+  };
+  std::vector<Eigen::MatrixXd> points = synthetic::CachedMatrices(PhotoKey(view, size), compute);
+  if (points.size() != 1 || points[0].cols() != 2) points = compute();  // a foreign file
+  return points[0];
+}
+
+// What every photo shares: the point count, the mesh, the stable points and their 3D
+// reference. Cached like the photos, so that a cached actor needs no head model.
+struct ActorFrame {
+  int point_count = 0;
+  TriangleMesh mesh;
+  std::vector<int> stable;
+  Eigen::MatrixX3d reference;
+};
+
+std::vector<Eigen::MatrixXd> FrameMatrices(int size) {
+  const synthetic::HeadModel& head = synthetic::Head();
+  Eigen::MatrixXd mesh(head.mesh.size(), 3);
+  for (size_t t = 0; t < head.mesh.size(); ++t) {
+    for (int k = 0; k < 3; ++k) mesh(static_cast<Eigen::Index>(t), k) = head.mesh[t][k];
+  }
+  Eigen::MatrixXd stable(head.stable.size(), 1);
+  const Eigen::MatrixX3d neutral = synthetic::HeadFeaturePoints(WeightsOf({}), size);
+  Eigen::MatrixXd reference(head.stable.size(), 3);
+  for (size_t k = 0; k < head.stable.size(); ++k) {
+    stable(static_cast<Eigen::Index>(k), 0) = head.stable[k];
+    reference.row(static_cast<Eigen::Index>(k)) = neutral.row(head.stable[k]);
+  }
+  Eigen::MatrixXd count(1, 1);
+  count(0, 0) = static_cast<double>(head.features.size());
+  return {count, mesh, stable, reference};
+}
+
+ActorFrame FrameOf(int size) {
+  std::vector<Eigen::MatrixXd> m =
+      synthetic::CachedMatrices("frame-" + std::to_string(size), [&] { return FrameMatrices(size); });
+  if (m.size() != 4 || m[0].size() != 1 || m[1].cols() != 3 || m[2].cols() != 1 ||
+      m[3].cols() != 3 || m[3].rows() != m[2].rows()) {
+    m = FrameMatrices(size);  // a foreign file
+  }
+  ActorFrame frame;
+  frame.point_count = static_cast<int>(m[0](0, 0));
+  for (Eigen::Index t = 0; t < m[1].rows(); ++t) {
+    frame.mesh.push_back({static_cast<int>(m[1](t, 0)), static_cast<int>(m[1](t, 1)),
+                          static_cast<int>(m[1](t, 2))});
+  }
+  for (Eigen::Index k = 0; k < m[2].rows(); ++k) frame.stable.push_back(static_cast<int>(m[2](k, 0)));
+  frame.reference = m[3];
+  return frame;
+}
+
 }  // namespace
 
 std::vector<std::string> SyntheticExpressionNames() { return synthetic::ExpressionNames(); }
@@ -173,18 +228,13 @@ Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
     CheckPose(v.pose);
     WeightsOf(v.expression);
   }
-  const synthetic::HeadModel& head = synthetic::Head();
+  ActorFrame frame = FrameOf(options.size);
   Actor actor;
   actor.name = "synthetic";
-  actor.point_count = static_cast<int>(head.features.size());
-  actor.triangles = head.mesh;
-  actor.stable = head.stable;
-  const Eigen::MatrixX3d neutral = synthetic::HeadFeaturePoints(WeightsOf({}), options.size);
-  Eigen::MatrixX3d reference(head.stable.size(), 3);
-  for (size_t k = 0; k < head.stable.size(); ++k) {
-    reference.row(static_cast<Eigen::Index>(k)) = neutral.row(head.stable[k]);
-  }
-  actor.reference = reference;
+  actor.point_count = frame.point_count;
+  actor.triangles = std::move(frame.mesh);
+  actor.stable = std::move(frame.stable);
+  actor.reference = frame.reference;
   std::vector<int> counts;
   actor.views.resize(views.size());
   for (size_t i = 0; i < views.size(); ++i) {
@@ -209,8 +259,7 @@ Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
     try {
       for (size_t i; (i = next++) < views.size();) {
         actor.views[i].image = PhotoOf(views[i], options.size);
-        actor.views[i].points =
-            synthetic::HeadViewPoints(views[i].pose, WeightsOf(views[i].expression), options.size);
+        actor.views[i].points = PointsOf(views[i], options.size);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);

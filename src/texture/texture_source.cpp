@@ -90,6 +90,17 @@ cv::Mat HalfOf(const cv::Mat& texels, cv::Size size, cv::Size half) {
   return out;
 }
 
+// Level 0's size, then each next level's, while its shorter side stays at least
+// kSmallestLevelSide.
+std::vector<cv::Size> LevelSizes(cv::Size photo) {
+  std::vector<cv::Size> sizes = {photo};
+  for (;;) {
+    const cv::Size half((sizes.back().width + 1) / 2, (sizes.back().height + 1) / 2);
+    if (std::min(half.width, half.height) < kSmallestLevelSide) return sizes;
+    sizes.push_back(half);
+  }
+}
+
 }  // namespace
 
 double SignedTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t) {
@@ -99,21 +110,16 @@ double SignedTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t) {
 
 TextureSource::TextureSource(const std::vector<cv::Mat>& images,
                              const std::vector<Eigen::MatrixX2d>& points, TriangleMesh mesh)
-    : mesh_(std::move(mesh)), points_(points) {
+    : mesh_(std::move(mesh)), points_(points), images_(images) {
   CheckInputs(images, points, mesh_);
   point_count_ = static_cast<int>(points[0].rows());
   const size_t views = images.size(), triangles = mesh_.size();
-  levels_.resize(views);
   visible_.assign(views, std::vector<char>(triangles, 0));
   area_.assign(views, std::vector<double>(triangles, 0.0));
+  level_sizes_.resize(views);
   for (size_t v = 0; v < views; ++v) {
-    levels_[v].push_back({TexelsOf(images[v]), images[v].size()});
-    for (;;) {
-      const Level& last = levels_[v].back();
-      const cv::Size half((last.size.width + 1) / 2, (last.size.height + 1) / 2);
-      if (std::min(half.width, half.height) < kSmallestLevelSide) break;
-      levels_[v].push_back({HalfOf(last.texels, last.size, half), half});
-    }
+    level_sizes_[v] = LevelSizes(images[v].size());
+    levels_.push_back(std::make_unique<LazyLevels>());
   }
   front_sign_.assign(triangles, 1);
   for (size_t t = 0; t < triangles; ++t) {
@@ -132,6 +138,18 @@ TextureSource::TextureSource(const std::vector<cv::Mat>& images,
       visible_[v][t] = std::abs(a2) >= kMinArea2 && (a2 > 0) == (front_sign_[t] > 0);
     }
   }
+}
+
+const std::vector<cv::Mat>& TextureSource::LevelsOf(int view) const {
+  LazyLevels& lazy = *levels_[view];
+  std::call_once(lazy.made, [&] {
+    const std::vector<cv::Size>& sizes = level_sizes_[view];
+    lazy.texels.push_back(TexelsOf(images_[view]));
+    for (size_t k = 1; k < sizes.size(); ++k) {
+      lazy.texels.push_back(HalfOf(lazy.texels.back(), sizes[k - 1], sizes[k]));
+    }
+  });
+  return lazy.texels;
 }
 
 }  // namespace omokage

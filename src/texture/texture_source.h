@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -29,13 +31,15 @@ class TextureSource {
   /// of the one before (2x2 averages), down to at least 8 pixels a side. A face drawn
   /// much smaller than a photo shows it samples a smaller level: smooth instead of
   /// aliased, and fewer texels to read.
-  int level_count(int view) const { return static_cast<int>(levels_[view].size()); }
+  int level_count(int view) const { return static_cast<int>(level_sizes_[view].size()); }
   /// Level `level` of photo `view` as 4-byte texels (B, G, R, unused: one 32-bit load per
   /// texel), CV_8UC4, with replicated rows below and columns at the right
   /// (span_kernel.h: a bilinear sample at the last pixel reads its neighbours).
-  const cv::Mat& texels(int view, int level = 0) const { return levels_[view][level].texels; }
+  /// A photo's levels are made when first asked for (thread-safe): a render that never
+  /// uses a photo never pays for them.
+  const cv::Mat& texels(int view, int level = 0) const { return LevelsOf(view)[level]; }
   /// The size of a level, without the padding.
-  cv::Size level_size(int view, int level) const { return levels_[view][level].size; }
+  cv::Size level_size(int view, int level) const { return level_sizes_[view][level]; }
   cv::Size image_size(int view) const { return level_size(view, 0); }
 
   /// +1 or -1: the sign of triangle t's area in most photos (its front side).
@@ -49,11 +53,15 @@ class TextureSource {
   int point_count_ = 0;
   TriangleMesh mesh_;
   std::vector<Eigen::MatrixX2d> points_;
-  struct Level {
-    cv::Mat texels;
-    cv::Size size;
+  std::vector<cv::Mat> images_;
+  std::vector<std::vector<cv::Size>> level_sizes_;
+  struct LazyLevels {
+    std::once_flag made;
+    std::vector<cv::Mat> texels;
   };
-  std::vector<std::vector<Level>> levels_;
+  // Pointers, so that a TextureSource can move although a once_flag cannot.
+  std::vector<std::unique_ptr<LazyLevels>> levels_;
+  const std::vector<cv::Mat>& LevelsOf(int view) const;
   std::vector<int> front_sign_;
   std::vector<std::vector<char>> visible_;
   std::vector<std::vector<double>> area_;

@@ -8,13 +8,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "actor/file_io.h"
 #include "actor/pts_file.h"
 #include "geometry/pose.h"
+#include "util/image_file.h"
 
 namespace omokage::testing {
 
@@ -124,7 +125,7 @@ class ExactActor {
         std::string stem = spec_.expressions[e] + "-" + std::to_string(k);
         std::replace(stem.begin(), stem.end(), '/', '_');
         SavePts((dir_ / (stem + ".pts")).string(), points);
-        cv::imwrite((dir_ / (stem + ".png")).string(),
+        WriteImageAtomically((dir_ / (stem + ".png")).string(),
                     cv::Mat(8, 8, CV_8UC3, cv::Scalar(40.0 * k, 90, 200)));
         views += "  - image: " + stem + ".png\n    points: " + stem + ".pts\n    expression: " +
                  spec_.expressions[e] + "\n";

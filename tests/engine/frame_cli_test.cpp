@@ -7,13 +7,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <string>
+
+#include "util/image_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using omokage::ReadImageFile;
 
 struct Result {
   int status;
@@ -55,8 +57,8 @@ fs::path* FrameCli::dir_ = nullptr;
 
 TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
   ASSERT_EQ(RunOmokage("frame " + Actor() + " --yaw 10 --pitch -5 -o " + Out("a.png")).status, 0);
-  const cv::Mat a = cv::imread(Out("a.png"));
-  const cv::Mat photo = cv::imread((*dir_ / "actor" / "neutral-0.png").string());
+  const cv::Mat a = ReadImageFile(Out("a.png"));
+  const cv::Mat photo = ReadImageFile((*dir_ / "actor" / "neutral-0.png").string());
   ASSERT_FALSE(a.empty());
   if (!photo.empty()) {
     EXPECT_EQ(a.size(), photo.size());
@@ -66,7 +68,7 @@ TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
                 "--texture nearest --threads 2 -o " + Out("b.png"))
                 .status,
             0);
-  const cv::Mat b = cv::imread(Out("b.png"));
+  const cv::Mat b = ReadImageFile(Out("b.png"));
   EXPECT_EQ(b.size(), cv::Size(320, 240));
   EXPECT_EQ(b.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
 }
@@ -76,7 +78,7 @@ TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
   const Result r = RunOmokage("frame " + Actor() + " --yaw -10 --expression neutral=0.5,smiling=0.5 "
                        "--texture smiling --background " + bg + " -o " + Out("c.png"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_FALSE(cv::imread(Out("c.png")).empty());
+  EXPECT_FALSE(ReadImageFile(Out("c.png")).empty());
 }
 
 TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {

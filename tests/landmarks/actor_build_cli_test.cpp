@@ -3,14 +3,15 @@
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "actor/actor_file.h"
+#include "actor/file_io.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
+#include "util/image_file.h"
 #include "test_photos.h"
 
 namespace omokage {
@@ -26,9 +27,9 @@ const std::string kBinary = OMOKAGE_BINARY;
 std::vector<std::string> WritePhotos(const TempDir& dir) {
   const cv::Mat photo = testing::AstronautPhoto();
   std::vector<std::string> paths = {dir / "front.png", dir / "left.png", dir / "right.png"};
-  EXPECT_TRUE(cv::imwrite(paths[0], photo));
-  EXPECT_TRUE(cv::imwrite(paths[1], testing::Rotated(photo, 12)));
-  EXPECT_TRUE(cv::imwrite(paths[2], testing::Rotated(photo, -12)));
+  WriteImageAtomically(paths[0], photo);
+  WriteImageAtomically(paths[1], testing::Rotated(photo, 12));
+  WriteImageAtomically(paths[2], testing::Rotated(photo, -12));
   return paths;
 }
 
@@ -66,7 +67,7 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
                      &err),
             0)
       << err;
-  const cv::Mat image = cv::imread(sheet);
+  const cv::Mat image = ReadImageFile(sheet);
   ASSERT_FALSE(image.empty());
   EXPECT_GE(image.cols, 2 * 300);
   EXPECT_GE(image.rows, 2 * 300);
@@ -90,8 +91,8 @@ TEST(ActorBuildCliTest, SeveralFacesUsesTheLargestAndSaysSo) {
   cv::Mat wide(big.rows, photo.cols + big.cols, CV_8UC3, cv::Scalar(90, 90, 90));
   photo.copyTo(wide(cv::Rect(0, 0, photo.cols, photo.rows)));
   big.copyTo(wide(cv::Rect(photo.cols, 0, big.cols, big.rows)));
-  ASSERT_TRUE(cv::imwrite(dir / "two.png", wide));
-  ASSERT_TRUE(cv::imwrite(dir / "one.png", photo));
+  WriteImageAtomically(dir / "two.png", wide);
+  WriteImageAtomically(dir / "one.png", photo);
   std::string err;
   ASSERT_EQ(Build((dir / "two.png") + " " + (dir / "one.png") + " -o " + (dir / "out"), &err), 0)
       << err;
@@ -106,7 +107,7 @@ TEST(ActorBuildCliTest, SeveralFacesUsesTheLargestAndSaysSo) {
 TEST(ActorBuildCliTest, PhotoWithoutAFaceIsExit2NamingIt) {
   TempDir dir;
   const std::vector<std::string> photos = WritePhotos(dir);
-  ASSERT_TRUE(cv::imwrite(dir / "wall.png", cv::Mat(400, 400, CV_8UC3, cv::Scalar(200, 180, 160))));
+  WriteImageAtomically(dir / "wall.png", cv::Mat(400, 400, CV_8UC3, cv::Scalar(200, 180, 160)));
   std::string err;
   EXPECT_EQ(Build(photos[0] + " " + (dir / "wall.png") + " -o " + (dir / "out"), &err), 2);
   EXPECT_TRUE(OneLine(err)) << err;
@@ -131,9 +132,9 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
   const std::vector<std::string> photos = WritePhotos(dir);
   // Points of a mirrored photo whose labels were not swapped (left eye where the right is).
   const LandmarkDetector detector;
-  Eigen::MatrixX2d p = detector.Detect(cv::imread(photos[1]), photos[1]).points;
+  Eigen::MatrixX2d p = detector.Detect(ReadImageFile(photos[1]), photos[1]).points;
   p.col(0) = 511.0 - p.col(0).array();
-  cv::imwrite(dir / "flipped.png", testing::Mirrored(cv::imread(photos[1])));
+  WriteImageAtomically(dir / "flipped.png", testing::Mirrored(ReadImageFile(photos[1])));
   SavePts(dir / "flipped.pts", p);
   std::string err;
   EXPECT_EQ(Build(photos[0] + " " + photos[2] + " " + (dir / "flipped.png") + " -o " +
@@ -149,7 +150,7 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
 TEST(ActorBuildCliTest, FlippedPhotoWithFoundPointsIsAWarningNamingIt) {
   TempDir dir;
   const std::vector<std::string> photos = WritePhotos(dir);
-  cv::imwrite(dir / "flipped.png",
+  WriteImageAtomically(dir / "flipped.png",
               testing::Mirrored(testing::Rotated(testing::AstronautPhoto(), 5)));
   std::string err;
   ASSERT_EQ(Build(photos[0] + " " + photos[1] + " " + photos[2] + " " + (dir / "flipped.png") +
@@ -174,7 +175,7 @@ TEST(ActorBuildCliTest, ImportsPtsFilesAsTheyAre) {
   std::vector<Eigen::MatrixX2d> written;
   for (int k = 0; k < 3; ++k) {
     const std::string name = dir / ("p" + std::to_string(k) + ".png");
-    cv::imwrite(name, cv::Mat(320, 320, CV_8UC3, cv::Scalar(60 * k, 100, 140)));
+    WriteImageAtomically(name, cv::Mat(320, 320, CV_8UC3, cv::Scalar(60 * k, 100, 140)));
     Eigen::MatrixX2d p = base;
     p.col(0).array() += 4.0 * k;
     SavePts(dir / ("p" + std::to_string(k) + ".pts"), p);

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
 #include "landmarks/plausibility.h"
+#include "util/image_file.h"
 #include "test_photos.h"
 
 namespace omokage {
@@ -40,7 +40,7 @@ cv::Mat SyntheticView(const testing::TempDir& dir, int yaw, int pitch) {
                               &err),
             0)
       << err;
-  return cv::imread(image);
+  return ReadImageFile(image);
 }
 
 void Print(const char* what, const Eigen::MatrixXd& evidence) {

@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <numeric>
-#include <opencv2/imgcodecs.hpp>
 
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
@@ -13,6 +12,7 @@
 #include "landmarks/shape_mesh.h"
 #include "test_photos.h"
 #include "util/error.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -51,7 +51,7 @@ TEST(SyntheticSweepTest, FoundFacesGiveValidMeshes) {
       ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose +
                                       " -o " + image + " --points " + pts, &err), 0) << err;
       try {
-        const Eigen::MatrixX2d points = detector.Detect(cv::imread(image), image).points;
+        const Eigen::MatrixX2d points = detector.Detect(ReadImageFile(image), image).points;
         found.push_back({pose, yaw, ExtendIbugPoints(points), ComparableOffset(points, LoadPts(pts))});
       } catch (const InputError&) {
         std::printf("  %s: no face found\n", pose.c_str());

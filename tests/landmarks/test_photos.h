@@ -9,10 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
+
+#include "util/image_file.h"
 
 namespace omokage::testing {
 
@@ -23,7 +24,7 @@ inline constexpr const char* kAstronautPhoto =
 
 /// The photo (BGR); fails the calling test when the package is missing.
 inline cv::Mat AstronautPhoto() {
-  const cv::Mat image = cv::imread(kAstronautPhoto, cv::IMREAD_COLOR);
+  const cv::Mat image = ReadImageFile(kAstronautPhoto);
   EXPECT_FALSE(image.empty()) << kAstronautPhoto
                               << " is missing: run tools/install-deps.sh (python3-skimage)";
   return image;

@@ -8,12 +8,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 
 #include "../video/mp4_probe.h"
+#include "util/image_file.h"
 #include "render_cli.h"
 
 namespace omokage {
@@ -69,7 +69,7 @@ TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
     const std::string png = (dir_ / "still.png").string();
     const Result r = Run("still " + timeline + " --time " + time + " -o " + png);
     ASSERT_EQ(r.status, 0) << r.err;
-    const cv::Mat still = cv::imread(png, cv::IMREAD_COLOR);
+    const cv::Mat still = ReadImageFile(png);
     ASSERT_EQ(still.cols, 128);
     ASSERT_TRUE(still.isContinuous());
     const double psnr = testing::Psnr(still.data, v.frames[frame].bgr.data(), still.total() * 3);

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,7 @@
 #include "speech/wav_file.h"
 #include "synthetic/head_model.h"
 #include "timeline/timeline.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -132,7 +132,7 @@ TEST_F(TalkingCliTest, StillWorksInTheLengthenedPart) {
   const testing::Result r =
       Run("still " + timeline + " --time " + std::to_string(time) + " -o " + png);
   ASSERT_EQ(r.status, 0) << r.err;
-  const cv::Mat still = cv::imread(png, cv::IMREAD_COLOR);
+  const cv::Mat still = ReadImageFile(png);
   ASSERT_EQ(still.cols, 96);
   ASSERT_TRUE(still.isContinuous());
   const size_t bytes = still.total() * 3;
