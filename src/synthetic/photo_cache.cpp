@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <system_error>
 #include <vector>
@@ -118,7 +119,7 @@ void StoreCached(const fs::path& file, const std::string& bytes) {
   }
 }
 
-// Reads what the writer below appended, advancing `at`; false when `bytes` is too short.
+// Reads what Append wrote, advancing `at`; false when `bytes` is too short.
 template <typename T>
 bool Take(const std::string& bytes, size_t& at, T* out, size_t count = 1) {
   const size_t size = sizeof(T) * count;
@@ -141,16 +142,21 @@ std::string ImageBytes(const cv::Mat& image) {
   return bytes;
 }
 
-cv::Mat ImageOf(const std::string& bytes) {
-  size_t at = sizeof kImageTag;
+// The image in a cached file, read straight into its pixels (22 photos are 17 MB: a
+// second copy showed in the start-up time); empty when the file is not one of ours.
+cv::Mat ReadCachedImage(const fs::path& file) {
+  if (file.empty()) return {};
+  std::ifstream in(file, std::ios::binary);
+  char tag[sizeof kImageTag];
   int32_t header[3];
-  if (bytes.compare(0, at, kImageTag, sizeof kImageTag) != 0 || !Take(bytes, at, header, 3) ||
-      header[0] < 1 || header[1] < 1 || header[0] > 65535 || header[1] > 65535 ||
-      header[2] != CV_8UC3) {
+  if (!in.read(tag, sizeof tag) || std::memcmp(tag, kImageTag, sizeof tag) != 0 ||
+      !in.read(reinterpret_cast<char*>(header), sizeof header) || header[0] < 1 ||
+      header[1] < 1 || header[0] > 65535 || header[1] > 65535 || header[2] != CV_8UC3) {
     return {};
   }
   cv::Mat image(header[1], header[0], header[2]);
-  if (!Take(bytes, at, image.data, image.total() * image.elemSize()) || at != bytes.size()) return {};
+  const auto size = static_cast<std::streamsize>(image.total() * image.elemSize());
+  if (!in.read(reinterpret_cast<char*>(image.data), size) || in.peek() != EOF) return {};
   return image;
 }
 
@@ -197,10 +203,7 @@ fs::path CacheFile(const std::string& key, const char* extension) {
 
 cv::Mat CachedPhoto(const std::string& key, const std::function<cv::Mat()>& render) {
   const fs::path file = CacheFile(key, ".image");
-  if (const auto bytes = ReadCached(file)) {
-    cv::Mat image = ImageOf(*bytes);
-    if (!image.empty()) return image;
-  }
+  if (cv::Mat image = ReadCachedImage(file); !image.empty()) return image;
   cv::Mat image = render();
   if (image.type() == CV_8UC3) StoreCached(file, ImageBytes(image));
   return image;
