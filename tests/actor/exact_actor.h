@@ -16,31 +16,9 @@
 #include "actor/pts_file.h"
 #include "geometry/pose.h"
 #include "util/image_file.h"
+#include "../common/temp_dir.h"
 
 namespace omokage::testing {
-
-/// A fresh folder under the system temp dir, removed on destruction.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    static int counter = 0;
-    std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() /
-            ("omokage-" + tag + "-" + std::to_string(seed()) + "-" + std::to_string(counter++));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 inline void WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

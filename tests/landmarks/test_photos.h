@@ -14,6 +14,7 @@
 #include <string>
 
 #include "util/image_file.h"
+#include "../common/temp_dir.h"
 
 namespace omokage::testing {
 
@@ -46,29 +47,6 @@ inline cv::Mat Rotated(const cv::Mat& image, double degrees) {
   cv::warpAffine(image, out, turn, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return out;
 }
-
-/// A fresh, empty folder under the system's temporary folder, removed on destruction.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() /
-            ("omokage-landmarks-" + std::to_string(seed()) + "-" + std::to_string(counter++));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// Runs `command` through the shell; its exit status, and stderr in `*err` when given.
 inline int RunShell(const std::string& command, std::string* err = nullptr) {
