@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "mp4_probe.h"
@@ -38,6 +39,25 @@ std::vector<std::uint8_t> Pattern(int w, int h, int k) {
   return bgr;
 }
 
+EncoderSettings Settings(int w, int h, double fps, const std::string& preset) {
+  EncoderSettings s;
+  s.width = w;
+  s.height = h;
+  s.fps = fps;
+  s.preset = preset;
+  return s;
+}
+
+// Writes `frames` pattern frames (Pattern) and finishes the file.
+void WritePatterns(Mp4Writer& w, const EncoderSettings& s, int frames) {
+  for (int k = 0; k < frames; ++k) {
+    const auto frame = Pattern(s.width, s.height, k);
+    w.WriteBgr(frame.data(), s.width * 3);
+  }
+  EXPECT_EQ(w.frames_written(), frames);
+  w.Finish();
+}
+
 double MeanBorder(const std::vector<std::uint8_t>& bgr, int w, int h) {
   double sum = 0;
   int n = 0;
@@ -49,19 +69,11 @@ double MeanBorder(const std::vector<std::uint8_t>& bgr, int w, int h) {
 
 TEST_F(Mp4WriterTest, WritesH264Yuv420pWithTheFramesAtTheirTimes) {
   const std::string path = (dir_ / "a.mp4").string();
-  EncoderSettings s;
-  s.width = 64;
-  s.height = 48;
-  s.fps = 10;
-  s.preset = "medium";  // B-frames: pts and dts differ, timestamps must still be right
+  // Medium has B-frames: pts and dts differ, and timestamps must still be right.
+  const EncoderSettings s = Settings(64, 48, 10, "medium");
   {
     Mp4Writer w(path, s);
-    for (int k = 0; k < 12; ++k) {
-      const auto frame = Pattern(64, 48, k);
-      w.WriteBgr(frame.data(), 64 * 3);
-    }
-    EXPECT_EQ(w.frames_written(), 12);
-    w.Finish();
+    WritePatterns(w, s, 12);
   }
   const testing::ProbedVideo v = testing::ProbeVideo(path);
   EXPECT_EQ(v.codec, "h264");
@@ -84,17 +96,9 @@ TEST_F(Mp4WriterTest, WritesH264Yuv420pWithTheFramesAtTheirTimes) {
 
 TEST_F(Mp4WriterTest, MoovComesBeforeMdat) {
   const std::string path = (dir_ / "b.mp4").string();
-  EncoderSettings s;
-  s.width = 32;
-  s.height = 32;
-  s.fps = 25;
-  s.preset = "ultrafast";
+  const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
   Mp4Writer w(path, s);
-  for (int k = 0; k < 5; ++k) {
-    const auto frame = Pattern(32, 32, k);
-    w.WriteBgr(frame.data(), 32 * 3);
-  }
-  w.Finish();
+  WritePatterns(w, s, 5);
   const auto boxes = testing::TopLevelBoxes(path);
   const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
   const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
@@ -106,17 +110,9 @@ TEST_F(Mp4WriterTest, MoovComesBeforeMdat) {
 
 TEST_F(Mp4WriterTest, FractionalFrameRateKeepsTimestamps) {
   const std::string path = (dir_ / "c.mp4").string();
-  EncoderSettings s;
-  s.width = 32;
-  s.height = 32;
-  s.fps = 29.97;
-  s.preset = "veryfast";
+  const EncoderSettings s = Settings(32, 32, 29.97, "veryfast");
   Mp4Writer w(path, s);
-  for (int k = 0; k < 6; ++k) {
-    const auto frame = Pattern(32, 32, k);
-    w.WriteBgr(frame.data(), 32 * 3);
-  }
-  w.Finish();
+  WritePatterns(w, s, 6);
   const testing::ProbedVideo v = testing::ProbeVideo(path);
   ASSERT_EQ(v.frames.size(), 6u);
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(v.frames[k].time, k / 29.97, 1e-4) << k;
@@ -124,11 +120,7 @@ TEST_F(Mp4WriterTest, FractionalFrameRateKeepsTimestamps) {
 
 TEST_F(Mp4WriterTest, AudioTrackIsTheOneAudioStreamAndEndsWithTheVideo) {
   const std::string path = (dir_ / "talk.mp4").string();
-  EncoderSettings s;
-  s.width = 32;
-  s.height = 32;
-  s.fps = 10;
-  s.preset = "ultrafast";
+  const EncoderSettings s = Settings(32, 32, 10, "ultrafast");
   AudioTrack voice;  // 3 s of tone, three times longer than the video
   voice.sample_rate = 22050;
   voice.samples.resize(3 * 22050);
@@ -137,11 +129,7 @@ TEST_F(Mp4WriterTest, AudioTrackIsTheOneAudioStreamAndEndsWithTheVideo) {
   }
   {
     Mp4Writer w(path, s, &voice);
-    for (int k = 0; k < 10; ++k) {
-      const auto frame = Pattern(32, 32, k);
-      w.WriteBgr(frame.data(), 32 * 3);
-    }
-    w.Finish();
+    WritePatterns(w, s, 10);
   }
   const testing::ProbedVideo v = testing::ProbeVideo(path);
   EXPECT_EQ(v.streams.video, 1);
@@ -159,11 +147,8 @@ TEST_F(Mp4WriterTest, CrfChangesTheSize) {
   std::vector<std::uintmax_t> sizes;
   for (int crf : {10, 40}) {
     const std::string path = (dir_ / ("crf" + std::to_string(crf) + ".mp4")).string();
-    EncoderSettings s;
-    s.width = 64;
-    s.height = 64;
+    EncoderSettings s = Settings(64, 64, 25, "ultrafast");
     s.crf = crf;
-    s.preset = "ultrafast";
     Mp4Writer w(path, s);
     std::uint32_t seed = 1;
     std::vector<std::uint8_t> frame(64 * 64 * 3);
@@ -183,9 +168,7 @@ TEST_F(Mp4WriterTest, OutputFileAppearsOnlyOnCommit) {
     OutputFile out(dest);
     EXPECT_EQ(fs::path(out.temp_path()).parent_path(), dir_);
     EXPECT_EQ(fs::path(out.temp_path()).extension(), ".mp4");
-    EncoderSettings s;
-    s.width = 32;
-    s.height = 32;
+    const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
     Mp4Writer w(out.temp_path(), s);
     const auto frame = Pattern(32, 32, 0);
     w.WriteBgr(frame.data(), 32 * 3);
@@ -195,13 +178,9 @@ TEST_F(Mp4WriterTest, OutputFileAppearsOnlyOnCommit) {
   EXPECT_TRUE(fs::is_empty(dir_));
   {
     OutputFile out(dest);
-    EncoderSettings s;
-    s.width = 32;
-    s.height = 32;
+    const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
     Mp4Writer w(out.temp_path(), s);
-    const auto frame = Pattern(32, 32, 0);
-    w.WriteBgr(frame.data(), 32 * 3);
-    w.Finish();
+    WritePatterns(w, s, 1);
     out.Commit();
   }
   EXPECT_TRUE(fs::exists(dest));
