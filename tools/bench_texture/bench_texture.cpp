@@ -84,6 +84,7 @@ void BM_Scanline(benchmark::State& state) {
   WarpRequest request{s.output, s.weights, s.depth, s.size, static_cast<int>(state.range(2))};
   FaceLayer layer;
   cv::Mat frame;
+  WarpFace(source, request, layer);  // builds the photos' texels, as a render's first frame
   for (auto _ : state) {
     WarpFace(source, request, layer);
     CompositeInto(layer, s.background, 3.0, frame);
