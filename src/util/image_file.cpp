@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +28,14 @@ std::string LowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
+}
+
+// Larger pictures are refused before their pixels are allocated (a damaged or hostile
+// header can claim 65535 x 65535): 2^28 is 268 megapixels, beyond any camera's photo.
+constexpr int64_t kMaxPixels = int64_t{1} << 28;
+
+bool SizeAllowed(int64_t width, int64_t height) {
+  return width > 0 && height > 0 && width * height <= kMaxPixels;
 }
 
 bool IsPng(const std::string& bytes) {
@@ -79,7 +88,7 @@ bool ReadPng(png_structp png, png_infop info, PngInput* input, cv::Mat* pixels,
   png_set_read_fn(png, input, ReadPngBytes);
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
-  if (width == 0 || height == 0 || width > 65535 || height > 65535) return false;
+  if (!SizeAllowed(width, height)) return false;
   RequestBgr(png, info);
   if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) return false;
   pixels->create(static_cast<int>(height), static_cast<int>(width), CV_8UC3);
@@ -140,7 +149,7 @@ cv::Mat DecodeJpeg(const std::string& bytes) {
   int width = 0, height = 0, subsampling = 0, colourspace = 0;
   if (tjDecompressHeader3(jpeg.get(), data, bytes.size(), &width, &height, &subsampling,
                           &colourspace) != 0 ||
-      width <= 0 || height <= 0) {
+      !SizeAllowed(width, height)) {
     return {};
   }
   cv::Mat bgr(height, width, CV_8UC3);
@@ -200,9 +209,12 @@ cv::Mat ReadImageFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return {};
   std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
+  char magic[8] = {};
+  if (!in.read(magic, sizeof magic)) return {};
+  const std::string start(magic, sizeof magic);
+  if (!IsPng(start) && !IsJpeg(start)) return {};  // not worth reading a large file for
   std::ostringstream bytes;
-  bytes << in.rdbuf();
+  bytes << start << in.rdbuf();
   return DecodeImage(bytes.str());
 }
 

@@ -9,7 +9,8 @@ namespace omokage {
 /// The picture in a PNG or JPEG file as 8-bit BGR: grey is spread over the three
 /// channels, an alpha channel is dropped, 16-bit samples are scaled to 8 bits, and a
 /// JPEG is turned upright as its EXIF orientation says. An empty Mat when the file is
-/// missing or not such an image: callers say which file and why it was wanted.
+/// missing, not such an image, damaged, or over 2^28 pixels: callers say which file and
+/// why it was wanted.
 cv::Mat ReadImageFile(const std::string& path);
 
 /// The picture in a PNG or JPEG file's bytes, as ReadImageFile.

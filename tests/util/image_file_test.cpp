@@ -145,6 +145,14 @@ TEST(ImageFile, NotAnImageGivesAnEmptyPicture) {
   EXPECT_TRUE(DecodeImage(jpeg.substr(0, 20)).empty()) << "a truncated JPEG header";
 }
 
+TEST(ImageFile, AbsurdSizeInAHeaderIsRefusedBeforeAllocating) {
+  std::string jpeg = EncodeImage(Gradient(16, 16), "a.jpg");
+  const size_t sof = jpeg.find("\xff\xc0");  // baseline frame header: length, precision, h, w
+  ASSERT_NE(sof, std::string::npos);
+  for (size_t k : {sof + 5, sof + 7}) jpeg[k] = '\xea', jpeg[k + 1] = '\x60';  // 60000
+  EXPECT_TRUE(DecodeImage(jpeg).empty()) << "60000 x 60000 would take 10.8 GB";
+}
+
 TEST(ImageFile, ReadsFilesAndRefusesMissingOnes) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("omokage-image-test-" + std::to_string(getpid()));
