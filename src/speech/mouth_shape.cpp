@@ -23,6 +23,31 @@ double SmoothStep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
+// The lips stay shut this long for m, b and p at least (seconds). espeak-ng gives a
+// stop's audible burst alone (30-80 ms), but the lips close before it: the closure is
+// lengthened backwards, into the sound before, so that it shows in a 30 fps video.
+constexpr double kMinClosure = 0.080;
+
+bool IsClosure(const PhonemeEvent& p) { return VisemeOf(p.phoneme).viseme == "mouth_m"; }
+
+// When event i's shape starts: a short closure moves back to kMinClosure before its end,
+// taking at most half of the sound before it (and nothing from another closure).
+double StartOf(const std::vector<PhonemeEvent>& e, size_t i) {
+  if (!IsClosure(e[i]) || e[i].end - e[i].start >= kMinClosure) return e[i].start;
+  double start = e[i].end - kMinClosure;
+  if (i > 0) {
+    if (IsClosure(e[i - 1])) return e[i].start;
+    start = std::max(start, 0.5 * (e[i - 1].start + e[i - 1].end));
+  }
+  return std::min(start, e[i].start);
+}
+
+// When event i's shape ends: where a lengthened closure after it begins, at the latest.
+double EndOf(const std::vector<PhonemeEvent>& e, size_t i) {
+  if (i + 1 < e.size()) return std::min(e[i].end, StartOf(e, i + 1));
+  return e[i].end;
+}
+
 // Events closer than this are one stream: the gap is closed at its middle and they share
 // a blend, so their bumps sum to 1 there. Farther apart, each rises or falls on its own.
 constexpr double kJoinGap = 2 * kBlend;
@@ -36,13 +61,14 @@ struct Span {
 };
 
 Span SpanOf(const std::vector<PhonemeEvent>& e, size_t i) {
-  Span s{e[i].start, e[i].end, false, false};
-  if (i > 0 && e[i].start - e[i - 1].end < kJoinGap) {
-    s.start = 0.5 * (e[i - 1].end + e[i].start);
+  const double start = StartOf(e, i), end = EndOf(e, i);
+  Span s{start, end, false, false};
+  if (i > 0 && start - EndOf(e, i - 1) < kJoinGap) {
+    s.start = 0.5 * (EndOf(e, i - 1) + start);
     s.joined_left = true;
   }
-  if (i + 1 < e.size() && e[i + 1].start - e[i].end < kJoinGap) {
-    s.end = 0.5 * (e[i].end + e[i + 1].start);
+  if (i + 1 < e.size() && StartOf(e, i + 1) - end < kJoinGap) {
+    s.end = 0.5 * (end + StartOf(e, i + 1));
     s.joined_right = true;
   }
   return s;
@@ -118,7 +144,8 @@ MouthShape MouthShapeAt(const SpeechTrack& track, double t) {
   // Only events whose (closed-gap) span lies within kBlend of t can have a bump there.
   auto first = std::lower_bound(e.begin(), e.end(), t - kBlend - kJoinGap,
                                 [](const PhonemeEvent& p, double v) { return p.end < v; });
-  for (size_t i = first - e.begin(); i < e.size() && e[i].start <= t + kBlend + kJoinGap; ++i) {
+  for (size_t i = first - e.begin(); i < e.size() && StartOf(e, i) <= t + kBlend + kJoinGap;
+       ++i) {
     const VisemeTarget target = VisemeOf(e[i].phoneme);
     if (target.viseme == "rest" || target.strength <= 0) continue;
     const double w = Bump(e, i, t) * target.strength;

@@ -278,10 +278,18 @@ speech:
     std::printf("'%s' at %.3f s (%.0f ms): %.2f px\n", p.phoneme.c_str(), Middle(p),
                 1000 * (p.end - p.start), opening);
     EXPECT_LT(opening, narrowest_vowel) << p.phoneme << " at " << Middle(p);
-    // Closures long enough to be seen (two frames at 30 fps) shut the lips.
-    if (p.end - p.start >= 0.066) {
-      EXPECT_LT(opening, 0.25 * narrowest_vowel) << p.phoneme << " at " << Middle(p);
+    // Every closure, even a 30 ms burst, shuts the lips before its sound ends, for at
+    // least 30 ms (about a frame at 30 fps): 3 frames here.
+    int shut_frames = 0;
+    double tightest = 1e9;
+    for (double time = p.end - 0.1; time <= p.end + 1e-9; time += 0.01) {
+      const double o = opening_at(time);
+      tightest = std::min(tightest, o);
+      shut_frames += o < 0.25 * narrowest_vowel;
     }
+    std::printf("    shut for %d frames in the 100 ms before its end, tightest %.2f px\n",
+                shut_frames, tightest);
+    EXPECT_GE(shut_frames, 3) << p.phoneme << " at " << Middle(p);
   }
   std::printf("before speaking: %.2f px\n", opening_at(-0.1));
 }
