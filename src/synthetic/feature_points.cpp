@@ -1,8 +1,11 @@
-// The feature-point scheme of the synthetic head (90 points, in the spirit of the
+// The feature-point scheme of the synthetic head (100 points, in the spirit of the
 // paper's: eye, brow, nose and mouth outlines, where expressions move the skin, the face
-// outline, ear roots and chin) and the 2D mesh over them.
+// outline, ear roots and chin; and points across the eyeballs, which bulge out of the lid
+// outlines so that the lid points alone cannot place them) and the 2D mesh over them.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -118,6 +121,61 @@ std::vector<FeaturePoint> MakeFeaturePoints(int columns, int rows, std::vector<i
     }
   }
   return features;
+}
+
+namespace {
+
+// The frontmost point of `part` over model xy `at`, as barycentric weights of a triangle.
+FeaturePoint FrontPointAt(const MeshPart& part, const Eigen::Vector2d& at) {
+  FeaturePoint best;
+  double best_z = std::numeric_limits<double>::infinity();
+  for (size_t t = 0; t < part.triangles.size(); ++t) {
+    const std::array<int, 3>& tri = part.triangles[t];
+    const Eigen::Vector3d &a = part.neutral[tri[0]], &b = part.neutral[tri[1]],
+                          &c = part.neutral[tri[2]];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area) < 1e-12) continue;
+    const double w1 = ((at.x() - a.x()) * (c - a).y() - (at.y() - a.y()) * (c - a).x()) / area;
+    const double w2 = ((b - a).x() * (at.y() - a.y()) - (b - a).y() * (at.x() - a.x())) / area;
+    const Eigen::Vector3d bary(1 - w1 - w2, w1, w2);
+    if (bary.minCoeff() < -1e-9) continue;
+    const double z = bary[0] * a.z() + bary[1] * b.z() + bary[2] * c.z();
+    if (z >= best_z) continue;
+    best_z = z;
+    best.triangle = static_cast<int>(t);
+    best.bary = bary.cwiseMax(0.0) / bary.cwiseMax(0.0).sum();
+  }
+  if (!std::isfinite(best_z)) throw Failure("no surface of the part lies over the point");
+  return best;
+}
+
+}  // namespace
+
+void AddEyeballPoints(const MeshPart& eyeballs, int part_index,
+                      std::vector<FeaturePoint>* features) {
+  // Offsets across each ball in ball radii, toward the outer corner. The iris centre and
+  // edges (0.36 radii out) lie on the ball's horizontal diameter; the points on the white
+  // lie midway between the lids, where the opening shows most of it.
+  struct Across {
+    const char* name;
+    double offset;
+    bool between_lids;
+  };
+  const Across kAcross[] = {{"sclera_inner", -0.6, true}, {"iris_inner", -0.36, false},
+                            {"iris_centre", 0.0, false},  {"iris_outer", 0.36, false},
+                            {"sclera_outer", 0.6, true}};
+  for (int side : {-1, 1}) {
+    for (const Across& across : kAcross) {
+      Eigen::Vector2d at = EyeballCentre(side).head<2>() +
+                           Eigen::Vector2d(side * across.offset * kEyeballRadius, 0);
+      if (across.between_lids) at.y() = 0.5 * (UpperLidY(at.x(), side) + LowerLidY(at.x(), side));
+      FeaturePoint f = FrontPointAt(eyeballs, at);
+      f.name = Sided(side, across.name);
+      f.part = part_index;
+      f.design = at;
+      features->push_back(f);
+    }
+  }
 }
 
 namespace {

@@ -7,6 +7,7 @@
 
 #include "synthetic/head_shape.h"
 #include "synthetic/head_texture.h"
+#include "util/error.h"
 
 namespace omokage::synthetic {
 namespace {
@@ -250,6 +251,22 @@ void AddDisplacements(HeadModel* head) {
   }
 }
 
+int PartIndex(const HeadModel& head, Part which) {
+  for (size_t p = 0; p < head.parts.size(); ++p) {
+    if (head.parts[p].part == which) return static_cast<int>(p);
+  }
+  throw Failure("the head has no such part");
+}
+
+// Feature points on a part other than the skin take its neutral vertices as they are.
+void CheckRigid(const MeshPart& part) {
+  for (const std::vector<Eigen::Vector3d>& field : part.displacement) {
+    for (const Eigen::Vector3d& d : field) {
+      if (!d.isZero()) throw Failure("a part holding feature points must not deform");
+    }
+  }
+}
+
 }  // namespace
 
 FeaturePoint SkinPointAt(int columns, int rows, double s, double t) {
@@ -285,10 +302,11 @@ Eigen::MatrixX3d FeaturePositions(const HeadModel& head,
   Eigen::MatrixX3d out(head.features.size(), 3);
   for (size_t i = 0; i < head.features.size(); ++i) {
     const FeaturePoint& f = head.features[i];
-    const std::array<int, 3>& tri = head.parts[0].triangles[f.triangle];
-    const Eigen::Vector3d p = f.bary[0] * skin_vertices[tri[0]] +
-                              f.bary[1] * skin_vertices[tri[1]] +
-                              f.bary[2] * skin_vertices[tri[2]];
+    const std::vector<Eigen::Vector3d>& vertices =
+        f.part == 0 ? skin_vertices : head.parts[f.part].neutral;
+    const std::array<int, 3>& tri = head.parts[f.part].triangles[f.triangle];
+    const Eigen::Vector3d p = f.bary[0] * vertices[tri[0]] + f.bary[1] * vertices[tri[1]] +
+                              f.bary[2] * vertices[tri[2]];
     out.row(static_cast<Eigen::Index>(i)) = p.transpose();
   }
   return out;
@@ -303,8 +321,11 @@ const HeadModel& Head() {
     for (MeshPart& p : MakeInnerParts()) h.parts.push_back(std::move(p));
     for (MeshPart& p : MakeOuterParts()) h.parts.push_back(std::move(p));
     h.features = MakeFeaturePoints(kSkinColumns, kSkinRows, &h.stable);
+    const int eyeballs = PartIndex(h, Part::kEyeball);
+    AddEyeballPoints(h.parts[eyeballs], eyeballs, &h.features);
     h.mesh = MakeFeatureMesh(h.features);
     AddDisplacements(&h);
+    CheckRigid(h.parts[eyeballs]);
     const Eigen::MatrixX3d f = FeaturePositions(h, h.parts[0].neutral);
     h.stable_centroid = Eigen::Vector3d::Zero();
     for (int k : h.stable) h.stable_centroid += f.row(k).transpose();

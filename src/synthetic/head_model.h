@@ -28,10 +28,12 @@ struct MeshPart {
 constexpr int kSkinTexture = 0;
 constexpr int kEyeTexture = 1;
 
-/// A feature point: a fixed barycentric point of one skin triangle.
+/// A feature point: a fixed barycentric point of one triangle of the skin or of a rigid
+/// part (the points on the eyeballs).
 struct FeaturePoint {
   std::string name;
-  int triangle = 0;      ///< index into the skin's triangles
+  int part = 0;          ///< index into HeadModel::parts; 0 is the skin
+  int triangle = 0;      ///< index into that part's triangles
   Eigen::Vector3d bary;  ///< weights of its three vertices
   Eigen::Vector2d design = Eigen::Vector2d::Zero();  ///< design coordinates (head_shape.h)
 };
@@ -52,7 +54,8 @@ const HeadModel& Head();
 std::vector<Eigen::Vector3d> DeformedVertices(const MeshPart& part,
                                               const Eigen::VectorXd& weights);
 
-/// Feature points (#P by 3, model units) from the deformed skin vertices.
+/// Feature points (#P by 3, model units) from the deformed skin vertices; points on
+/// other parts use those parts' neutral vertices (such parts never deform).
 Eigen::MatrixX3d FeaturePositions(const HeadModel& head,
                                   const std::vector<Eigen::Vector3d>& skin_vertices);
 
@@ -61,6 +64,12 @@ FeaturePoint SkinPointAt(int columns, int rows, double s, double t);
 
 /// The feature points on the skin and the stable ones (defined in feature_points.cpp).
 std::vector<FeaturePoint> MakeFeaturePoints(int columns, int rows, std::vector<int>* stable);
+/// Appends points across the front of each eyeball (iris centre and edges, the white
+/// toward the corners) to `features`.
+///   eyeballs      the eyeball part, both balls
+///   part_index    its index in HeadModel::parts
+void AddEyeballPoints(const MeshPart& eyeballs, int part_index,
+                      std::vector<FeaturePoint>* features);
 /// The 2D mesh over the features: Delaunay of their design coordinates, without the
 /// triangles across the mouth or sliver triangles on the border.
 TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features);

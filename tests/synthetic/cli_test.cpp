@@ -73,7 +73,7 @@ TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   EXPECT_EQ(Read(Path("t1.png")), Read(Path("t2.png")));
   EXPECT_EQ(Read(Path("t1.pts")), Read(Path("t2.pts")));
   EXPECT_EQ(Read(Path("m1.png")), Read(Path("m2.png")));
-  EXPECT_NE(Read(Path("t1.pts")).find("n_points: 90"), std::string::npos);
+  EXPECT_NE(Read(Path("t1.pts")).find("n_points: 100"), std::string::npos);
 }
 
 TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {

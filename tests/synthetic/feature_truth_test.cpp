@@ -11,6 +11,7 @@
 
 #include "synthetic/head_model.h"
 #include "synthetic/head_render.h"
+#include "synthetic/head_shape.h"
 
 namespace omokage::synthetic {
 namespace {
@@ -105,6 +106,7 @@ TEST_P(FeatureTruth, VisiblePointsSitOnTheirSurfacePoints) {
     // Inner lip points sit on a fold when the lips are closed; MouthPointsBoundTheOpenMouth
     // checks them on the open mouth.
     if (Head().features[i].name.find("lip_inner") != std::string::npos) continue;
+    if (Head().features[i].part != 0) continue;  // EyeballPointsSitOnTheBalls
     const Eigen::Vector2d p = r.points.row(static_cast<Eigen::Index>(i)).transpose();
     const auto [at, param_distance] = NearestSurfaceSample(r, p, ParamOf(Head().features[i]), 1.5);
     if (param_distance > 0.004) continue;  // hidden in this view
@@ -119,6 +121,40 @@ TEST_P(FeatureTruth, VisiblePointsSitOnTheirSurfacePoints) {
   std::printf("pose %s, %s: %d visible points, farthest %.3f px from their surface points\n",
               ([&] { std::ostringstream s; s << c.pose; return s.str(); })().c_str(),
               ExpressionNames()[c.expression].c_str(), visible, worst);
+}
+
+// The points on the eyeballs lie on the balls' front and show there; the iris centres
+// show the pupil.
+TEST_P(FeatureTruth, EyeballPointsSitOnTheBalls) {
+  const Case c = GetParam();
+  const HeadRender r = RenderHead(c.pose, Weights(c.expression), {kSize, kSs, true});
+  const Eigen::MatrixX3d model = FeaturePositions(Head(), Head().parts[0].neutral);
+  int checked = 0;
+  for (size_t i = 0; i < Head().features.size(); ++i) {
+    const FeaturePoint& f = Head().features[i];
+    if (f.part == 0) continue;
+    ASSERT_EQ(Head().parts[f.part].part, Part::kEyeball) << f.name;
+    const Eigen::Vector3d q = model.row(static_cast<Eigen::Index>(i)).transpose();
+    const Eigen::Vector3d ball = EyeballCentre(f.name.rfind("left_", 0) == 0 ? -1 : 1);
+    EXPECT_NEAR((q - ball).norm(), kEyeballRadius, 1e-3) << f.name;  // facets sag a little
+    EXPECT_LT(q.z(), ball.z()) << f.name << " is not on the front of its ball";
+    const Eigen::Vector2d p = r.points.row(static_cast<Eigen::Index>(i)).transpose();
+    const int si = static_cast<int>(std::lround((p.x() + 0.5) * kSs - 0.5));
+    const int sj = static_cast<int>(std::lround((p.y() + 0.5) * kSs - 0.5));
+    const bool shows_ball = r.part.at<unsigned char>(sj, si) == static_cast<unsigned char>(Part::kEyeball);
+    // At steep views the lids and the nose hide part of the far side of a ball.
+    if (std::abs(c.pose.yaw) <= 15) {
+      EXPECT_TRUE(shows_ball) << f.name << " at " << p.transpose();
+    }
+    if (!shows_ball) continue;
+    ++checked;
+    if (f.name.find("iris_centre") != std::string::npos) {
+      const cv::Vec3b bgr = r.image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
+                                                  static_cast<int>(std::lround(p.x())));
+      EXPECT_LT(std::max({bgr[0], bgr[1], bgr[2]}), 60) << f.name << " is not on the pupil";
+    }
+  }
+  EXPECT_GE(checked, 6);
 }
 
 // The eye corners are the ends of the visible eyeball.
