@@ -1,6 +1,6 @@
 // Synthesized views against the synthetic actor's true views at novel poses and mixed
-// expressions: PSNR and SSIM inside the true mask. Prints the table; asserts floors
-// measured on this code (the target is PSNR >= 30 dB).
+// expressions: PSNR and SSIM inside the true mask. Prints the table; asserts the target
+// mean PSNR of 30 dB and floors for the worst case measured on this code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,9 +13,10 @@
 namespace omokage {
 namespace {
 
+constexpr double kMeanPsnrTarget = 30.0;  // measured mean: 30.65 dB
 // Floors a little under what this code measures (see the printed table).
-constexpr double kWorstPsnrFloor = 26.0;  // measured worst: 26.7 dB (mean 29.5)
-constexpr double kWorstSsimFloor = 0.88;  // measured worst: 0.895
+constexpr double kWorstPsnrFloor = 27.3;  // measured worst: 27.85 dB
+constexpr double kWorstSsimFloor = 0.89;  // measured worst: 0.902
 
 struct Score {
   double psnr, ssim;
@@ -94,6 +95,7 @@ TEST(SynthesisQuality, NovelPosesAndMixedExpressionsAgainstTheTruth) {
   }
   std::printf("mean PSNR %.2f dB, worst PSNR %.2f dB, worst SSIM %.4f\n",
               total_psnr / cases.size(), worst_psnr, worst_ssim);
+  EXPECT_GE(total_psnr / cases.size(), kMeanPsnrTarget);
   EXPECT_GE(worst_psnr, kWorstPsnrFloor);
   EXPECT_GE(worst_ssim, kWorstSsimFloor);
 }
