@@ -13,6 +13,7 @@
 #include "actor/pts_file.h"
 #include "util/did_you_mean.h"
 #include "util/image_file.h"
+#include "util/parallel_for.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -269,6 +270,7 @@ class ManifestLoader {
       ReadViewImage(Required(item, keys, "image", "image: FILE.png"), where, view);
       actor_.views.push_back(std::move(view));
     }
+    DecodeImages();
     for (size_t e = 0; e < counts.size(); ++e) {
       if (counts[e] < 2) {
         Fail(first_of_expression[e], "expression '" + actor_.expressions[e] + "' has only " +
@@ -290,14 +292,23 @@ class ManifestLoader {
     }
   }
 
-  void ReadViewImage(const YAML::Node& node, const std::string& where, ActorView& view) const {
+  void ReadViewImage(const YAML::Node& node, const std::string& where, ActorView& view) {
     const std::string file = ExistingFile(node, where + "image");
     view.image_file = node.Scalar();
-    if (!options_.load_images) return;
-    view.image = ReadImageFile(file);
-    if (view.image.empty()) {
-      Fail(node, "cannot read the image '" + view.image_file + "' (" + file +
-                     "); give a PNG or JPEG photo");
+    if (options_.load_images) images_.push_back({node, file});
+  }
+
+  // The photos, decoded in parallel (PNG decoding dominated an actor's loading time);
+  // the first unreadable one in manifest order is the error.
+  void DecodeImages() {
+    ParallelFor(images_.size(), [&](size_t i) {
+      actor_.views[i].image = ReadImageFile(images_[i].file);
+    });
+    for (size_t i = 0; i < images_.size(); ++i) {
+      if (actor_.views[i].image.empty()) {
+        Fail(images_[i].node, "cannot read the image '" + actor_.views[i].image_file + "' (" +
+                                  images_[i].file + "); give a PNG or JPEG photo");
+      }
     }
   }
 
@@ -327,6 +338,11 @@ class ManifestLoader {
   LoadActorOptions options_;
   Actor actor_;
   std::vector<FileLoc> triangle_locs_;
+  struct PendingImage {
+    YAML::Node node;   // where the manifest names it, for the error
+    std::string file;  // its path
+  };
+  std::vector<PendingImage> images_;  // one per view, in order, when images are loaded
 };
 
 }  // namespace

@@ -1,12 +1,8 @@
 #include "synthetic/synthetic_actor.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "synthetic/head_expressions.h"
 #include "synthetic/head_model.h"
@@ -14,6 +10,7 @@
 #include "synthetic/photo_cache.h"
 #include "util/did_you_mean.h"
 #include "util/error.h"
+#include "util/parallel_for.h"
 
 namespace omokage {
 namespace {
@@ -252,27 +249,10 @@ Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
     actor.views[i].expression = e;
   }
   // Photos are independent renders: spread them over the cores.
-  std::atomic<size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  auto worker = [&] {
-    try {
-      for (size_t i; (i = next++) < views.size();) {
-        actor.views[i].image = PhotoOf(views[i], options.size);
-        actor.views[i].points = PointsOf(views[i], options.size);
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-    }
-  };
-  const unsigned threads =
-      std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), views.size()));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(views.size(), [&](size_t i) {
+    actor.views[i].image = PhotoOf(views[i], options.size);
+    actor.views[i].points = PointsOf(views[i], options.size);
+  });
   return actor;
 }
 
