@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <vector>
 
 #include "util/error.h"
@@ -208,14 +207,17 @@ cv::Mat DecodeImage(const std::string& bytes) {
 cv::Mat ReadImageFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return {};
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size < 8) return {};
   std::ifstream in(path, std::ios::binary);
-  char magic[8] = {};
-  if (!in.read(magic, sizeof magic)) return {};
-  const std::string start(magic, sizeof magic);
-  if (!IsPng(start) && !IsJpeg(start)) return {};  // not worth reading a large file for
-  std::ostringstream bytes;
-  bytes << start << in.rdbuf();
-  return DecodeImage(bytes.str());
+  std::string bytes(8, '\0');
+  if (!in.read(bytes.data(), 8)) return {};
+  if (!IsPng(bytes) && !IsJpeg(bytes)) return {};  // not worth reading a large file for
+  // One read into a buffer of the file's size: photos are megabytes.
+  bytes.resize(size);
+  in.read(bytes.data() + 8, static_cast<std::streamsize>(size - 8));
+  bytes.resize(8 + static_cast<size_t>(in.gcount()));
+  return DecodeImage(bytes);
 }
 
 bool IsImageFileName(const std::string& path) {
