@@ -63,8 +63,8 @@ void QuietPngError(png_structp png, png_const_charp) { png_longjmp(png, 1); }
 void QuietPngWarning(png_structp, png_const_charp) {}
 
 // Asks libpng for 8-bit BGR whatever the file holds: palettes and low bit depths are
-// expanded (a tRNS transparency is ignored), 16-bit samples scaled (not treated as
-// linear light), alpha dropped as stored.
+// expanded, 16-bit samples scaled (not treated as linear light), alpha (or a tRNS
+// transparency) dropped as stored.
 void RequestBgr(png_structp png, png_infop info) {
   const int colour = png_get_color_type(png, info);
   if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -72,7 +72,10 @@ void RequestBgr(png_structp png, png_infop info) {
     png_set_expand_gray_1_2_4_to_8(png);
   }
   if (png_get_bit_depth(png, info) == 16) png_set_scale_16(png);
-  if (colour & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
+  // Expanding a palette with a tRNS chunk adds an alpha channel, dropped like any other.
+  if ((colour & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) {
+    png_set_strip_alpha(png);
+  }
   if (colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
   png_set_bgr(png);
   png_set_interlace_handling(png);

@@ -90,6 +90,30 @@ TEST(ImageFile, AlphaIsDroppedNotBlended) {
   EXPECT_EQ(cv::norm(back, bgr, cv::NORM_INF), 0);
 }
 
+TEST(ImageFile, PaletteWithTransparencyGivesThePaletteColours) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = 3;
+  png.height = 2;
+  png.format = PNG_FORMAT_RGBA_COLORMAP;  // written as PLTE with a tRNS chunk
+  png.colormap_entries = 3;
+  const uint8_t colormap[3 * 4] = {255, 0, 0, 255, 0, 255, 0, 0, 10, 20, 250, 128};
+  const uint8_t indices[2 * 3] = {0, 1, 2, 2, 1, 0};
+  png_alloc_size_t size = 0;
+  ASSERT_TRUE(png_image_write_to_memory(&png, nullptr, &size, 0, indices, 0, colormap));
+  std::string bytes(size, '\0');
+  ASSERT_TRUE(png_image_write_to_memory(&png, bytes.data(), &size, 0, indices, 0, colormap));
+  bytes.resize(size);
+  ASSERT_NE(bytes.find("tRNS"), std::string::npos);
+  const cv::Mat back = DecodeImage(bytes);
+  ASSERT_EQ(back.size(), cv::Size(3, 2));
+  for (int k = 0; k < 6; ++k) {
+    const uint8_t* rgba = colormap + 4 * indices[k];
+    EXPECT_EQ(back.at<cv::Vec3b>(k / 3, k % 3), cv::Vec3b(rgba[2], rgba[1], rgba[0])) << k;
+  }
+}
+
 TEST(ImageFile, SixteenBitSamplesAreScaledNotGammaConverted) {
   // RGB, 16 bits per sample: 0, 1000, 30000, 65535 in turn.
   const uint16_t samples[4 * 3] = {0, 1000, 30000, 65535, 0, 1000, 30000, 65535, 0, 1000, 30000, 65535};
