@@ -2,6 +2,7 @@
 // contact sheet of both (for the README).
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "app/pose_args.h"
 #include "landmarks/actor_folder.h"
 #include "synthetic/synthetic_actor.h"
+#include "synthetic/truth_comparison.h"
 #include "util/error.h"
 #include "util/image_file.h"
 
@@ -117,11 +119,68 @@ int RunSheet(const std::string& path) {
   return 0;
 }
 
+// The largest channel error, 8 times amplified, dark on white inside `mask`; widened by
+// a pixel so that thin error lines survive the thumbnail's averaging.
+cv::Mat ErrorPicture(const cv::Mat& synthesized, const cv::Mat& truth, const cv::Mat& mask) {
+  cv::Mat diff, channels[3], error;
+  cv::absdiff(synthesized, truth, diff);
+  cv::split(diff, channels);
+  cv::max(channels[0], channels[1], error);
+  cv::max(error, channels[2], error);
+  cv::dilate(error, error, cv::Mat());
+  error.convertTo(error, CV_8U, -8, 255);
+  cv::cvtColor(error, error, cv::COLOR_GRAY2BGR);
+  error.setTo(cv::Scalar(235, 235, 235), mask == 0);
+  return error;
+}
+
+// Hidden: the README's picture of synthesis quality. Per column, a novel pose or mix:
+// the true view, the engine's synthesis over it (what tests/quality scores), and the
+// error inside the true mask, with its PSNR.
+int RunQualitySheet(const std::string& path) {
+  CheckPngPath("--quality-sheet", path);
+  constexpr int kThumb = 160;
+  const Actor& actor = BuiltinSyntheticActor();
+  const FaceEngine engine(actor);
+  const struct {
+    Pose pose;
+    ExpressionMix mix;
+    const char* label;
+  } kCases[] = {{{0, 0, 0}, {{"neutral", 1}}, "frontal"},
+                {{-15, 20, 0}, {{"neutral", 1}}, "y-15 p20"},
+                {{15, -20, 0}, {{"neutral", 1}}, "y15 p-20"},
+                {{10, 5, 0}, {{"neutral", 0.5}, {"smiling", 0.5}}, "half smile"},
+                {{0, 10, 0}, {{"smiling", 0.5}, {"angry", 0.5}}, "smile+angry"},
+                {{25, 0, 0}, {{"angry", 1}}, "angry y25"}};
+  const int columns = static_cast<int>(std::size(kCases));
+  cv::Mat sheet(3 * kThumb, columns * kThumb, CV_8UC3, cv::Scalar(235, 235, 235));
+  int col = 0;
+  for (const auto& c : kCases) {
+    const TruthComparison result = CompareWithTruth(actor, engine, c.pose, c.mix);
+    // The face's square: the frame's middle 70 %, where every case's mask lies.
+    const int side = result.truth.image.cols * 7 / 10;
+    const cv::Rect face((result.truth.image.cols - side) / 2, (result.truth.image.rows - side) / 2,
+                        side, side);
+    cv::Mat error = ErrorPicture(result.synthesized, result.truth.image, result.truth.mask);
+    char psnr[32];
+    std::snprintf(psnr, sizeof psnr, "%.1f dB", result.psnr);
+    const cv::Mat tiles[3] = {Thumbnail(result.truth.image(face), kThumb, c.label),
+                              Thumbnail(result.synthesized(face), kThumb, "omokage"),
+                              Thumbnail(error(face), kThumb, psnr)};
+    for (int row = 0; row < 3; ++row) {
+      tiles[row].copyTo(sheet(cv::Rect(col * kThumb, row * kThumb, kThumb, kThumb)));
+    }
+    ++col;
+  }
+  WriteFileAtomically(path, EncodePng(sheet));
+  return 0;
+}
+
 }  // namespace
 
 int RunActorSynth(const Args& raw) {
   std::set<std::string> values = kPoseAndExpressionOptions;
-  values.insert({"out", "size", "views", "output", "points", "mask", "sheet"});
+  values.insert({"out", "size", "views", "output", "points", "mask", "sheet", "quality-sheet"});
   const ParsedArgs args = ParseArgs("actor synth", raw, values, {"truth", "help"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
@@ -136,6 +195,7 @@ int RunActorSynth(const Args& raw) {
     throw InputError("--size " + std::to_string(size) + " is out of range; give 16 to 4096 pixels");
   }
   if (const auto sheet = args.Get("sheet")) return RunSheet(*sheet);
+  if (const auto sheet = args.Get("quality-sheet")) return RunQualitySheet(*sheet);
   if (args.Has("truth")) {
     if (args.Has("out") || args.Has("views")) {
       throw InputError("actor synth: --truth renders one view; --out and --views are for the actor");
