@@ -124,14 +124,14 @@ template <typename T>
 bool Take(const std::string& bytes, size_t& at, T* out, size_t count = 1) {
   const size_t size = sizeof(T) * count;
   if (bytes.size() - at < size) return false;
-  std::memcpy(out, bytes.data() + at, size);
+  if (size > 0) std::memcpy(out, bytes.data() + at, size);  // an empty matrix has no data
   at += size;
   return true;
 }
 
 template <typename T>
 void Append(std::string& bytes, const T* data, size_t count = 1) {
-  bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * count);
+  if (count > 0) bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * count);
 }
 
 std::string ImageBytes(const cv::Mat& image) {

@@ -89,6 +89,7 @@ TEST_F(PhotoCacheTest, MatricesComeBackBitIdentical) {
   for (size_t k = 0; k < 3; ++k) {
     ASSERT_EQ(second[k].rows(), first[k].rows());
     ASSERT_EQ(second[k].cols(), first[k].cols());
+    if (first[k].size() == 0) continue;  // an empty matrix has no data to compare
     EXPECT_EQ(std::memcmp(second[k].data(), first[k].data(), sizeof(double) * first[k].size()), 0);
   }
   // A file cut short is computed again and replaced.
