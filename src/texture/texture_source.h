@@ -17,7 +17,8 @@ class TextureSource {
   /// Throws InputError on images that are empty, not 8-bit BGR or over 16384 pixels a
   /// side, point matrices of different sizes or with non-finite values, or triangle
   /// indices out of range.
-  ///   images  #V, CV_8UC3 BGR
+  ///   images  #V, CV_8UC3 BGR; shared, not copied (texels are made from them later),
+  ///           so they must not change afterwards
   ///   points  #V, each #P by 2, pixels in its image
   ///   mesh    #T triangles over the #P points
   TextureSource(const std::vector<cv::Mat>& images, const std::vector<Eigen::MatrixX2d>& points,

@@ -80,9 +80,7 @@ TEST_F(TalkingCliTest, SpeechPastTheLastKeyframeLengthensVideoAndVoice) {
   ASSERT_EQ(r.status, 0) << r.err;
 
   const testing::ProbedVideo video = testing::ProbeVideo(out);
-  EXPECT_EQ(video.streams.video, 1);
-  EXPECT_EQ(video.streams.audio, 1);
-  EXPECT_EQ(video.streams.other, 0);
+  EXPECT_EQ(video.streams, testing::kVideoAndVoice);
   const auto frames = static_cast<int>(video.frames.size());
   const testing::ProbedAudio audio = testing::ProbeAudio(out);
   ASSERT_GT(audio.sample_rate, 0);
@@ -173,9 +171,7 @@ TEST_F(TalkingCliTest, FrameRangesCutTheVoiceToMatch) {
   const testing::Result r = Run("render " + timeline + " -o " + part + " --frames 4:13 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const testing::ProbedVideo video = testing::ProbeVideo(part);
-  EXPECT_EQ(video.streams.video, 1);
-  EXPECT_EQ(video.streams.audio, 1);
-  EXPECT_EQ(video.streams.other, 0);
+  EXPECT_EQ(video.streams, testing::kVideoAndVoice);
   EXPECT_EQ(video.frames.size(), 9u);
   const testing::ProbedAudio audio = testing::ProbeAudio(part);
   ExpectVoiceLasts(audio, (13 - 4) / kFps);

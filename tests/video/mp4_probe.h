@@ -13,6 +13,7 @@ extern "C" {
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,7 +30,15 @@ struct StreamCounts {
   int video = 0;
   int audio = 0;
   int other = 0;
+  bool operator==(const StreamCounts&) const = default;
 };
+
+/// A talking video's streams: one video, one voice, nothing else.
+constexpr StreamCounts kVideoAndVoice{1, 1, 0};
+
+inline std::ostream& operator<<(std::ostream& out, const StreamCounts& s) {
+  return out << s.video << " video, " << s.audio << " audio, " << s.other << " other";
+}
 
 struct ProbedVideo {
   StreamCounts streams;

@@ -132,9 +132,7 @@ TEST_F(Mp4WriterTest, AudioTrackIsTheOneAudioStreamAndEndsWithTheVideo) {
     WritePatterns(w, s, 10);
   }
   const testing::ProbedVideo v = testing::ProbeVideo(path);
-  EXPECT_EQ(v.streams.video, 1);
-  EXPECT_EQ(v.streams.audio, 1);
-  EXPECT_EQ(v.streams.other, 0);
+  EXPECT_EQ(v.streams, testing::kVideoAndVoice);
   EXPECT_EQ(v.frames.size(), 10u);
   const testing::ProbedAudio a = testing::ProbeAudio(path);
   EXPECT_EQ(a.codec, "aac");
