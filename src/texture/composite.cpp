@@ -43,6 +43,8 @@ class SeamAlpha {
     return std::clamp((static_cast<float>(sum) * scale_ - 0.5f) * gain_, 0.0f, 1.0f);
   }
   int64_t opaque_from() const { return opaque_from_; }
+  float scale() const { return scale_; }
+  float gain() const { return gain_; }
 
  private:
   int radius_;
@@ -175,16 +177,65 @@ void CompositeRowPortable(const uint8_t* face, const uint8_t* cover, const Sum* 
 }
 
 #ifdef OMOKAGE_HAVE_AVX2_PATH
-// Eight 4-byte face pixels as 24 bytes of BGR.
-__attribute__((target("avx2"), always_inline)) inline void StoreBgr8(const uint8_t* face,
-                                                                     uint8_t* dst) {
-  const __m256i bgrx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(face));
+// Eight pixels of 4 bytes (B, G, R, unused) stored as 24 bytes of BGR.
+__attribute__((target("avx2"), always_inline)) inline void StoreBgr8(__m256i bgrx, uint8_t* dst) {
   const __m256i drop = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0,
                                         1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
   const __m256i packed = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(bgrx, drop),
                                                      _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(dst), _mm256_castsi256_si128(packed));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(dst + 16), _mm256_extracti128_si256(packed, 1));
+}
+
+// Eight BGR pixels (24 bytes) as 4 bytes each, the fourth 0.
+__attribute__((target("avx2"), always_inline)) inline __m256i LoadBgr8(const uint8_t* src) {
+  const __m128i first = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src));
+  const __m128i rest = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(src + 16));
+  // Pixels 0..3 from bytes 0..11 and pixels 4..7 from bytes 12..23.
+  const __m256i both = _mm256_inserti128_si256(
+      _mm256_castsi128_si256(first), _mm_alignr_epi8(rest, first, 12), 1);
+  const __m256i spread = _mm256_setr_epi8(0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1, 0,
+                                          1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1);
+  return _mm256_shuffle_epi8(both, spread);
+}
+
+// Channel `shift` / 8 of eight 4-byte pixels, as floats.
+__attribute__((target("avx2"), always_inline)) inline __m256 Channel(__m256i pixels, int shift) {
+  return _mm256_cvtepi32_ps(
+      _mm256_and_si256(_mm256_srli_epi32(pixels, shift), _mm256_set1_epi32(0xff)));
+}
+
+// Eight seam pixels: BlendPixel with alpha = SeamAlpha::At(sum) where covered and 0
+// elsewhere, in the same float operations. At alpha 1 the blend gives the face exactly,
+// at 0 the background, so the opaque and the undrawn pixels come out as CompositePixel
+// leaves them.
+__attribute__((target("avx2"), always_inline)) inline void BlendSeam8(
+    const uint8_t* face, const uint8_t* cover, const uint16_t* sums, float scale, float gain,
+    uint8_t* dst) {
+  const __m256 sum = _mm256_cvtepi32_ps(
+      _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(sums))));
+  const __m256 ramp = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(sum, _mm256_set1_ps(scale)),
+                                                  _mm256_set1_ps(0.5f)),
+                                    _mm256_set1_ps(gain));
+  const __m256i covered = _mm256_cmpgt_epi32(
+      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(cover))),
+      _mm256_setzero_si256());
+  // std::clamp(x, 0, 1) is max(0, min(x, 1)) for every x but NaN, which sums never give.
+  const __m256 alpha = _mm256_and_ps(
+      _mm256_max_ps(_mm256_min_ps(ramp, _mm256_set1_ps(1.0f)), _mm256_setzero_ps()),
+      _mm256_castsi256_ps(covered));
+  const __m256i front = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(face));
+  const __m256i back = LoadBgr8(dst);
+  __m256i out = _mm256_setzero_si256();
+  for (int shift = 0; shift <= 16; shift += 8) {
+    const __m256 b = Channel(back, shift);
+    const __m256 mixed = _mm256_add_ps(b, _mm256_mul_ps(alpha, _mm256_sub_ps(Channel(front, shift), b)));
+    const __m256 rounded = _mm256_min_ps(
+        _mm256_max_ps(_mm256_add_ps(mixed, _mm256_set1_ps(0.5f)), _mm256_setzero_ps()),
+        _mm256_set1_ps(255.0f));
+    out = _mm256_or_si256(out, _mm256_slli_epi32(_mm256_cvttps_epi32(rounded), shift));
+  }
+  StoreBgr8(out, dst);
 }
 
 // Whether all eight sums reach `threshold`.
@@ -202,7 +253,7 @@ inline bool AllOpaque(const int64_t* sums, int64_t threshold) {
 }
 
 // Blocks of eight: all covered and opaque are copied, none covered are skipped, the
-// rest (the seam) go pixel by pixel; the same pixels as the portable row.
+// rest (the seam) are blended; the same pixels as the portable row.
 template <typename Sum>
 __attribute__((target("avx2"))) void CompositeRowAvx2(const uint8_t* face, const uint8_t* cover,
                                                       const Sum* sums, int n, const SeamAlpha& seam,
@@ -213,8 +264,14 @@ __attribute__((target("avx2"))) void CompositeRowAvx2(const uint8_t* face, const
     std::memcpy(&block, cover + x, 8);
     if (block == 0) continue;
     if (block == ~uint64_t{0} && (!sums || AllOpaque(sums + x, seam.opaque_from()))) {
-      StoreBgr8(face + 4 * x, dst + 3 * x);
+      StoreBgr8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(face + 4 * x)), dst + 3 * x);
       continue;
+    }
+    if constexpr (sizeof(Sum) == 2) {
+      if (sums) {
+        BlendSeam8(face + 4 * x, cover + x, sums + x, seam.scale(), seam.gain(), dst + 3 * x);
+        continue;
+      }
     }
     CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, 8, seam, dst + 3 * x);
   }

@@ -1,21 +1,19 @@
 #include "texture/span_kernel.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
+#include <cstdlib>
+#include <string>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#define OMOKAGE_HAVE_AVX2_PATH 1
-#endif
+#include "texture/span_kernel_paths.h"
 
 namespace omokage::span {
 namespace {
 
-// Bilinear weights: 7 fraction bits of the position, taken below the 16.16 point.
-constexpr int kFractionShift = kPositionBits - 7;
-constexpr int32_t kFractionMask = (1 << 7) - 1;
-constexpr int32_t kHalfSample = 1 << 6;  // rounds a sample (7 fraction bits) to a byte
+using paths::Fixed;
+using paths::FixedAt;
+using paths::kFractionMask;
+using paths::kFractionShift;
+using paths::kHalfSample;
 
 // The bilinear sample at (u, v), per channel, value << 7: horizontally exact, vertically
 // rounded like _mm_mulhrs_epi16.
@@ -34,30 +32,13 @@ inline void Bilinear(const Sampler& s, int32_t u, int32_t v, int32_t out[4]) {
   }
 }
 
-// A source coordinate (16.16) or step from its plane, rounded to nearest.
-inline int32_t Fixed(double pixels) {
-  const double x = pixels * (1 << kPositionBits);
-#if defined(__x86_64__)
-  return static_cast<int32_t>(_mm_cvtsd_si64(_mm_set_sd(x)));
-#else
-  return static_cast<int32_t>(std::llrint(x));
-#endif
-}
-
-inline int32_t FixedAt(const Plane& p, int x, int y) { return Fixed(p.a * x + p.b * y + p.c); }
-
-inline float DepthAt(const Plane& p, int x, int y) {
-  return static_cast<float>(p.a * x + p.b * y + p.c);
-}
-
 // One row's samplers: the position of its first pixel and the step.
 struct RowStart {
   int32_t u, v, du, dv;
 };
 
-}  // namespace
 
-void DrawRowsPortable(const Row* rows, int row_count, const Sampler* samplers, int count,
+void DrawPortable(const Row* rows, int row_count, const Sampler* samplers, int count,
                       const Plane& depth_plane) {
   RowStart start[kMaxSamplers];
   const float dz = static_cast<float>(depth_plane.a);
@@ -67,7 +48,7 @@ void DrawRowsPortable(const Row* rows, int row_count, const Sampler* samplers, i
       start[i] = {FixedAt(s.u, row->x0, row->y), FixedAt(s.v, row->x0, row->y), Fixed(s.u.a),
                   Fixed(s.v.a)};
     }
-    const float z0 = DepthAt(depth_plane, row->x0, row->y);
+    const float z0 = paths::DepthAt(depth_plane, row->x0, row->y);
     for (int k = 0; k < row->x1 - row->x0; ++k) {
       if (row->depth) {
         const float z = z0 + static_cast<float>(k) * dz;
@@ -92,253 +73,56 @@ void DrawRowsPortable(const Row* rows, int row_count, const Sampler* samplers, i
   }
 }
 
-#ifdef OMOKAGE_HAVE_AVX2_PATH
+}  // namespace
+
 namespace {
 
-#define OMOKAGE_AVX2 __attribute__((target("avx2"), always_inline)) inline
-
-// Eight pixels' samples of one photo, value << 7 in 16-bit lanes: `lo` holds pixels
-// 0..3 and `hi` pixels 4..7 (left zero when the block has only four pixels to draw).
-struct Samples8 {
-  __m256i lo, hi;
-};
-
-// Per pixel, in each of its four channels' 16-bit lanes: the byte pair (128 - fx, fx)
-// and fy << 8, for the lo and the hi pixels.
-struct Fractions8 {
-  __m256i wx_lo, wx_hi, wy_lo, wy_hi;
-};
-
-OMOKAGE_AVX2 Fractions8 FractionsOf(__m256i u, __m256i v) {
-  const __m256i mask = _mm256_set1_epi32(kFractionMask);
-  const __m256i fx = _mm256_and_si256(_mm256_srli_epi32(u, kFractionShift), mask);
-  const __m256i fy =
-      _mm256_slli_epi32(_mm256_and_si256(_mm256_srli_epi32(v, kFractionShift), mask), 8);
-  const __m256i wx =
-      _mm256_or_si256(_mm256_slli_epi32(fx, 8), _mm256_sub_epi32(_mm256_set1_epi32(128), fx));
-  const __m256i wx2 = _mm256_or_si256(wx, _mm256_slli_epi32(wx, 16));
-  const __m256i wy2 = _mm256_or_si256(fy, _mm256_slli_epi32(fy, 16));
-  const __m256i lo = _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3);
-  const __m256i hi = _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7);
-  return {_mm256_permutevar8x32_epi32(wx2, lo), _mm256_permutevar8x32_epi32(wx2, hi),
-          _mm256_permutevar8x32_epi32(wy2, lo), _mm256_permutevar8x32_epi32(wy2, hi)};
-}
-
-// Texel pairs interleaved per channel (B0 B1 G0 G1 R0 R1 X0 X1), minus 128 each: then
-// _mm256_maddubs_epi16 with the weight pairs (128 - fx, fx) gives the horizontal blend
-// << 7, minus 128 << 7 (the offset cancels in the vertical difference and is added back).
-OMOKAGE_AVX2 __m256i Signed(__m256i interleaved) {
-  return _mm256_xor_si256(interleaved, _mm256_set1_epi8(-128));
-}
-
-OMOKAGE_AVX2 __m256i Vertical(__m256i top, __m256i bottom, __m256i wy) {
-  const __m256i s = _mm256_add_epi16(top, _mm256_mulhrs_epi16(_mm256_sub_epi16(bottom, top), wy));
-  return _mm256_add_epi16(s, _mm256_set1_epi16(128 << 7));
-}
-
-// A texel and its right neighbour.
-OMOKAGE_AVX2 __m128i LoadPair(const uint8_t* at) {
-  return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(at));
-}
-
-// Four pixels' texel pairs from one row, interleaved and signed.
-OMOKAGE_AVX2 __m256i LoadPairs4(const uint8_t* row, const int32_t* offset, int a, int b, int c,
-                                int d) {
-  const __m128i first = _mm_unpacklo_epi64(LoadPair(row + offset[a]), LoadPair(row + offset[b]));
-  const __m128i second = _mm_unpacklo_epi64(LoadPair(row + offset[c]), LoadPair(row + offset[d]));
-  const __m256i pairs = _mm256_inserti128_si256(_mm256_castsi128_si256(first), second, 1);
-  const __m256i interleave = _mm256_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15,
-                                              0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15);
-  return Signed(_mm256_shuffle_epi8(pairs, interleave));
-}
-
-// The samples at eight positions (the first four only when `four`), each pixel's texels
-// loaded on their own.
-OMOKAGE_AVX2 Samples8 Bilinear8(const Sampler& s, __m256i u, __m256i v, bool four) {
-  u = _mm256_min_epi32(_mm256_max_epi32(u, _mm256_setzero_si256()), _mm256_set1_epi32(s.max_u));
-  v = _mm256_min_epi32(_mm256_max_epi32(v, _mm256_setzero_si256()), _mm256_set1_epi32(s.max_v));
-  const Fractions8 f = FractionsOf(u, v);
-  alignas(32) int32_t offset[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(offset),
-                     _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(v, kPositionBits),
-                                                         _mm256_set1_epi32(s.stride)),
-                                      _mm256_slli_epi32(_mm256_srli_epi32(u, kPositionBits), 2)));
-  const uint8_t* top = s.texels;
-  const uint8_t* bottom = s.texels + s.stride;
-  Samples8 out;
-  out.lo = Vertical(_mm256_maddubs_epi16(f.wx_lo, LoadPairs4(top, offset, 0, 1, 2, 3)),
-                    _mm256_maddubs_epi16(f.wx_lo, LoadPairs4(bottom, offset, 0, 1, 2, 3)), f.wy_lo);
-  out.hi = four ? _mm256_setzero_si256()
-                : Vertical(_mm256_maddubs_epi16(f.wx_hi, LoadPairs4(top, offset, 4, 5, 6, 7)),
-                           _mm256_maddubs_epi16(f.wx_hi, LoadPairs4(bottom, offset, 4, 5, 6, 7)),
-                           f.wy_hi);
-  return out;
-}
-
-// Sets the coverage of the passing pixels among the block's `valid` ones (bit k of
-// `bits`: pixel k), never touching a byte beyond them.
-inline void Cover8(uint8_t* coverage, int bits, int valid) {
-  if (bits == 0xff) {
-    std::memset(coverage, 255, 8);
-    return;
+Path CpuPath() {
+#ifdef OMOKAGE_HAVE_X86_PATHS
+  __builtin_cpu_init();  // static initialisation may run before libgcc's own
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+      __builtin_cpu_supports("avx512vl")) {
+    return Path::kAvx512;
   }
-  if (bits == (1 << valid) - 1) {
-    for (int k = 0; k < valid; ++k) coverage[k] = 255;
-    return;
-  }
-  for (int k = 0; k < valid; ++k) {
-    if (bits & (1 << k)) coverage[k] = 255;
-  }
+  if (__builtin_cpu_supports("avx2")) return Path::kAvx2;
+#endif
+  return Path::kPortable;
 }
 
-// Photos larger than this (bytes of texels) do not stay in the caches between the rows of
-// a chunk: their texels for the next row are fetched ahead, while this row is drawn.
-constexpr int64_t kPrefetchAbove = 2 << 20;
-
-bool LivesInMemory(const Sampler& s) {
-  return int64_t{s.stride} * ((s.max_v >> kPositionBits) + 2) > kPrefetchAbove;
-}
-
-// Asks for the cache lines of texel rows y and y + 1 between texel columns x0 and x1.
-OMOKAGE_AVX2 void PrefetchTexels(const Sampler& s, int32_t x0, int32_t x1, int32_t y) {
-  for (const uint8_t* line : {s.texels + static_cast<ptrdiff_t>(y) * s.stride,
-                              s.texels + static_cast<ptrdiff_t>(y + 1) * s.stride}) {
-    for (int32_t x = 4 * x0; x <= 4 * x1 + 4; x += 64) {
-      _mm_prefetch(reinterpret_cast<const char*>(line + x), _MM_HINT_T0);
-    }
-  }
-}
-
-// Roughly the texels a row will read: between its ends' texel columns, on its ends'
-// texel rows (only a hint: what it misses is read as usual).
-OMOKAGE_AVX2 void PrefetchRow(const Sampler& s, const Row& row) {
-  const auto texel = [](int32_t fixed, int32_t max) {
-    return std::clamp(fixed, 0, max) >> kPositionBits;
-  };
-  const int32_t x0 = texel(FixedAt(s.u, row.x0, row.y), s.max_u);
-  const int32_t x1 = texel(FixedAt(s.u, row.x1 - 1, row.y), s.max_u);
-  const int32_t y0 = texel(FixedAt(s.v, row.x0, row.y), s.max_v);
-  const int32_t y1 = texel(FixedAt(s.v, row.x1 - 1, row.y), s.max_v);
-  PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y0);
-  if (y1 != y0) PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y1);
-}
-
-// A photo's positions along a row, eight pixels at a time.
-struct Walk {
-  __m256i u, v;
-};
-
-// The rows with `count` photos (kCount of them when it is not 0).
-template <int kCount>
-__attribute__((target("avx2"))) void DrawRowsAvx2(const Row* rows, int row_count,
-                                                  const Sampler* samplers, int count,
-                                                  const Plane& depth_plane) {
-  if (kCount != 0) count = kCount;
-  constexpr int kSlots = kCount != 0 ? kCount : kMaxSamplers;
-  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  // Per photo, what is the same on every row: the steps and the weight.
-  __m256i lane_du[kSlots], lane_dv[kSlots], du8[kSlots], dv8[kSlots], weight[kSlots];
-  for (int i = 0; i < count; ++i) {
-    const int32_t du = Fixed(samplers[i].u.a), dv = Fixed(samplers[i].v.a);
-    lane_du[i] = _mm256_mullo_epi32(lane, _mm256_set1_epi32(du));
-    lane_dv[i] = _mm256_mullo_epi32(lane, _mm256_set1_epi32(dv));
-    du8[i] = _mm256_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(du) * 8u));
-    dv8[i] = _mm256_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(dv) * 8u));
-    weight[i] = _mm256_set1_epi16(samplers[i].weight);
-  }
-  const __m256 dz = _mm256_set1_ps(static_cast<float>(depth_plane.a));
-  const __m256i half = _mm256_set1_epi16(kHalfSample);
-  Walk walks[kSlots];
-  bool prefetch[kSlots];
-  for (int i = 0; i < count; ++i) {
-    prefetch[i] = LivesInMemory(samplers[i]);
-    if (prefetch[i]) PrefetchRow(samplers[i], rows[0]);
-  }
-  for (const Row* row = rows; row != rows + row_count; ++row) {
-    const int n = row->x1 - row->x0;
-    for (int i = 0; i < count; ++i) {
-      if (prefetch[i] && row + 1 != rows + row_count) PrefetchRow(samplers[i], row[1]);
-    }
-#pragma GCC unroll 2
-    for (int i = 0; i < count; ++i) {
-      walks[i].u =
-          _mm256_add_epi32(_mm256_set1_epi32(FixedAt(samplers[i].u, row->x0, row->y)), lane_du[i]);
-      walks[i].v =
-          _mm256_add_epi32(_mm256_set1_epi32(FixedAt(samplers[i].v, row->x0, row->y)), lane_dv[i]);
-    }
-    const __m256 z0 = _mm256_set1_ps(DepthAt(depth_plane, row->x0, row->y));
-    for (int k = 0; k < n; k += 8) {
-      const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
-      __m256i pass = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), index);
-      if (row->depth) {
-        const __m256 z = _mm256_add_ps(z0, _mm256_mul_ps(_mm256_cvtepi32_ps(index), dz));
-        const __m256 old = _mm256_maskload_ps(row->depth + k, pass);
-        pass = _mm256_and_si256(pass, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
-        _mm256_maskstore_ps(row->depth + k, pass, z);
-      }
-      const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-      if (bits != 0) {
-        const bool four = bits < 16;  // the short ends of rows
-        __m256i lo = _mm256_setzero_si256(), hi = _mm256_setzero_si256();
-#pragma GCC unroll 2
-        for (int i = 0; i < count; ++i) {
-          const Samples8 sample = Bilinear8(samplers[i], walks[i].u, walks[i].v, four);
-          if (count == 1) {
-            lo = sample.lo, hi = sample.hi;
-          } else {
-            lo = _mm256_add_epi16(lo, _mm256_mulhrs_epi16(sample.lo, weight[i]));
-            hi = _mm256_add_epi16(hi, _mm256_mulhrs_epi16(sample.hi, weight[i]));
-          }
-        }
-        // packus works per 128-bit lane (pixels 0 1 4 5 2 3 6 7); the permute restores them.
-        const __m256i pixels = _mm256_permute4x64_epi64(
-            _mm256_packus_epi16(_mm256_srai_epi16(_mm256_add_epi16(lo, half), 7),
-                                _mm256_srai_epi16(_mm256_add_epi16(hi, half), 7)),
-            0xd8);
-        _mm256_maskstore_epi32(reinterpret_cast<int*>(row->colour + 4 * k), pass, pixels);
-        Cover8(row->coverage + k, bits, std::min(8, n - k));
-      }
-#pragma GCC unroll 2
-      for (int i = 0; i < count; ++i) {
-        walks[i].u = _mm256_add_epi32(walks[i].u, du8[i]);
-        walks[i].v = _mm256_add_epi32(walks[i].v, dv8[i]);
-      }
-    }
-  }
+// OMOKAGE_SIMD=portable|avx2 caps the path, to compare them or to rule one out.
+Path CappedPath(Path cpu) {
+  const char* cap = std::getenv("OMOKAGE_SIMD");
+  if (!cap) return cpu;
+  const std::string name = cap;
+  if (name == "portable") return Path::kPortable;
+  if (name == "avx2") return std::min(cpu, Path::kAvx2);
+  return cpu;
 }
 
 }  // namespace
 
-bool HasAvx2() {
-  static const bool has = [] {
-    __builtin_cpu_init();  // static initialisation may run before libgcc's own
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return has;
+Path FastestPath() {
+  static const Path fastest = CappedPath(CpuPath());
+  return fastest;
 }
 
-void DrawRows(const Row* rows, int row_count, const Sampler* samplers, int count,
-              const Plane& depth_plane) {
-  if (!HasAvx2()) return DrawRowsPortable(rows, row_count, samplers, count, depth_plane);
-  switch (count) {
-    case 1:
-      return DrawRowsAvx2<1>(rows, row_count, samplers, count, depth_plane);
-    case 2:
-      return DrawRowsAvx2<2>(rows, row_count, samplers, count, depth_plane);
+void DrawRowsWith(Path path, const Row* rows, int row_count, const Sampler* samplers, int count,
+                  const Plane& depth_plane) {
+  switch (std::min(path, FastestPath())) {
+#ifdef OMOKAGE_HAVE_X86_PATHS
+    case Path::kAvx512:
+      return paths::DrawRowsAvx512(rows, row_count, samplers, count, depth_plane);
+    case Path::kAvx2:
+      return paths::DrawRowsAvx2(rows, row_count, samplers, count, depth_plane);
+#endif
     default:
-      return DrawRowsAvx2<0>(rows, row_count, samplers, count, depth_plane);
+      return DrawPortable(rows, row_count, samplers, count, depth_plane);
   }
 }
 
-#else
-
-bool HasAvx2() { return false; }
-
 void DrawRows(const Row* rows, int row_count, const Sampler* samplers, int count,
               const Plane& depth_plane) {
-  DrawRowsPortable(rows, row_count, samplers, count, depth_plane);
+  DrawRowsWith(FastestPath(), rows, row_count, samplers, count, depth_plane);
 }
-
-#endif
 
 }  // namespace omokage::span

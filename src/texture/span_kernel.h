@@ -1,6 +1,6 @@
 // The warp's inner loop: the rows of one output triangle, each pixel the weighted average
 // of bilinear samples from a few photos, behind a depth test.
-// Internal to src/texture; the tests compare its SIMD and portable paths.
+// Internal to src/texture; the tests compare its paths.
 #pragma once
 
 #include <cstdint>
@@ -41,20 +41,23 @@ struct Row {
   float* depth;       ///< pixel x0's depth, or null: no depth test
 };
 
+/// The ways of drawing, slowest first: they give the same pixels.
+enum class Path { kPortable, kAvx2, kAvx512 };
+
+/// The fastest path this CPU can take (AVX-512 needs its F, BW and VL parts).
+Path FastestPath();
+
 /// Draws the rows. Pixel x of a row passes when its depth is null or z < depth (which
 /// then takes z), z = float(depth_plane at x0) + (x - x0) * float(depth_plane.a); a
 /// passing pixel gets coverage 255 and the average of the samplers' bilinear samples:
 /// a lone sampler's sample rounded, or the sum of sample * weight >> 15 (rounded) over
 /// two or more, whose weights sum to 1 << 15. The caller keeps the source positions
-/// (in 16.16) of every pixel within int32. Uses AVX2 when the CPU has it.
+/// (in 16.16) of every pixel within int32. Takes the fastest path.
 void DrawRows(const Row* rows, int row_count, const Sampler* samplers, int count,
               const Plane& depth_plane);
 
-/// The same without SIMD: the same integers and float operations, the same pixels.
-void DrawRowsPortable(const Row* rows, int row_count, const Sampler* samplers, int count,
-                      const Plane& depth_plane);
-
-/// Whether DrawRows takes the AVX2 path on this CPU.
-bool HasAvx2();
+/// The same on the given path, which must not be faster than FastestPath().
+void DrawRowsWith(Path path, const Row* rows, int row_count, const Sampler* samplers, int count,
+                  const Plane& depth_plane);
 
 }  // namespace omokage::span

@@ -252,6 +252,44 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
   }
 }
 
+// Asks for the texels that triangle `d` will read on rows [row_begin, row_end), to come
+// into the core's cache while other rows are drawn. Large photos do not stay in the
+// caches from one frame to the next; without this each texel line is first read on
+// demand, one miss to memory at a time. Per photo it takes the source rectangle of the
+// triangle's part of the rows (its corners mapped through the planes), which holds more
+// than the triangle reads but is cheap to find.
+void PrefetchTriangle(const DrawTriangle& d, const std::vector<Contribution>& contributions,
+                      int row_begin, int row_end) {
+  constexpr int kTexelsPerLine = 16;  // 64-byte lines of 4-byte texels
+  const double y0 = std::max<double>(row_begin, d.top.y());
+  const double y1 = std::min<double>(row_end, d.bottom.y());
+  const double x0 = std::min({d.top.x(), d.middle.x(), d.bottom.x()});
+  const double x1 = std::max({d.top.x(), d.middle.x(), d.bottom.x()});
+  for (int i = d.first; i < d.first + d.count; ++i) {
+    const Contribution& c = contributions[i];
+    const auto range = [&](const span::Plane& p, int32_t max) {
+      const double a = p.a * x0 + p.c, b = p.a * x1 + p.c;
+      const double lo = std::min(a, b) + std::min(p.b * y0, p.b * y1);
+      const double hi = std::max(a, b) + std::max(p.b * y0, p.b * y1);
+      const double last = max >> span::kPositionBits;
+      return std::pair<int, int>(static_cast<int>(std::clamp(std::floor(lo), 0.0, last)),
+                                 static_cast<int>(std::clamp(std::floor(hi) + 1, 0.0, last)));
+    };
+    const auto [u0, u1] = range(c.u, c.max_u);
+    const auto [v0, v1] = range(c.v, c.max_v);
+    for (int v = v0; v <= v1; ++v) {
+      const uint8_t* line = c.texels + static_cast<ptrdiff_t>(v) * c.stride;
+      for (int u = u0; u < u1 + kTexelsPerLine; u += kTexelsPerLine) {
+        __builtin_prefetch(line + 4 * static_cast<ptrdiff_t>(std::min(u, u1 + 1)), 0, 2);
+      }
+    }
+  }
+}
+
+bool Overlaps(const DrawTriangle& d, int row_begin, int row_end) {
+  return d.bottom.y() >= row_begin && d.top.y() < row_end;
+}
+
 inline double EdgeX(const Eigen::Vector2d& p, double slope, double y) {
   return p.x() + (y - p.y()) * slope;
 }
@@ -335,6 +373,7 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
   // write the same pixel. A chunk clears its own rows first, while they are in cache.
   const int chunks = (roi.height + kChunkRows - 1) / kChunkRows;
   std::atomic<int> next{0};
+  const int threads = std::clamp(request.threads, 1, std::max(1, chunks));
   const auto work = [&] {
     std::vector<float> depth(depth_test ? static_cast<size_t>(kChunkRows) * roi.width : 0);
     Target target{roi, layer.colour, layer.coverage, depth_test ? depth.data() : nullptr, 0};
@@ -346,13 +385,16 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
       target.depth_row = row_begin;
       // Bytes 0x7f make 3.4e38: farther than any face, and a plain memset.
       if (depth_test) std::memset(depth.data(), 0x7f, depth.size() * sizeof(float));
+      // About this thread's next chunk, fetched a triangle at a time between the draws.
+      const int ahead = row_begin + threads * kChunkRows;
       for (const DrawTriangle& d : draw) {
-        if (d.bottom.y() < row_begin || d.top.y() >= row_end) continue;
-        DrawTriangleRows(contributions, d, row_begin, row_end, target);
+        if (d.within_reach && Overlaps(d, ahead, ahead + kChunkRows)) {
+          PrefetchTriangle(d, contributions, ahead, ahead + kChunkRows);
+        }
+        if (Overlaps(d, row_begin, row_end)) DrawTriangleRows(contributions, d, row_begin, row_end, target);
       }
     }
   };
-  const int threads = std::clamp(request.threads, 1, std::max(1, chunks));
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(work);
   work();

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "texture/texture_source.h"
@@ -20,7 +21,7 @@ struct Drawn {
   std::vector<float> depth;
 };
 
-Drawn Draw(bool portable, const std::vector<std::pair<int, int>>& spans,
+Drawn Draw(span::Path path, const std::vector<std::pair<int, int>>& spans,
            const std::vector<span::Sampler>& samplers, bool depth_test, const span::Plane& z) {
   Drawn d;
   d.colour.assign(4 * kWidth * kHeight, 7);
@@ -34,9 +35,8 @@ Drawn Draw(bool portable, const std::vector<std::pair<int, int>>& spans,
     rows.push_back({y, x0, x1, d.colour.data() + 4 * at, d.coverage.data() + at,
                     depth_test ? d.depth.data() + at : nullptr});
   }
-  (portable ? span::DrawRowsPortable : span::DrawRows)(rows.data(), static_cast<int>(rows.size()),
-                                                       samplers.data(),
-                                                       static_cast<int>(samplers.size()), z);
+  span::DrawRowsWith(path, rows.data(), static_cast<int>(rows.size()), samplers.data(),
+                     static_cast<int>(samplers.size()), z);
   return d;
 }
 
@@ -51,8 +51,23 @@ span::Sampler SamplerOf(const TextureSource& source, int view) {
   return s;
 }
 
-TEST(SpanKernel, SimdAndPortablePathsGiveTheSamePixels) {
-  if (!span::HasAvx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the portable path runs";
+std::string NameOf(span::Path path) {
+  switch (path) {
+    case span::Path::kPortable:
+      return "Portable";
+    case span::Path::kAvx2:
+      return "Avx2";
+    case span::Path::kAvx512:
+      return "Avx512";
+  }
+  return "Unknown";
+}
+
+class VectorPath : public ::testing::TestWithParam<span::Path> {};
+
+TEST_P(VectorPath, GivesThePortablePathsPixels) {
+  const span::Path path = GetParam();
+  if (path > span::FastestPath()) GTEST_SKIP() << "this CPU has no " << NameOf(path);
   const cv::Size size(97, 61);
   const std::vector<cv::Mat> photos = {testing::MakePhoto(size, 31), testing::MakePhoto(size, 32),
                                        testing::MakePhoto(size, 33)};
@@ -85,8 +100,8 @@ TEST(SpanKernel, SimdAndPortablePathsGiveTheSamePixels) {
     }
     const bool depth_test = trial % 3 != 0;
     const span::Plane depth{0.37 * z(rng), 0.5 * z(rng), z(rng)};
-    const Drawn simd = Draw(false, spans, samplers, depth_test, depth);
-    const Drawn portable = Draw(true, spans, samplers, depth_test, depth);
+    const Drawn simd = Draw(path, spans, samplers, depth_test, depth);
+    const Drawn portable = Draw(span::Path::kPortable, spans, samplers, depth_test, depth);
     ASSERT_EQ(simd.coverage, portable.coverage) << "trial " << trial;
     ASSERT_EQ(simd.depth, portable.depth) << "trial " << trial;
     for (size_t k = 0; k < portable.coverage.size(); ++k) {
@@ -99,6 +114,10 @@ TEST(SpanKernel, SimdAndPortablePathsGiveTheSamePixels) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(SpanKernel, VectorPath,
+                         ::testing::Values(span::Path::kAvx2, span::Path::kAvx512),
+                         [](const auto& info) { return NameOf(info.param); });
+
 TEST(SpanKernel, AWholeTexelStepCopiesTheTexels) {
   const cv::Mat photo = testing::MakePhoto(cv::Size(50, 10), 34);
   Eigen::MatrixX2d points(3, 2);
@@ -107,8 +126,8 @@ TEST(SpanKernel, AWholeTexelStepCopiesTheTexels) {
   span::Sampler s = SamplerOf(source, 0);
   s.u = {1, 0, 3};  // source = output + (3, 4)
   s.v = {0, 1, 4};
-  for (bool portable : {false, true}) {
-    const Drawn d = Draw(portable, {{2, 32}}, {s}, false, {0, 0, 0});
+  for (span::Path path : {span::Path::kPortable, span::Path::kAvx2, span::Path::kAvx512}) {
+    const Drawn d = Draw(path, {{2, 32}}, {s}, false, {0, 0, 0});
     for (int x = 2; x < 32; ++x) {
       const cv::Vec3b expected = photo.at<cv::Vec3b>(4, x + 3);
       for (int c = 0; c < 3; ++c) ASSERT_EQ(d.colour[4 * x + c], expected[c]) << x;

@@ -1,0 +1,55 @@
+// What the span kernel's paths (portable, AVX2, AVX-512) share: the fixed-point rules
+// they must agree on to the bit.
+// Internal to the span kernel's files.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "texture/span_kernel.h"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define OMOKAGE_HAVE_X86_PATHS 1
+#endif
+
+namespace omokage::span::paths {
+
+// Bilinear weights: 7 fraction bits of the position, taken below the 16.16 point.
+inline constexpr int kFractionShift = kPositionBits - 7;
+inline constexpr int32_t kFractionMask = (1 << 7) - 1;
+inline constexpr int32_t kHalfSample = 1 << 6;  // rounds a sample (7 fraction bits) to a byte
+
+// A source coordinate (16.16) or step from its plane, rounded to nearest.
+inline int32_t Fixed(double pixels) {
+  const double x = pixels * (1 << kPositionBits);
+#if defined(__x86_64__)
+  return static_cast<int32_t>(_mm_cvtsd_si64(_mm_set_sd(x)));
+#else
+  return static_cast<int32_t>(std::llrint(x));
+#endif
+}
+
+inline int32_t FixedAt(const Plane& p, int x, int y) { return Fixed(p.a * x + p.b * y + p.c); }
+
+inline float DepthAt(const Plane& p, int x, int y) {
+  return static_cast<float>(p.a * x + p.b * y + p.c);
+}
+
+// A step times eight or sixteen pixels, wrapping like the vector adds do.
+inline int32_t Times(int32_t step, uint32_t pixels) {
+  return static_cast<int32_t>(static_cast<uint32_t>(step) * pixels);
+}
+
+#ifdef OMOKAGE_HAVE_X86_PATHS
+
+// The vector paths, for CPUs that have the instructions (see span::FastestPath).
+void DrawRowsAvx2(const Row* rows, int row_count, const Sampler* samplers, int count,
+                  const Plane& depth_plane);
+void DrawRowsAvx512(const Row* rows, int row_count, const Sampler* samplers, int count,
+                    const Plane& depth_plane);
+
+#endif
+
+}  // namespace omokage::span::paths
