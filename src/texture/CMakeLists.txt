@@ -4,6 +4,6 @@ target_link_libraries(omokage_texture PUBLIC omokage_geometry ${OpenCV_LIBS} Thr
 target_include_directories(omokage_texture PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The vector and portable paths must round alike to the bit; AVX-512 brings FMA, whose
 # fused a * x + b would round differently from the portable path's.
-set_source_files_properties(composite.cpp span_kernel.cpp span_kernel_avx2.cpp
+set_source_files_properties(composite.cpp span_kernel.cpp warp.cpp span_kernel_avx2.cpp
                             span_kernel_avx512.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -13,6 +13,11 @@
 #include "texture/span_kernel.h"
 #include "util/error.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define OMOKAGE_HAVE_X86_PATHS 1
+#endif
+
 namespace omokage {
 namespace {
 
@@ -88,17 +93,17 @@ void ChooseContributions(const TextureSource& source, const Eigen::VectorXd& wei
 void QuantiseShares(std::vector<std::pair<int, double>>& chosen, std::vector<int16_t>& shares) {
   constexpr int kWhole = 1 << span::kWeightBits;
   shares.clear();
-  std::vector<std::pair<int, double>> kept;
+  size_t kept = 0;  // chosen[0, kept) have a share; compacted in place, no allocation
   int sum = 0, largest = 0;
   for (const auto& c : chosen) {
     const int w = static_cast<int>(std::lround(c.second * kWhole));
     if (w <= 0) continue;
     if (shares.empty() || w > shares[largest]) largest = static_cast<int>(shares.size());
-    kept.push_back(c);
+    chosen[kept++] = c;
     shares.push_back(static_cast<int16_t>(std::min(w, kWhole - 1)));
     sum += shares.back();
   }
-  chosen = std::move(kept);
+  chosen.resize(kept);
   if (shares.size() >= 2) shares[largest] = static_cast<int16_t>(shares[largest] + kWhole - sum);
 }
 
@@ -135,9 +140,11 @@ span::Sampler SamplerOf(const TextureSource& source, int view, int level, int16_
 // pixel: the largest whose texels are still no bigger than an output pixel (as in
 // mipmapping, from the longer of the two derivative vectors), 0 at the photo's own scale.
 int LevelFor(const span::Plane& u, const span::Plane& v, int level_count) {
-  const double reach = std::max(std::hypot(u.a, v.a), std::hypot(u.b, v.b));
+  // Squared lengths: std::hypot, careful of overflow these values never reach, was
+  // 3% of a frame.
+  const double reach2 = std::max(u.a * u.a + v.a * v.a, u.b * u.b + v.b * v.b);
   int level = 0;
-  while (level + 1 < level_count && reach >= 2 << level) ++level;
+  while (level + 1 < level_count && reach2 >= std::ldexp(1.0, 2 * (level + 1))) ++level;
   return level;
 }
 
@@ -294,6 +301,59 @@ inline double EdgeX(const Eigen::Vector2d& p, double slope, double y) {
   return p.x() + (y - p.y()) * slope;
 }
 
+// Row y's span of the triangle, [x0, x1) clipped to [x_min, x_max): the pixel centres
+// inside, or on a left edge.
+inline void RowSpan(const DrawTriangle& d, int y, int x_min, int x_max, int& x0, int& x1) {
+  const double x_long = EdgeX(d.top, d.long_slope, y);
+  const double x_short =
+      y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y) : EdgeX(d.middle, d.lower_slope, y);
+  const double left = std::clamp(std::min(x_long, x_short), -1e9, 1e9);
+  const double right = std::clamp(std::max(x_long, x_short), -1e9, 1e9);
+  x0 = std::max(x_min, CeilToInt(left));
+  x1 = std::min(x_max, CeilToInt(right));
+}
+
+#ifdef OMOKAGE_HAVE_X86_PATHS
+#define OMOKAGE_AVX __attribute__((target("avx"), always_inline)) inline
+
+// EdgeX on four rows.
+OMOKAGE_AVX __m256d EdgeX4(const Eigen::Vector2d& p, double slope, __m256d rows) {
+  return _mm256_add_pd(_mm256_set1_pd(p.x()), _mm256_mul_pd(_mm256_sub_pd(rows, _mm256_set1_pd(p.y())),
+                                                           _mm256_set1_pd(slope)));
+}
+
+// std::ceil of x clamped to +-1e9, as integers (CeilToInt's values).
+OMOKAGE_AVX __m128i ClampedCeil4(__m256d x) {
+  const __m256d clamped =
+      _mm256_min_pd(_mm256_max_pd(x, _mm256_set1_pd(-1e9)), _mm256_set1_pd(1e9));
+  return _mm256_cvttpd_epi32(_mm256_ceil_pd(clamped));
+}
+
+// Four rows' spans (y .. y + 3) at once, the same doubles as RowSpan: the rounding of a
+// scalar row is a chain of conversions that made rasterising a tenth of a frame.
+__attribute__((target("avx"))) void RowSpans4(const DrawTriangle& d, int y, int x_min, int x_max,
+                                               int* x0, int* x1) {
+  const __m256d rows = _mm256_add_pd(_mm256_set1_pd(y), _mm256_setr_pd(0, 1, 2, 3));
+  const __m256d x_long = EdgeX4(d.top, d.long_slope, rows);
+  const __m256d upper = _mm256_cmp_pd(rows, _mm256_set1_pd(d.middle.y()), _CMP_LT_OQ);
+  const __m256d x_short = _mm256_blendv_pd(EdgeX4(d.middle, d.lower_slope, rows),
+                                           EdgeX4(d.top, d.upper_slope, rows), upper);
+  // std::min(a, b) is b < a ? b : a, which _mm256_min_pd(b, a) matches, NaN aside.
+  const __m128i left = ClampedCeil4(_mm256_min_pd(x_short, x_long));
+  const __m128i right = ClampedCeil4(_mm256_max_pd(x_short, x_long));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(x0), _mm_max_epi32(left, _mm_set1_epi32(x_min)));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(x1), _mm_min_epi32(right, _mm_set1_epi32(x_max)));
+}
+
+bool HasAvx() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx") != 0;
+  }();
+  return has;
+}
+#endif
+
 // Rasterises one triangle over rows [row_begin, row_end). Pixel (x, y) is drawn when its
 // centre lies inside, or on a left or top edge.
 void DrawTriangleRows(const std::vector<Contribution>& contributions, const DrawTriangle& d,
@@ -301,19 +361,21 @@ void DrawTriangleRows(const std::vector<Contribution>& contributions, const Draw
   const int y_lo = std::max(row_begin, CeilToInt(std::max(d.top.y(), -1e9)));
   const int y_hi = std::min(row_end, CeilToInt(std::min(d.bottom.y(), 1e9)));
   const int x_min = target.roi.x, x_max = target.roi.x + target.roi.width;
+  int x0[kChunkRows + 3], x1[kChunkRows + 3];
+  int y = y_lo;
+#ifdef OMOKAGE_HAVE_X86_PATHS
+  if (HasAvx()) {
+    for (; y < y_hi; y += 4) RowSpans4(d, y, x_min, x_max, x0 + (y - y_lo), x1 + (y - y_lo));
+  }
+#endif
+  for (; y < y_hi; ++y) RowSpan(d, y, x_min, x_max, x0[y - y_lo], x1[y - y_lo]);
   span::Row rows[kChunkRows];
   int row_count = 0;
-  for (int y = y_lo; y < y_hi; ++y) {
-    const double x_long = EdgeX(d.top, d.long_slope, y);
-    const double x_short = y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y)
-                                            : EdgeX(d.middle, d.lower_slope, y);
-    const double left = std::clamp(std::min(x_long, x_short), -1e9, 1e9);
-    const double right = std::clamp(std::max(x_long, x_short), -1e9, 1e9);
-    const int x0 = std::max(x_min, CeilToInt(left));
-    const int x1 = std::min(x_max, CeilToInt(right));
-    if (x0 >= x1) continue;
-    rows[row_count++] = {y, x0, x1, target.ColourAt(x0, y), target.CoverageAt(x0, y),
-                         target.DepthAt(x0, y)};
+  for (y = y_lo; y < y_hi; ++y) {
+    const int a = x0[y - y_lo], b = x1[y - y_lo];
+    if (a >= b) continue;
+    rows[row_count++] = {y, a, b, target.ColourAt(a, y), target.CoverageAt(a, y),
+                         target.DepthAt(a, y)};
   }
   if (row_count == 0) return;
   if (!d.within_reach) return DrawFarRows(contributions, d, rows, row_count);
