@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "texture/span_kernel.h"
 #include "util/error.h"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -52,17 +53,8 @@ class SeamAlpha {
   int64_t opaque_from_ = 0;
 };
 
-bool HasAvx2() {
-#ifdef OMOKAGE_HAVE_AVX2_PATH
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return has;
-#else
-  return false;
-#endif
-}
+// The span kernel's choice, so that OMOKAGE_SIMD rules out the vector code here too.
+bool HasAvx2() { return span::FastestPath() >= span::Path::kAvx2; }
 
 // Box sums of the coverage over (2r+1)^2 pixels, one roi row at a time: the column sums
 // (over 2r+1 rows) are kept and moved down a row, a row's sums add 2r+1 neighbouring

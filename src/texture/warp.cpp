@@ -345,13 +345,8 @@ __attribute__((target("avx"))) void RowSpans4(const DrawTriangle& d, int y, int 
   _mm_storeu_si128(reinterpret_cast<__m128i*>(x1), _mm_min_epi32(right, _mm_set1_epi32(x_max)));
 }
 
-bool HasAvx() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx") != 0;
-  }();
-  return has;
-}
+// With the span kernel's choice (AVX2 has AVX), so that OMOKAGE_SIMD rules it out too.
+bool HasAvx() { return span::FastestPath() >= span::Path::kAvx2; }
 #endif
 
 // Rasterises one triangle over rows [row_begin, row_end). Pixel (x, y) is drawn when its

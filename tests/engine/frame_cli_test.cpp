@@ -22,9 +22,11 @@ struct Result {
   std::string err;
 };
 
-Result RunOmokage(const std::string& args) {
+// Runs `omokage args`, or the command line `args` as it is when `prefixed`.
+Result RunOmokage(const std::string& args, bool prefixed = false) {
   const fs::path err = fs::temp_directory_path() / ("omokage_frame_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(OMOKAGE_BINARY) + " " + args + " 2>" + err.string();
+  const std::string command =
+      (prefixed ? args : std::string(OMOKAGE_BINARY) + " " + args) + " 2>" + err.string();
   const int raw = std::system(command.c_str());
   std::string text;
   if (FILE* f = std::fopen(err.c_str(), "r")) {
@@ -71,6 +73,23 @@ TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
   const cv::Mat b = ReadImageFile(Out("b.png"));
   EXPECT_EQ(b.size(), cv::Size(320, 240));
   EXPECT_EQ(b.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+}
+
+// OMOKAGE_SIMD caps the vector code (AVX-512, AVX2, none): every path it can take on
+// this CPU must draw the same pixels, through warping and compositing.
+TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
+  const std::string args = "frame " + Actor() + " --yaw 17 --pitch -8 --roll 4 "
+                           "--expression neutral=0.3,smiling=0.7 --size 300x280 -o ";
+  ASSERT_EQ(RunOmokage(args + Out("fastest.png")).status, 0);
+  const cv::Mat fastest = ReadImageFile(Out("fastest.png"));
+  for (const std::string path : {"avx2", "portable"}) {
+    ASSERT_EQ(RunOmokage("OMOKAGE_SIMD=" + path + " " + std::string(OMOKAGE_BINARY) + " " + args +
+                         Out(path + ".png"), /*prefixed=*/true).status, 0);
+    const cv::Mat other = ReadImageFile(Out(path + ".png"));
+    ASSERT_EQ(other.size(), fastest.size());
+    EXPECT_EQ(cv::norm(other, fastest, cv::NORM_INF), 0) << path;
+  }
+  EXPECT_GT(cv::norm(fastest, cv::NORM_L1), 0.0);
 }
 
 TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
