@@ -259,13 +259,13 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
   }
 }
 
-// Asks for the texels that triangle `d` will read on rows [row_begin, row_end), to come
-// into the core's cache while other rows are drawn. Large photos do not stay in the
-// caches from one frame to the next; without this each texel line is first read on
-// demand, one miss to memory at a time. Per photo it takes the source rectangle of the
-// triangle's part of the rows (its corners mapped through the planes), which holds more
-// than the triangle reads but is cheap to find.
-void PrefetchTriangle(const DrawTriangle& d, const std::vector<Contribution>& contributions,
+// Asks for the texels that triangle `d` will read on rows [row_begin, row_end) from its
+// large photos, to come into the core's cache while other rows are drawn; they do not
+// stay in the caches from one frame to the next. Per photo it takes the source rectangle
+// of the triangle's part of the rows (its corners mapped through the planes), which
+// holds more than the triangle reads but is cheap to find. Inlined: GCC drops calls to a
+// function that only prefetches, as if it did nothing.
+__attribute__((always_inline)) inline void PrefetchTriangle(const DrawTriangle& d, const std::vector<Contribution>& contributions,
                       int row_begin, int row_end) {
   constexpr int kTexelsPerLine = 16;  // 64-byte lines of 4-byte texels
   const double y0 = std::max<double>(row_begin, d.top.y());
@@ -274,6 +274,7 @@ void PrefetchTriangle(const DrawTriangle& d, const std::vector<Contribution>& co
   const double x1 = std::max({d.top.x(), d.middle.x(), d.bottom.x()});
   for (int i = d.first; i < d.first + d.count; ++i) {
     const Contribution& c = contributions[i];
+    if (!span::OutgrowsCaches(c)) continue;  // still cached from the frame before
     const auto range = [&](const span::Plane& p, int32_t max) {
       const double a = p.a * x0 + p.c, b = p.a * x1 + p.c;
       const double lo = std::min(a, b) + std::min(p.b * y0, p.b * y1);
