@@ -184,8 +184,8 @@ __attribute__((target("avx2"), always_inline)) inline __m256i LoadBgr8(const uin
   const __m128i first = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src));
   const __m128i rest = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(src + 16));
   // Pixels 0..3 from bytes 0..11 and pixels 4..7 from bytes 12..23.
-  const __m256i both = _mm256_inserti128_si256(
-      _mm256_castsi128_si256(first), _mm_alignr_epi8(rest, first, 12), 1);
+  const __m256i both =
+      _mm256_inserti128_si256(_mm256_castsi128_si256(first), _mm_alignr_epi8(rest, first, 12), 1);
   const __m256i spread = _mm256_setr_epi8(0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1, 0,
                                           1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1);
   return _mm256_shuffle_epi8(both, spread);
@@ -201,27 +201,30 @@ __attribute__((target("avx2"), always_inline)) inline __m256 Channel(__m256i pix
 // elsewhere, in the same float operations. At alpha 1 the blend gives the face exactly,
 // at 0 the background, so the opaque and the undrawn pixels come out as CompositePixel
 // leaves them.
-__attribute__((target("avx2"), always_inline)) inline void BlendSeam8(
-    const uint8_t* face, const uint8_t* cover, const uint16_t* sums, float scale, float gain,
-    uint8_t* dst) {
+__attribute__((target("avx2"), always_inline)) inline void BlendSeam8(const uint8_t* face,
+                                                                      const uint8_t* cover,
+                                                                      const uint16_t* sums,
+                                                                      float scale, float gain,
+                                                                      uint8_t* dst) {
   const __m256 sum = _mm256_cvtepi32_ps(
       _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(sums))));
-  const __m256 ramp = _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(sum, _mm256_set1_ps(scale)),
-                                                  _mm256_set1_ps(0.5f)),
-                                    _mm256_set1_ps(gain));
+  const __m256 ramp =
+      _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(sum, _mm256_set1_ps(scale)), _mm256_set1_ps(0.5f)),
+                    _mm256_set1_ps(gain));
   const __m256i covered = _mm256_cmpgt_epi32(
       _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(cover))),
       _mm256_setzero_si256());
   // std::clamp(x, 0, 1) is max(0, min(x, 1)) for every x but NaN, which sums never give.
-  const __m256 alpha = _mm256_and_ps(
-      _mm256_max_ps(_mm256_min_ps(ramp, _mm256_set1_ps(1.0f)), _mm256_setzero_ps()),
-      _mm256_castsi256_ps(covered));
+  const __m256 alpha =
+      _mm256_and_ps(_mm256_max_ps(_mm256_min_ps(ramp, _mm256_set1_ps(1.0f)), _mm256_setzero_ps()),
+                    _mm256_castsi256_ps(covered));
   const __m256i front = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(face));
   const __m256i back = LoadBgr8(dst);
   __m256i out = _mm256_setzero_si256();
   for (int shift = 0; shift <= 16; shift += 8) {
     const __m256 b = Channel(back, shift);
-    const __m256 mixed = _mm256_add_ps(b, _mm256_mul_ps(alpha, _mm256_sub_ps(Channel(front, shift), b)));
+    const __m256 mixed =
+        _mm256_add_ps(b, _mm256_mul_ps(alpha, _mm256_sub_ps(Channel(front, shift), b)));
     const __m256 rounded = _mm256_min_ps(
         _mm256_max_ps(_mm256_add_ps(mixed, _mm256_set1_ps(0.5f)), _mm256_setzero_ps()),
         _mm256_set1_ps(255.0f));

@@ -37,9 +37,8 @@ struct RowStart {
   int32_t u, v, du, dv;
 };
 
-
 void DrawPortable(const Row* rows, int row_count, const Sampler* samplers, int count,
-                      const Plane& depth_plane) {
+                  const Plane& depth_plane) {
   RowStart start[kMaxSamplers];
   const float dz = static_cast<float>(depth_plane.a);
   for (const Row* row = rows; row != rows + row_count; ++row) {

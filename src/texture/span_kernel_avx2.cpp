@@ -112,8 +112,8 @@ struct Walk {
 // The rows with `count` photos (kCount of them when it is not 0).
 template <int kCount>
 __attribute__((target("avx2"))) void DrawAvx2(const Row* rows, int row_count,
-                                                  const Sampler* samplers, int count,
-                                                  const Plane& depth_plane) {
+                                              const Sampler* samplers, int count,
+                                              const Plane& depth_plane) {
   if (kCount != 0) count = kCount;
   constexpr int kSlots = kCount != 0 ? kCount : kMaxSamplers;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -192,14 +192,9 @@ __attribute__((target("avx2"))) void DrawAvx2(const Row* rows, int row_count,
 
 void DrawRowsAvx2(const Row* rows, int row_count, const Sampler* samplers, int count,
                   const Plane& depth_plane) {
-  switch (count) {
-    case 1:
-      return DrawAvx2<1>(rows, row_count, samplers, count, depth_plane);
-    case 2:
-      return DrawAvx2<2>(rows, row_count, samplers, count, depth_plane);
-    default:
-      return DrawAvx2<0>(rows, row_count, samplers, count, depth_plane);
-  }
+  WithCountConstant(count, [&](auto photos) {
+    DrawAvx2<decltype(photos)::value>(rows, row_count, samplers, count, depth_plane);
+  });
 }
 
 }  // namespace omokage::span::paths

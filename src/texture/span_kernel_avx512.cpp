@@ -24,8 +24,8 @@ struct Samples16 {
 
 // Each of the 16 lanes' 32-bit value, twice: the lo pixels' values then the hi pixels'.
 OMOKAGE_AVX512 __m512i PerPixelLo(__m512i lanes) {
-  return _mm512_permutexvar_epi32(
-      _mm512_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7), lanes);
+  return _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7),
+                                  lanes);
 }
 OMOKAGE_AVX512 __m512i PerPixelHi(__m512i lanes) {
   return _mm512_permutexvar_epi32(
@@ -35,8 +35,8 @@ OMOKAGE_AVX512 __m512i PerPixelHi(__m512i lanes) {
 // Gathered texel pairs (B0 G0 R0 X0 B1 G1 R1 X1 per pixel), interleaved per channel and
 // minus 128 each (see the AVX2 path's Signed).
 OMOKAGE_AVX512 __m512i Interleaved(__m512i pairs) {
-  const __m512i interleave = _mm512_broadcast_i32x4(
-      _mm_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15));
+  const __m512i interleave =
+      _mm512_broadcast_i32x4(_mm_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15));
   return _mm512_xor_si512(_mm512_shuffle_epi8(pairs, interleave), _mm512_set1_epi8(-128));
 }
 
@@ -76,9 +76,10 @@ OMOKAGE_AVX512 Samples16 Bilinear16(const Sampler& s, __m512i u, __m512i v, bool
   const __m512i wx2 = _mm512_or_si512(wx, _mm512_slli_epi32(wx, 16));
   const __m512i wy2 = _mm512_or_si512(fy, _mm512_slli_epi32(fy, 16));
   alignas(64) int32_t offset[16];
-  _mm512_store_si512(offset, _mm512_add_epi32(_mm512_mullo_epi32(_mm512_srli_epi32(v, kPositionBits),
-                                                                 _mm512_set1_epi32(s.stride)),
-                                              _mm512_slli_epi32(_mm512_srli_epi32(u, kPositionBits), 2)));
+  _mm512_store_si512(offset,
+                     _mm512_add_epi32(_mm512_mullo_epi32(_mm512_srli_epi32(v, kPositionBits),
+                                                         _mm512_set1_epi32(s.stride)),
+                                      _mm512_slli_epi32(_mm512_srli_epi32(u, kPositionBits), 2)));
   Samples16 out;
   out.lo = Bilinear8(s.texels, s.stride, offset, PerPixelLo(wx2), PerPixelLo(wy2));
   out.hi = eight ? _mm512_setzero_si512()
@@ -94,8 +95,9 @@ struct Walk {
 // The rows with `count` photos (kCount of them when it is not 0).
 template <int kCount>
 __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* rows, int row_count,
-                                                            const Sampler* samplers, int count,
-                                                            const Plane& depth_plane) {
+                                                                     const Sampler* samplers,
+                                                                     int count,
+                                                                     const Plane& depth_plane) {
   if (kCount != 0) count = kCount;
   constexpr int kSlots = kCount != 0 ? kCount : kMaxSamplers;
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
@@ -173,14 +175,9 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* 
 
 void DrawRowsAvx512(const Row* rows, int row_count, const Sampler* samplers, int count,
                     const Plane& depth_plane) {
-  switch (count) {
-    case 1:
-      return DrawAvx512<1>(rows, row_count, samplers, count, depth_plane);
-    case 2:
-      return DrawAvx512<2>(rows, row_count, samplers, count, depth_plane);
-    default:
-      return DrawAvx512<0>(rows, row_count, samplers, count, depth_plane);
-  }
+  WithCountConstant(count, [&](auto photos) {
+    DrawAvx512<decltype(photos)::value>(rows, row_count, samplers, count, depth_plane);
+  });
 }
 
 }  // namespace omokage::span::paths

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "texture/span_kernel.h"
 
@@ -70,6 +71,21 @@ OMOKAGE_INLINE_PREFETCH void PrefetchRow(const Sampler& s, const Row& row) {
   const int32_t y1 = texel(FixedAt(s.v, row.x1 - 1, row.y), s.max_v);
   PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y0);
   if (y1 != y0) PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y1);
+}
+
+// Calls draw(std::integral_constant<int, N>()) with N = count for one or two photos and
+// N = 0 (any count) beyond: the kernels unroll their loop over photos for the common
+// counts.
+template <typename Draw>
+void WithCountConstant(int count, Draw&& draw) {
+  switch (count) {
+    case 1:
+      return draw(std::integral_constant<int, 1>());
+    case 2:
+      return draw(std::integral_constant<int, 2>());
+    default:
+      return draw(std::integral_constant<int, 0>());
+  }
 }
 
 // The vector paths, for CPUs that have the instructions (see span::FastestPath).

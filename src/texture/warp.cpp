@@ -1,7 +1,6 @@
 #include "texture/warp.h"
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -36,9 +35,9 @@ struct DrawTriangle {
   // same ends in the same order in both triangles, so both get the same x on every row
   // and their spans meet exactly.
   double long_slope, upper_slope, lower_slope;
-  span::Plane z;  // its depth
-  double depth;  // mean depth, for the draw order
-  int first, count;  // its slice of the contributions
+  span::Plane z;      // its depth
+  double depth;       // mean depth, for the draw order
+  int first, count;   // its slice of the contributions
   bool within_reach;  // every source position fits the kernel's 16.16 integers
 };
 
@@ -203,8 +202,9 @@ void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
   }
   // Near first: hidden pixels then fail the depth test before they are sampled.
   if (depth) {
-    std::stable_sort(draw.begin(), draw.end(),
-                     [](const DrawTriangle& a, const DrawTriangle& b) { return a.depth < b.depth; });
+    std::stable_sort(draw.begin(), draw.end(), [](const DrawTriangle& a, const DrawTriangle& b) {
+      return a.depth < b.depth;
+    });
   }
 }
 
@@ -247,7 +247,11 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
   for (const span::Row* row = rows; row != rows + row_count; ++row) {
     for (int x = row->x0; x < row->x1; ++x) {
       const int k = x - row->x0;
-      const span::Row one{row->y, x, x + 1, row->colour + 4 * k, row->coverage + k,
+      const span::Row one{row->y,
+                          x,
+                          x + 1,
+                          row->colour + 4 * k,
+                          row->coverage + k,
                           row->depth ? row->depth + k : nullptr};
       for (int i = 0; i < d.count; ++i) {
         samplers[i] = contributions[d.first + i];
@@ -265,8 +269,9 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
 // of the triangle's part of the rows (its corners mapped through the planes), which
 // holds more than the triangle reads but is cheap to find. Inlined: GCC drops calls to a
 // function that only prefetches, as if it did nothing.
-__attribute__((always_inline)) inline void PrefetchTriangle(const DrawTriangle& d, const std::vector<Contribution>& contributions,
-                      int row_begin, int row_end) {
+__attribute__((always_inline)) inline void PrefetchTriangle(
+    const DrawTriangle& d, const std::vector<Contribution>& contributions, int row_begin,
+    int row_end) {
   constexpr int kTexelsPerLine = 16;  // 64-byte lines of 4-byte texels
   const double y0 = std::max<double>(row_begin, d.top.y());
   const double y1 = std::min<double>(row_end, d.bottom.y());
@@ -319,8 +324,9 @@ inline void RowSpan(const DrawTriangle& d, int y, int x_min, int x_max, int& x0,
 
 // EdgeX on four rows.
 OMOKAGE_AVX __m256d EdgeX4(const Eigen::Vector2d& p, double slope, __m256d rows) {
-  return _mm256_add_pd(_mm256_set1_pd(p.x()), _mm256_mul_pd(_mm256_sub_pd(rows, _mm256_set1_pd(p.y())),
-                                                           _mm256_set1_pd(slope)));
+  return _mm256_add_pd(
+      _mm256_set1_pd(p.x()),
+      _mm256_mul_pd(_mm256_sub_pd(rows, _mm256_set1_pd(p.y())), _mm256_set1_pd(slope)));
 }
 
 // std::ceil of x clamped to +-1e9, as integers (CeilToInt's values).
@@ -333,7 +339,7 @@ OMOKAGE_AVX __m128i ClampedCeil4(__m256d x) {
 // Four rows' spans (y .. y + 3) at once, the same doubles as RowSpan: the rounding of a
 // scalar row is a chain of conversions that made rasterising a tenth of a frame.
 __attribute__((target("avx"))) void RowSpans4(const DrawTriangle& d, int y, int x_min, int x_max,
-                                               int* x0, int* x1) {
+                                              int* x0, int* x1) {
   const __m256d rows = _mm256_add_pd(_mm256_set1_pd(y), _mm256_setr_pd(0, 1, 2, 3));
   const __m256d x_long = EdgeX4(d.top, d.long_slope, rows);
   const __m256d upper = _mm256_cmp_pd(rows, _mm256_set1_pd(d.middle.y()), _CMP_LT_OQ);
@@ -370,8 +376,8 @@ void DrawTriangleRows(const std::vector<Contribution>& contributions, const Draw
   for (y = y_lo; y < y_hi; ++y) {
     const int a = x0[y - y_lo], b = x1[y - y_lo];
     if (a >= b) continue;
-    rows[row_count++] = {y, a, b, target.ColourAt(a, y), target.CoverageAt(a, y),
-                         target.DepthAt(a, y)};
+    rows[row_count++] = {
+        y, a, b, target.ColourAt(a, y), target.CoverageAt(a, y), target.DepthAt(a, y)};
   }
   if (row_count == 0) return;
   if (!d.within_reach) return DrawFarRows(contributions, d, rows, row_count);
@@ -449,7 +455,8 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
         if (d.within_reach && Overlaps(d, ahead, ahead + kChunkRows)) {
           PrefetchTriangle(d, contributions, ahead, ahead + kChunkRows);
         }
-        if (Overlaps(d, row_begin, row_end)) DrawTriangleRows(contributions, d, row_begin, row_end, target);
+        if (Overlaps(d, row_begin, row_end))
+          DrawTriangleRows(contributions, d, row_begin, row_end, target);
       }
     }
   };

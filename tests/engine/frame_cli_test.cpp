@@ -1,6 +1,5 @@
 // `omokage frame` run for real on the synthetic actor written by `omokage actor synth`.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,7 +23,8 @@ struct Result {
 
 // Runs `omokage args`, or the command line `args` as it is when `prefixed`.
 Result RunOmokage(const std::string& args, bool prefixed = false) {
-  const fs::path err = fs::temp_directory_path() / ("omokage_frame_err_" + std::to_string(::getpid()));
+  const fs::path err =
+      fs::temp_directory_path() / ("omokage_frame_err_" + std::to_string(::getpid()));
   const std::string command =
       (prefixed ? args : std::string(OMOKAGE_BINARY) + " " + args) + " 2>" + err.string();
   const int raw = std::system(command.c_str());
@@ -66,8 +66,10 @@ TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
     EXPECT_EQ(a.size(), photo.size());
   }
   EXPECT_GT(cv::norm(a, cv::NORM_L1), 0.0);  // a face, not only the black background
-  ASSERT_EQ(RunOmokage("frame " + Actor() + " --yaw 10 --size 320x240 --background white "
-                "--texture nearest --threads 2 -o " + Out("b.png"))
+  ASSERT_EQ(RunOmokage("frame " + Actor() +
+                       " --yaw 10 --size 320x240 --background white "
+                       "--texture nearest --threads 2 -o " +
+                       Out("b.png"))
                 .status,
             0);
   const cv::Mat b = ReadImageFile(Out("b.png"));
@@ -78,13 +80,17 @@ TEST_F(FrameCli, WritesAnImageOfThePhotosSizeOrTheGivenSize) {
 // OMOKAGE_SIMD caps the vector code (AVX-512, AVX2, none): every path it can take on
 // this CPU must draw the same pixels, through warping and compositing.
 TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
-  const std::string args = "frame " + Actor() + " --yaw 17 --pitch -8 --roll 4 "
+  const std::string args = "frame " + Actor() +
+                           " --yaw 17 --pitch -8 --roll 4 "
                            "--expression neutral=0.3,smiling=0.7 --size 300x280 -o ";
   ASSERT_EQ(RunOmokage(args + Out("fastest.png")).status, 0);
   const cv::Mat fastest = ReadImageFile(Out("fastest.png"));
   for (const std::string path : {"avx2", "portable"}) {
     ASSERT_EQ(RunOmokage("OMOKAGE_SIMD=" + path + " " + std::string(OMOKAGE_BINARY) + " " + args +
-                         Out(path + ".png"), /*prefixed=*/true).status, 0);
+                             Out(path + ".png"),
+                         /*prefixed=*/true)
+                  .status,
+              0);
     const cv::Mat other = ReadImageFile(Out(path + ".png"));
     ASSERT_EQ(other.size(), fastest.size());
     EXPECT_EQ(cv::norm(other, fastest, cv::NORM_INF), 0) << path;
@@ -94,8 +100,10 @@ TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
 
 TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
   const std::string bg = (*dir_ / "actor" / "neutral-0.png").string();
-  const Result r = RunOmokage("frame " + Actor() + " --yaw -10 --expression neutral=0.5,smiling=0.5 "
-                       "--texture smiling --background " + bg + " -o " + Out("c.png"));
+  const Result r = RunOmokage("frame " + Actor() +
+                              " --yaw -10 --expression neutral=0.5,smiling=0.5 "
+                              "--texture smiling --background " +
+                              bg + " -o " + Out("c.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(ReadImageFile(Out("c.png")).empty());
 }
@@ -125,8 +133,6 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
   EXPECT_EQ(missing.status, 2) << missing.err;
 }
 
-TEST_F(FrameCli, Help) {
-  EXPECT_EQ(RunOmokage("frame --help >/dev/null").status, 0);
-}
+TEST_F(FrameCli, Help) { EXPECT_EQ(RunOmokage("frame --help >/dev/null").status, 0); }
 
 }  // namespace
