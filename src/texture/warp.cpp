@@ -393,7 +393,10 @@ cv::Rect LayerRoi(const Eigen::MatrixX2d& points, cv::Size canvas) {
   const int y0 = clampi(std::floor(lo.y()) - 2, canvas.height);
   const int x1 = clampi(std::ceil(hi.x()) + 3, canvas.width);
   const int y1 = clampi(std::ceil(hi.y()) + 3, canvas.height);
-  return cv::Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  // Wholly off the canvas: the empty rectangle, which every canvas holds (an empty one
+  // at the canvas edge, say (x, height), would not be inside it).
+  if (x1 <= x0 || y1 <= y0) return cv::Rect();
+  return cv::Rect(x0, y0, x1 - x0, y1 - y0);
 }
 
 void CheckRequest(const TextureSource& source, const WarpRequest& request) {

@@ -249,7 +249,13 @@ TEST(WarpFace, FarOutsideTheCanvasIsClippedNotCrashed) {
   EXPECT_LE(layer.roi.width, kSize.width);
   Eigen::MatrixX2d away = g.points;
   away.col(0).array() += 5000;
-  EXPECT_EQ(WarpFace(source, Request(away, Eigen::VectorXd::Ones(1), kSize)).roi.area(), 0);
+  const FaceLayer gone = WarpFace(source, Request(away, Eigen::VectorXd::Ones(1), kSize));
+  EXPECT_EQ(gone.roi.area(), 0);
+  // A face wholly off the canvas (a small --size) composites to the bare background.
+  const cv::Mat background = MakePhoto(kSize, 9);
+  cv::Mat out;
+  CompositeInto(gone, background, 3.0, out);
+  EXPECT_EQ(cv::norm(out, background, cv::NORM_INF), 0);
 }
 
 TEST(WarpFace, RejectsMismatchedSizes) {
