@@ -1,6 +1,7 @@
 #include "texture/span_kernel.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -95,6 +96,10 @@ Path CappedPath(Path cpu) {
   const std::string name = cap;
   if (name == "portable") return Path::kPortable;
   if (name == "avx2") return std::min(cpu, Path::kAvx2);
+  if (!name.empty()) {
+    std::fprintf(stderr, "omokage: warning: OMOKAGE_SIMD=%s is ignored; give portable or avx2\n",
+                 cap);
+  }
   return cpu;
 }
 

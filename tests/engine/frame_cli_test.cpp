@@ -98,6 +98,25 @@ TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
   EXPECT_GT(cv::norm(fastest, cv::NORM_L1), 0.0);
 }
 
+// The face keeps its place in the photo's pixels, so a small canvas can miss it.
+TEST_F(FrameCli, ACanvasThatMissesTheFaceIsTheBackground) {
+  const Result r = RunOmokage("frame " + Actor() + " --size 64x48 --background white -o " +
+                              Out("missed.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat missed = ReadImageFile(Out("missed.png"));
+  ASSERT_EQ(missed.size(), cv::Size(64, 48));
+  EXPECT_EQ(cv::countNonZero(missed.reshape(1) != 255), 0);
+}
+
+TEST_F(FrameCli, AnUnknownVectorPathIsNamedAndIgnored) {
+  const Result r = RunOmokage("OMOKAGE_SIMD=avx3 " + std::string(OMOKAGE_BINARY) + " frame " +
+                                  Actor() + " --size 300x280 -o " + Out("ignored.png"),
+                              /*prefixed=*/true);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("OMOKAGE_SIMD=avx3 is ignored"), std::string::npos) << r.err;
+  EXPECT_FALSE(ReadImageFile(Out("ignored.png")).empty());
+}
+
 TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
   const std::string bg = (*dir_ / "actor" / "neutral-0.png").string();
   const Result r = RunOmokage("frame " + Actor() +
