@@ -33,14 +33,6 @@ struct Sampler {
   int16_t weight;         ///< share of the average out of 1 << 15; unused for a lone sampler
 };
 
-/// Whether a sampler's photo has more than 2 MB of texels: too large to stay in the
-/// core's caches from row to row, so its texels are fetched ahead (the kernels ask for
-/// the next row's, the warp for the next chunk's).
-inline bool OutgrowsCaches(const Sampler& s) {
-  constexpr int64_t kCacheBytes = 2 << 20;
-  return int64_t{s.stride} * ((s.max_v >> kPositionBits) + 2) > kCacheBytes;
-}
-
 /// One row of a triangle: output pixels x0 .. x1 - 1 of row y, and where they go.
 struct Row {
   int y, x0, x1;

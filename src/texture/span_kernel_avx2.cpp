@@ -130,16 +130,8 @@ __attribute__((target("avx2"))) void DrawAvx2(const Row* rows, int row_count,
   const __m256 dz = _mm256_set1_ps(static_cast<float>(depth_plane.a));
   const __m256i half = _mm256_set1_epi16(kHalfSample);
   Walk walks[kSlots];
-  bool prefetch[kSlots];
-  for (int i = 0; i < count; ++i) {
-    prefetch[i] = OutgrowsCaches(samplers[i]);
-    if (prefetch[i]) PrefetchRow(samplers[i], rows[0]);
-  }
   for (const Row* row = rows; row != rows + row_count; ++row) {
     const int n = row->x1 - row->x0;
-    for (int i = 0; i < count; ++i) {
-      if (prefetch[i] && row + 1 != rows + row_count) PrefetchRow(samplers[i], row[1]);
-    }
 #pragma GCC unroll 2
     for (int i = 0; i < count; ++i) {
       walks[i].u =

@@ -116,16 +116,8 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* 
   // packs works per 128-bit lane (pixel pairs 0 4 1 5 2 6 3 7); this restores them.
   const __m512i pair_order = _mm512_setr_epi64(0, 2, 4, 6, 1, 3, 5, 7);
   Walk walks[kSlots];
-  bool prefetch[kSlots];
-  for (int i = 0; i < count; ++i) {
-    prefetch[i] = OutgrowsCaches(samplers[i]);
-    if (prefetch[i]) PrefetchRow(samplers[i], rows[0]);
-  }
   for (const Row* row = rows; row != rows + row_count; ++row) {
     const int n = row->x1 - row->x0;
-    for (int i = 0; i < count; ++i) {
-      if (prefetch[i] && row + 1 != rows + row_count) PrefetchRow(samplers[i], row[1]);
-    }
 #pragma GCC unroll 2
     for (int i = 0; i < count; ++i) {
       walks[i].u =

@@ -45,34 +45,6 @@ inline int32_t Times(int32_t step, uint32_t pixels) {
 
 #ifdef OMOKAGE_HAVE_X86_PATHS
 
-// The prefetches must be inlined into the kernels: GCC takes a function that only
-// prefetches for one without effects, and drops the calls.
-#define OMOKAGE_INLINE_PREFETCH __attribute__((always_inline)) inline
-
-// Asks for the cache lines of texel rows y and y + 1 between texel columns x0 and x1.
-OMOKAGE_INLINE_PREFETCH void PrefetchTexels(const Sampler& s, int32_t x0, int32_t x1, int32_t y) {
-  for (const uint8_t* line : {s.texels + static_cast<ptrdiff_t>(y) * s.stride,
-                              s.texels + static_cast<ptrdiff_t>(y + 1) * s.stride}) {
-    for (int32_t x = 4 * x0; x <= 4 * x1 + 4; x += 64) {
-      _mm_prefetch(reinterpret_cast<const char*>(line + x), _MM_HINT_T0);
-    }
-  }
-}
-
-// Roughly the texels a row will read: between its ends' texel columns, on its ends'
-// texel rows (only a hint: what it misses is read as usual).
-OMOKAGE_INLINE_PREFETCH void PrefetchRow(const Sampler& s, const Row& row) {
-  const auto texel = [](int32_t fixed, int32_t max) {
-    return std::clamp(fixed, 0, max) >> kPositionBits;
-  };
-  const int32_t x0 = texel(FixedAt(s.u, row.x0, row.y), s.max_u);
-  const int32_t x1 = texel(FixedAt(s.u, row.x1 - 1, row.y), s.max_u);
-  const int32_t y0 = texel(FixedAt(s.v, row.x0, row.y), s.max_v);
-  const int32_t y1 = texel(FixedAt(s.v, row.x1 - 1, row.y), s.max_v);
-  PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y0);
-  if (y1 != y0) PrefetchTexels(s, std::min(x0, x1), std::max(x0, x1), y1);
-}
-
 // Calls draw(std::integral_constant<int, N>()) with N = count for one or two photos and
 // N = 0 (any count) beyond: the kernels unroll their loop over photos for the common
 // counts.

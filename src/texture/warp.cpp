@@ -263,6 +263,13 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
   }
 }
 
+// Whether a contribution's photo has more than 2 MB of texels: too large to stay in the
+// core's caches from one frame to the next.
+bool OutgrowsCaches(const Contribution& c) {
+  constexpr int64_t kCacheBytes = 2 << 20;
+  return int64_t{c.stride} * ((c.max_v >> span::kPositionBits) + 2) > kCacheBytes;
+}
+
 // Asks for the texels that triangle `d` will read on rows [row_begin, row_end) from its
 // large photos, to come into the core's cache while other rows are drawn; they do not
 // stay in the caches from one frame to the next. Per photo it takes the source rectangle
@@ -279,7 +286,7 @@ __attribute__((always_inline)) inline void PrefetchTriangle(
   const double x1 = std::max({d.top.x(), d.middle.x(), d.bottom.x()});
   for (int i = d.first; i < d.first + d.count; ++i) {
     const Contribution& c = contributions[i];
-    if (!span::OutgrowsCaches(c)) continue;  // still cached from the frame before
+    if (!OutgrowsCaches(c)) continue;  // still cached from the frame before
     const auto range = [&](const span::Plane& p, int32_t max) {
       const double a = p.a * x0 + p.c, b = p.a * x1 + p.c;
       const double lo = std::min(a, b) + std::min(p.b * y0, p.b * y1);
