@@ -54,11 +54,13 @@ OMOKAGE_AVX2 __m128i LoadPair(const uint8_t* at) {
   return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(at));
 }
 
-// Four pixels' texel pairs from one row, interleaved and signed.
-OMOKAGE_AVX2 __m256i LoadPairs4(const uint8_t* row, const int32_t* offset, int a, int b, int c,
-                                int d) {
-  const __m128i first = _mm_unpacklo_epi64(LoadPair(row + offset[a]), LoadPair(row + offset[b]));
-  const __m128i second = _mm_unpacklo_epi64(LoadPair(row + offset[c]), LoadPair(row + offset[d]));
+// Four pixels' texel pairs from one row, interleaved and signed, at the offsets (bytes, two
+// per entry) `offsets[0..1]`.
+OMOKAGE_AVX2 __m256i LoadPairs4(const uint8_t* row, const uint64_t* offsets) {
+  const __m128i first = _mm_unpacklo_epi64(LoadPair(AtLowHalf(row, offsets[0])),
+                                           LoadPair(AtHighHalf(row, offsets[0])));
+  const __m128i second = _mm_unpacklo_epi64(LoadPair(AtLowHalf(row, offsets[1])),
+                                            LoadPair(AtHighHalf(row, offsets[1])));
   const __m256i pairs = _mm256_inserti128_si256(_mm256_castsi128_si256(first), second, 1);
   const __m256i interleave = _mm256_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15,
                                               0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15);
@@ -71,20 +73,19 @@ OMOKAGE_AVX2 Samples8 Bilinear8(const Sampler& s, __m256i u, __m256i v, bool fou
   u = _mm256_min_epi32(_mm256_max_epi32(u, _mm256_setzero_si256()), _mm256_set1_epi32(s.max_u));
   v = _mm256_min_epi32(_mm256_max_epi32(v, _mm256_setzero_si256()), _mm256_set1_epi32(s.max_v));
   const Fractions8 f = FractionsOf(u, v);
-  alignas(32) int32_t offset[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(offset),
+  alignas(32) uint64_t offsets[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(offsets),
                      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(v, kPositionBits),
                                                          _mm256_set1_epi32(s.stride)),
                                       _mm256_slli_epi32(_mm256_srli_epi32(u, kPositionBits), 2)));
   const uint8_t* top = s.texels;
   const uint8_t* bottom = s.texels + s.stride;
   Samples8 out;
-  out.lo = Vertical(_mm256_maddubs_epi16(f.wx_lo, LoadPairs4(top, offset, 0, 1, 2, 3)),
-                    _mm256_maddubs_epi16(f.wx_lo, LoadPairs4(bottom, offset, 0, 1, 2, 3)), f.wy_lo);
+  out.lo = Vertical(_mm256_maddubs_epi16(f.wx_lo, LoadPairs4(top, offsets)),
+                    _mm256_maddubs_epi16(f.wx_lo, LoadPairs4(bottom, offsets)), f.wy_lo);
   out.hi = four ? _mm256_setzero_si256()
-                : Vertical(_mm256_maddubs_epi16(f.wx_hi, LoadPairs4(top, offset, 4, 5, 6, 7)),
-                           _mm256_maddubs_epi16(f.wx_hi, LoadPairs4(bottom, offset, 4, 5, 6, 7)),
-                           f.wy_hi);
+                : Vertical(_mm256_maddubs_epi16(f.wx_hi, LoadPairs4(top, offsets + 2)),
+                           _mm256_maddubs_epi16(f.wx_hi, LoadPairs4(bottom, offsets + 2)), f.wy_hi);
   return out;
 }
 

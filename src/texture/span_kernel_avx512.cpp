@@ -40,24 +40,26 @@ OMOKAGE_AVX512 __m512i Interleaved(__m512i pairs) {
   return _mm512_xor_si512(_mm512_shuffle_epi8(pairs, interleave), _mm512_set1_epi8(-128));
 }
 
-// The texel pairs of eight pixels, at `offset[0..7]` bytes from `row`.
-OMOKAGE_AVX512 __m512i LoadPairs8(const uint8_t* row, const int32_t* offset) {
-  const auto two = [row, offset](int k) {
-    const __m128i first = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + offset[k]));
-    return _mm_castpd_si128(_mm_loadh_pd(_mm_castsi128_pd(first),
-                                         reinterpret_cast<const double*>(row + offset[k + 1])));
+// The texel pairs of eight pixels, at the offsets (bytes, two per entry) `offsets[0..3]`
+// from `row`.
+OMOKAGE_AVX512 __m512i LoadPairs8(const uint8_t* row, const uint64_t* offsets) {
+  const auto two = [row, offsets](int k) {
+    const __m128i first =
+        _mm_loadl_epi64(reinterpret_cast<const __m128i*>(AtLowHalf(row, offsets[k])));
+    return _mm_castpd_si128(_mm_loadh_pd(
+        _mm_castsi128_pd(first), reinterpret_cast<const double*>(AtHighHalf(row, offsets[k]))));
   };
-  const __m256i low = _mm256_inserti128_si256(_mm256_castsi128_si256(two(0)), two(2), 1);
-  const __m256i high = _mm256_inserti128_si256(_mm256_castsi128_si256(two(4)), two(6), 1);
+  const __m256i low = _mm256_inserti128_si256(_mm256_castsi128_si256(two(0)), two(1), 1);
+  const __m256i high = _mm256_inserti128_si256(_mm256_castsi128_si256(two(2)), two(3), 1);
   return _mm512_inserti64x4(_mm512_castsi256_si512(low), high, 1);
 }
 
-// Eight pixels' bilinear samples from the texel pairs at `offset[0..7]` (bytes) in rows
+// Eight pixels' bilinear samples from the texel pairs at `offsets[0..3]` (see LoadPairs8) in rows
 // `top` and top + stride, with the weight pairs `wx` and vertical fractions `wy`.
-OMOKAGE_AVX512 __m512i Bilinear8(const uint8_t* top, int32_t stride, const int32_t* offset,
+OMOKAGE_AVX512 __m512i Bilinear8(const uint8_t* top, int32_t stride, const uint64_t* offsets,
                                  __m512i wx, __m512i wy) {
-  const __m512i h0 = _mm512_maddubs_epi16(wx, Interleaved(LoadPairs8(top, offset)));
-  const __m512i h1 = _mm512_maddubs_epi16(wx, Interleaved(LoadPairs8(top + stride, offset)));
+  const __m512i h0 = _mm512_maddubs_epi16(wx, Interleaved(LoadPairs8(top, offsets)));
+  const __m512i h1 = _mm512_maddubs_epi16(wx, Interleaved(LoadPairs8(top + stride, offsets)));
   const __m512i s = _mm512_add_epi16(h0, _mm512_mulhrs_epi16(_mm512_sub_epi16(h1, h0), wy));
   return _mm512_add_epi16(s, _mm512_set1_epi16(128 << 7));
 }
@@ -75,15 +77,15 @@ OMOKAGE_AVX512 Samples16 Bilinear16(const Sampler& s, __m512i u, __m512i v, bool
       _mm512_or_si512(_mm512_slli_epi32(fx, 8), _mm512_sub_epi32(_mm512_set1_epi32(128), fx));
   const __m512i wx2 = _mm512_or_si512(wx, _mm512_slli_epi32(wx, 16));
   const __m512i wy2 = _mm512_or_si512(fy, _mm512_slli_epi32(fy, 16));
-  alignas(64) int32_t offset[16];
-  _mm512_store_si512(offset,
+  alignas(64) uint64_t offsets[8];
+  _mm512_store_si512(offsets,
                      _mm512_add_epi32(_mm512_mullo_epi32(_mm512_srli_epi32(v, kPositionBits),
                                                          _mm512_set1_epi32(s.stride)),
                                       _mm512_slli_epi32(_mm512_srli_epi32(u, kPositionBits), 2)));
   Samples16 out;
-  out.lo = Bilinear8(s.texels, s.stride, offset, PerPixelLo(wx2), PerPixelLo(wy2));
+  out.lo = Bilinear8(s.texels, s.stride, offsets, PerPixelLo(wx2), PerPixelLo(wy2));
   out.hi = eight ? _mm512_setzero_si512()
-                 : Bilinear8(s.texels, s.stride, offset + 8, PerPixelHi(wx2), PerPixelHi(wy2));
+                 : Bilinear8(s.texels, s.stride, offsets + 4, PerPixelHi(wx2), PerPixelHi(wy2));
   return out;
 }
 

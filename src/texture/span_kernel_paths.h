@@ -45,6 +45,16 @@ inline int32_t Times(int32_t step, uint32_t pixels) {
 
 #ifdef OMOKAGE_HAVE_X86_PATHS
 
+// The vector paths take texel offsets (bytes, never negative) out of vector registers
+// two at a time, as one 64-bit value: a move to a general register costs as much for
+// 64 bits as for 32 (pairs took 7-9 % off the AVX-512 kernel with one or two photos).
+inline const uint8_t* AtLowHalf(const uint8_t* row, uint64_t offsets) {
+  return row + static_cast<uint32_t>(offsets);
+}
+inline const uint8_t* AtHighHalf(const uint8_t* row, uint64_t offsets) {
+  return row + (offsets >> 32);
+}
+
 // Calls draw(std::integral_constant<int, N>()) with N = count for one or two photos and
 // N = 0 (any count) beyond: the kernels unroll their loop over photos for the common
 // counts.
