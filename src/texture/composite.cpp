@@ -273,12 +273,59 @@ __attribute__((target("avx2"))) void CompositeRowAvx2(const uint8_t* face, const
   CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, n - x, seam,
                        dst + 3 * x);
 }
+
+#define OMOKAGE_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl"), always_inline)) inline
+
+// Sixteen pixels of 4 bytes (B, G, R, unused) stored as 48 bytes of BGR.
+// (The zero-masked forms: GCC 12 warns of the plain ones' undefined start, bug 105593.)
+OMOKAGE_AVX512 void StoreBgr16(__m512i bgrx, uint8_t* dst) {
+  const __m512i drop = _mm512_maskz_broadcast_i32x4(
+      0xffff, _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1));
+  const __m512i packed = _mm512_maskz_permutexvar_epi32(
+      0xffff, _mm512_setr_epi32(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15, 15, 15, 15),
+      _mm512_shuffle_epi8(bgrx, drop));
+  _mm512_mask_storeu_epi32(dst, 0x0fff, packed);
+}
+
+// Whether all sixteen sums reach `threshold`.
+OMOKAGE_AVX512 bool AllOpaque16(const uint16_t* sums, int64_t threshold) {
+  const __m256i t = _mm256_set1_epi16(static_cast<int16_t>(std::min<int64_t>(threshold, 65535)));
+  return _mm256_cmpge_epu16_mask(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(sums)), t) ==
+         0xffff;
+}
+inline bool AllOpaque16(const int64_t* sums, int64_t threshold) {
+  return AllOpaque(sums, threshold) && AllOpaque(sums + 8, threshold);
+}
+
+// Blocks of sixteen, the opaque and the undrawn ones at once; the others (the seam) as
+// two blocks of eight on the AVX2 path. The interior is most of a face, so this halves
+// the per-block work of most of the layer.
+template <typename Sum>
+__attribute__((target("avx512f,avx512bw,avx512vl"))) void CompositeRowAvx512(
+    const uint8_t* face, const uint8_t* cover, const Sum* sums, int n, const SeamAlpha& seam,
+    uint8_t* dst) {
+  int x = 0;
+  for (; x + 16 <= n; x += 16) {
+    const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cover + x));
+    const __mmask16 covered = _mm_test_epi8_mask(block, block);
+    if (covered == 0) continue;
+    if (covered == 0xffff && (!sums || AllOpaque16(sums + x, seam.opaque_from()))) {
+      StoreBgr16(_mm512_loadu_si512(face + 4 * x), dst + 3 * x);
+      continue;
+    }
+    CompositeRowAvx2(face + 4 * x, cover + x, sums ? sums + x : nullptr, 16, seam, dst + 3 * x);
+  }
+  CompositeRowAvx2(face + 4 * x, cover + x, sums ? sums + x : nullptr, n - x, seam, dst + 3 * x);
+}
+
+bool HasAvx512() { return span::FastestPath() >= span::Path::kAvx512; }
 #endif
 
 template <typename Sum>
 void CompositeRow(const uint8_t* face, const uint8_t* cover, const Sum* sums, int n,
                   const SeamAlpha& seam, uint8_t* dst) {
 #ifdef OMOKAGE_HAVE_AVX2_PATH
+  if (HasAvx512()) return CompositeRowAvx512(face, cover, sums, n, seam, dst);
   if (HasAvx2()) return CompositeRowAvx2(face, cover, sums, n, seam, dst);
 #endif
   CompositeRowPortable(face, cover, sums, n, seam, dst);
