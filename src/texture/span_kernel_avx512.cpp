@@ -94,6 +94,31 @@ struct Walk {
   __m512i u, v;
 };
 
+// Two photos' source planes times 1 << 16 (exact: a power of two), in the lanes
+// (u of the first, v of the first, u of the second, v of the second).
+struct PlanePair {
+  __m256d a, b, c;
+};
+
+OMOKAGE_AVX512 PlanePair PlanesOf(const Sampler& first, const Sampler& second) {
+  constexpr double k = 1 << kPositionBits;
+  return {_mm256_setr_pd(first.u.a * k, first.v.a * k, second.u.a * k, second.v.a * k),
+          _mm256_setr_pd(first.u.b * k, first.v.b * k, second.u.b * k, second.v.b * k),
+          _mm256_setr_pd(first.u.c * k, first.v.c * k, second.u.c * k, second.v.c * k)};
+}
+
+// FixedAt of the four planes at pixel (x, y): a row's starts in one evaluation, without
+// the trips through general registers that scalar conversions and broadcasts take.
+OMOKAGE_AVX512 __m512i StartsAt(const PlanePair& p, __m256d x, __m256d y) {
+  const __m256d t = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(p.a, x), _mm256_mul_pd(p.b, y)), p.c);
+  return _mm512_zextsi128_si512(_mm256_cvtpd_epi32(t));
+}
+
+// Lane `k` of `lanes` in every lane.
+OMOKAGE_AVX512 __m512i Broadcast(__m512i lanes, int k) {
+  return _mm512_permutexvar_epi32(_mm512_set1_epi32(k), lanes);
+}
+
 // The rows with `count` photos (kCount of them when it is not 0).
 template <int kCount>
 __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* rows, int row_count,
@@ -117,15 +142,22 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* 
   const __m512i half = _mm512_set1_epi16(kHalfSample);
   // packs works per 128-bit lane (pixel pairs 0 4 1 5 2 6 3 7); this restores them.
   const __m512i pair_order = _mm512_setr_epi64(0, 2, 4, 6, 1, 3, 5, 7);
+  PlanePair planes[(kSlots + 1) / 2];
+  for (int i = 0; i < count; i += 2) {
+    planes[i / 2] = PlanesOf(samplers[i], samplers[i + 1 < count ? i + 1 : i]);
+  }
   Walk walks[kSlots];
   for (const Row* row = rows; row != rows + row_count; ++row) {
     const int n = row->x1 - row->x0;
-#pragma GCC unroll 2
-    for (int i = 0; i < count; ++i) {
-      walks[i].u =
-          _mm512_add_epi32(_mm512_set1_epi32(FixedAt(samplers[i].u, row->x0, row->y)), lane_du[i]);
-      walks[i].v =
-          _mm512_add_epi32(_mm512_set1_epi32(FixedAt(samplers[i].v, row->x0, row->y)), lane_dv[i]);
+    const __m256d x = _mm256_set1_pd(row->x0), y = _mm256_set1_pd(row->y);
+    for (int i = 0; i < count; i += 2) {
+      const __m512i starts = StartsAt(planes[i / 2], x, y);
+      walks[i] = {_mm512_add_epi32(Broadcast(starts, 0), lane_du[i]),
+                  _mm512_add_epi32(Broadcast(starts, 1), lane_dv[i])};
+      if (i + 1 < count) {
+        walks[i + 1] = {_mm512_add_epi32(Broadcast(starts, 2), lane_du[i + 1]),
+                        _mm512_add_epi32(Broadcast(starts, 3), lane_dv[i + 1])};
+      }
     }
     const __m512 z0 = _mm512_set1_ps(DepthAt(depth_plane, row->x0, row->y));
     for (int k = 0; k < n; k += 16) {
