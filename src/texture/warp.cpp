@@ -1,6 +1,5 @@
 #include "texture/warp.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -41,24 +40,28 @@ struct DrawTriangle {
   bool within_reach;  // every source position fits the kernel's 16.16 integers
 };
 
-// Solves for the affine functions through the three vertices of an output triangle.
+// Solves for the affine functions through the three vertices of an output triangle, by
+// Cramer's rule on the edges from the first vertex (exact for a map that is the
+// identity: its coefficients come out 1 and 0).
 class AffineThrough {
  public:
-  explicit AffineThrough(const Eigen::Vector2d p[3]) {
-    Eigen::Matrix3d m;
-    for (int k = 0; k < 3; ++k) m.row(k) << p[k].x(), p[k].y(), 1.0;
-    ok_ = std::abs(m.determinant()) > 1e-12;
-    if (ok_) inverse_ = m.inverse();
+  explicit AffineThrough(const Eigen::Vector2d p[3])
+      : origin_(p[0]), e1_(p[1] - p[0]), e2_(p[2] - p[0]) {
+    det_ = e1_.x() * e2_.y() - e2_.x() * e1_.y();
+    ok_ = std::abs(det_) > 1e-12;
   }
   bool ok() const { return ok_; }
   /// c with c0 x + c1 y + c2 = values[k] at vertex k.
   span::Plane Solve(const double values[3]) const {
-    const Eigen::Vector3d sol = inverse_ * Eigen::Vector3d(values[0], values[1], values[2]);
-    return {sol[0], sol[1], sol[2]};
+    const double d1 = values[1] - values[0], d2 = values[2] - values[0];
+    const double a = (d1 * e2_.y() - d2 * e1_.y()) / det_;
+    const double b = (d2 * e1_.x() - d1 * e2_.x()) / det_;
+    return {a, b, values[0] - a * origin_.x() - b * origin_.y()};
   }
 
  private:
-  Eigen::Matrix3d inverse_;
+  Eigen::Vector2d origin_, e1_, e2_;
+  double det_ = 0;
   bool ok_ = false;
 };
 
