@@ -114,7 +114,7 @@ cv::Rect FaceEngine::RenderOnto(const FaceRequest& request, cv::Mat& canvas) con
   warp.threads = request.threads;
   thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
   WarpFace(texture_, warp, layer);
-  CompositeOnto(layer, request.feather, canvas);
+  CompositeOnto(layer, request.feather, canvas, request.threads);
   return layer.roi;
 }
 

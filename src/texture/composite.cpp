@@ -7,6 +7,7 @@
 
 #include "texture/span_kernel.h"
 #include "util/error.h"
+#include "util/run_together.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -64,14 +65,15 @@ bool HasAvx2() { return span::FastestPath() >= span::Path::kAvx2; }
 template <typename Sum>
 class BoxSums {
  public:
-  BoxSums(const cv::Mat& coverage, int radius)
-      : coverage_(coverage), radius_(radius), columns_(coverage.cols + 2 * radius, 0) {
-    for (int dy = -radius; dy <= radius; ++dy) Move(RowAt(dy), nullptr);
+  /// Ready for row `first`.
+  BoxSums(const cv::Mat& coverage, int radius, int first)
+      : coverage_(coverage), radius_(radius), first_(first), columns_(coverage.cols + 2 * radius, 0) {
+    for (int dy = -radius; dy <= radius; ++dy) Move(RowAt(first + dy), nullptr);
   }
 
-  /// Row y's sums (y = 0, 1, ... in turn), in `sums` (roi wide).
+  /// Row y's sums (y = first, first + 1, ... in turn), in `sums` (roi wide).
   void Next(int y, Sum* sums) {
-    if (y > 0) Move(RowAt(y + radius_), RowAt(y - radius_ - 1));
+    if (y > first_) Move(RowAt(y + radius_), RowAt(y - radius_ - 1));
     const int w = coverage_.cols, side = 2 * radius_ + 1;
     std::fill(columns_.begin(), columns_.begin() + radius_, columns_[radius_]);
     std::fill(columns_.end() - radius_, columns_.end(), columns_[radius_ + w - 1]);
@@ -137,7 +139,7 @@ class BoxSums {
 #endif
 
   const cv::Mat& coverage_;
-  int radius_;
+  int radius_, first_;
   std::vector<Sum> columns_;  // padded by radius replicated columns on both sides
 };
 
@@ -331,24 +333,39 @@ void CompositeRow(const uint8_t* face, const uint8_t* cover, const Sum* sums, in
   CompositeRowPortable(face, cover, sums, n, seam, dst);
 }
 
-// The layer over `canvas`, whose roi holds the background already.
+// Rows [begin, end) of the layer over `region` (the canvas at the layer's roi), which
+// holds the background already.
 template <typename Sum>
-void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, cv::Mat& canvas) {
-  cv::Mat region = canvas(layer.roi);
+void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int end,
+                   cv::Mat& region) {
   if (seam.radius() < 1) {
-    for (int y = 0; y < region.rows; ++y) {
+    for (int y = begin; y < end; ++y) {
       CompositeRow<Sum>(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), nullptr,
                         region.cols, seam, region.ptr<uint8_t>(y));
     }
     return;
   }
-  BoxSums<Sum> box(layer.coverage, seam.radius());
+  BoxSums<Sum> box(layer.coverage, seam.radius(), begin);
   std::vector<Sum> sums(region.cols);
-  for (int y = 0; y < region.rows; ++y) {
+  for (int y = begin; y < end; ++y) {
     box.Next(y, sums.data());
     CompositeRow(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), sums.data(),
                  region.cols, seam, region.ptr<uint8_t>(y));
   }
+}
+
+// Rows are shared out in bands, one a thread; a band starts its box sums afresh, which
+// costs 2 radius + 1 rows of column sums.
+constexpr int kMinRowsPerThread = 64;
+
+template <typename Sum>
+void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads, cv::Mat& canvas) {
+  cv::Mat region = canvas(layer.roi);
+  const int bands = std::clamp(region.rows / kMinRowsPerThread, 1, std::max(1, threads));
+  RunTogether(bands, [&](int band) {
+    CompositeRows<Sum>(layer, seam, region.rows * band / bands, region.rows * (band + 1) / bands,
+                       region);
+  });
 }
 
 // Whether the box sums of this seam fit 16 bits.
@@ -366,7 +383,7 @@ void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha) {
     return;
   }
   alpha.create(layer.coverage.size(), CV_32F);
-  BoxSums<int64_t> box(layer.coverage, seam.radius());
+  BoxSums<int64_t> box(layer.coverage, seam.radius(), 0);
   std::vector<int64_t> sums(alpha.cols);
   for (int y = 0; y < alpha.rows; ++y) {
     box.Next(y, sums.data());
@@ -382,7 +399,7 @@ cv::Mat FaceAlpha(const FaceLayer& layer, double feather) {
   return alpha;
 }
 
-void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas) {
+void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int threads) {
   if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
       (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
     throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
@@ -390,19 +407,19 @@ void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas) {
   if (layer.roi.area() == 0) return;
   const SeamAlpha seam(feather);
   if (SumsFit16(seam)) {
-    CompositeRoi<uint16_t>(layer, seam, canvas);
+    CompositeRoi<uint16_t>(layer, seam, threads, canvas);
   } else {
-    CompositeRoi<int64_t>(layer, seam, canvas);
+    CompositeRoi<int64_t>(layer, seam, threads, canvas);
   }
 }
 
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
-                   cv::Mat& out) {
+                   cv::Mat& out, int threads) {
   if (background.type() != CV_8UC3) {
     throw Failure("Composite: the background must be 8-bit colour");
   }
   background.copyTo(out);
-  CompositeOnto(layer, feather, out);
+  CompositeOnto(layer, feather, out, threads);
 }
 
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather) {

@@ -18,13 +18,14 @@ void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha);
 cv::Mat FaceAlpha(const FaceLayer& layer, double feather);
 
 /// The face layer blended into `canvas` (CV_8UC3 BGR, holding the background already),
-/// in place; only the layer's roi is touched.
-void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas);
+/// in place; only the layer's roi is touched. Up to `threads` threads share its rows
+/// (RunTogether), each at least 64 of them.
+void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int threads = 1);
 
 /// The face layer over `background` (CV_8UC3, canvas-sized) into `out` (its buffer is
 /// reused when it has the size already).
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
-                   cv::Mat& out);
+                   cv::Mat& out, int threads = 1);
 /// The same as a new image.
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather);
 

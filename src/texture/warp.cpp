@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <thread>
 #include <vector>
 
 #include "texture/span_kernel.h"
 #include "util/error.h"
+#include "util/run_together.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -473,10 +473,7 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  RunTogether(threads, [&](int) { work(); });
 }
 
 }  // namespace omokage

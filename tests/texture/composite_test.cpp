@@ -108,5 +108,23 @@ TEST(Composite, IsTheBlendByFaceAlphaAtAnyFeather) {
   }
 }
 
+TEST(Composite, RowsSharedAmongThreadsGiveTheSameImage) {
+  // Tall enough for four bands of rows, each starting its box sums afresh.
+  const cv::Size canvas(200, 300);
+  const cv::Mat background = testing::MakePhoto(canvas, 24);
+  const FaceLayer layer = BlobLayer({11, 7, 171, 283}, 25);
+  for (double feather : {0.0, 3.0, 12.4}) {
+    const cv::Mat alone = Composite(layer, background, feather);
+    for (int threads : {2, 4, 16}) {
+      cv::Mat shared;
+      CompositeInto(layer, background, feather, shared, threads);
+      cv::Mat diff;
+      cv::absdiff(alone, shared, diff);
+      EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0)
+          << "feather " << feather << ", " << threads << " threads";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omokage

@@ -87,7 +87,7 @@ void BM_Scanline(benchmark::State& state) {
   WarpFace(source, request, layer);  // builds the photos' texels, as a render's first frame
   for (auto _ : state) {
     WarpFace(source, request, layer);
-    CompositeInto(layer, s.background, 3.0, frame);
+    CompositeInto(layer, s.background, 3.0, frame, request.threads);
     benchmark::DoNotOptimize(frame.data);
   }
   state.SetLabel("ms/frame = real_time");

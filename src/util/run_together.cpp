@@ -1,0 +1,99 @@
+#include "util/run_together.h"
+
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace omokage {
+namespace {
+
+// The helper threads of one calling thread. Helper k runs work(k + 1) of each job that
+// wants it; the caller waits until every wanted helper is done.
+class Helpers {
+ public:
+  Helpers() = default;
+  Helpers(const Helpers&) = delete;
+  Helpers& operator=(const Helpers&) = delete;
+  ~Helpers() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+
+  void Run(int helpers, const std::function<void(int)>& work) {
+    while (static_cast<int>(threads_.size()) < helpers) {
+      const int index = static_cast<int>(threads_.size());
+      threads_.emplace_back([this, index] { Serve(index); });
+    }
+    {
+      const std::lock_guard lock(mutex_);
+      work_ = &work;
+      wanted_ = helpers;
+      pending_ = helpers;
+      error_ = nullptr;
+      ++job_;
+    }
+    wake_.notify_all();
+    std::exception_ptr own;
+    try {
+      work(0);
+    } catch (...) {
+      own = std::current_exception();
+    }
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+    if (own) std::rethrow_exception(own);
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  void Serve(int index) {
+    uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(int)>* work = nullptr;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || job_ != seen; });
+        if (stop_) return;
+        seen = job_;
+        if (index >= wanted_) continue;
+        work = work_;
+      }
+      std::exception_ptr error;
+      try {
+        (*work)(index + 1);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard lock(mutex_);
+      if (error && !error_) error_ = error;
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::vector<std::thread> threads_;
+  const std::function<void(int)>* work_ = nullptr;
+  int wanted_ = 0, pending_ = 0;
+  uint64_t job_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+void RunTogether(int threads, const std::function<void(int)>& work) {
+  if (threads <= 1) return work(0);
+  // One set per calling thread: callers never wait for each other's helpers.
+  static thread_local Helpers helpers;
+  helpers.Run(threads - 1, work);
+}
+
+}  // namespace omokage
