@@ -67,7 +67,10 @@ class BoxSums {
  public:
   /// Ready for row `first`.
   BoxSums(const cv::Mat& coverage, int radius, int first)
-      : coverage_(coverage), radius_(radius), first_(first), columns_(coverage.cols + 2 * radius, 0) {
+      : coverage_(coverage),
+        radius_(radius),
+        first_(first),
+        columns_(coverage.cols + 2 * radius, 0) {
     for (int dy = -radius; dy <= radius; ++dy) Move(RowAt(first + dy), nullptr);
   }
 
@@ -303,9 +306,11 @@ inline bool AllOpaque16(const int64_t* sums, int64_t threshold) {
 // two blocks of eight on the AVX2 path. The interior is most of a face, so this halves
 // the per-block work of most of the layer.
 template <typename Sum>
-__attribute__((target("avx512f,avx512bw,avx512vl"))) void CompositeRowAvx512(
-    const uint8_t* face, const uint8_t* cover, const Sum* sums, int n, const SeamAlpha& seam,
-    uint8_t* dst) {
+__attribute__((target("avx512f,avx512bw,avx512vl"))) void CompositeRowAvx512(const uint8_t* face,
+                                                                             const uint8_t* cover,
+                                                                             const Sum* sums, int n,
+                                                                             const SeamAlpha& seam,
+                                                                             uint8_t* dst) {
   int x = 0;
   for (; x + 16 <= n; x += 16) {
     const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cover + x));
@@ -413,8 +418,8 @@ void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int 
   }
 }
 
-void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
-                   cv::Mat& out, int threads) {
+void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather, cv::Mat& out,
+                   int threads) {
   if (background.type() != CV_8UC3) {
     throw Failure("Composite: the background must be 8-bit colour");
   }

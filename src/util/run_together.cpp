@@ -1,5 +1,6 @@
 #include "util/run_together.h"
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -46,6 +47,7 @@ class Helpers {
     } catch (...) {
       own = std::current_exception();
     }
+    SpinUntil([this] { return pending_.load() == 0; });
     std::unique_lock lock(mutex_);
     done_.wait(lock, [this] { return pending_ == 0; });
     if (own) std::rethrow_exception(own);
@@ -53,10 +55,22 @@ class Helpers {
   }
 
  private:
+  // Waits a little for `ready` before the caller sleeps on a condition: waking a
+  // sleeping thread takes tens of microseconds, a good part of a small frame's job.
+  template <typename Ready>
+  static void SpinUntil(Ready ready) {
+    for (int i = 0; i < 4000 && !ready(); ++i) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+  }
+
   void Serve(int index) {
     uint64_t seen = 0;
     for (;;) {
       const std::function<void(int)>* work = nullptr;
+      SpinUntil([&] { return job_.load() != seen; });
       {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || job_ != seen; });
@@ -81,8 +95,9 @@ class Helpers {
   std::condition_variable wake_, done_;
   std::vector<std::thread> threads_;
   const std::function<void(int)>* work_ = nullptr;
-  int wanted_ = 0, pending_ = 0;
-  uint64_t job_ = 0;
+  int wanted_ = 0;
+  std::atomic<int> pending_{0};
+  std::atomic<uint64_t> job_{0};
   bool stop_ = false;
   std::exception_ptr error_;
 };
