@@ -1,6 +1,7 @@
 #include "texture/composite.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -367,9 +368,13 @@ template <typename Sum>
 void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads, cv::Mat& canvas) {
   cv::Mat region = canvas(layer.roi);
   const int bands = std::clamp(region.rows / kMinRowsPerThread, 1, std::max(1, threads));
-  RunTogether(bands, [&](int band) {
-    CompositeRows<Sum>(layer, seam, region.rows * band / bands, region.rows * (band + 1) / bands,
-                       region);
+  // The threads take bands in turn: RunTogether may run fewer of them than asked for.
+  std::atomic<int> next{0};
+  RunTogether(bands, [&](int) {
+    for (int band; (band = next.fetch_add(1)) < bands;) {
+      CompositeRows<Sum>(layer, seam, region.rows * band / bands,
+                         region.rows * (band + 1) / bands, region);
+    }
   });
 }
 

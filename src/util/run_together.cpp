@@ -1,5 +1,6 @@
 #include "util/run_together.h"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -68,15 +69,17 @@ class Helpers {
 
   void Serve(int index) {
     uint64_t seen = 0;
+    // A job this helper has not run and is wanted for (one it is not wanted for leaves it
+    // asleep: spinning there would take a core from those that work).
+    const auto mine = [&] { return job_.load() != seen && index < wanted_.load(); };
     for (;;) {
       const std::function<void(int)>* work = nullptr;
-      SpinUntil([&] { return job_.load() != seen; });
+      SpinUntil(mine);
       {
         std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || job_ != seen; });
+        wake_.wait(lock, [&] { return stop_ || mine(); });
         if (stop_) return;
         seen = job_;
-        if (index >= wanted_) continue;
         work = work_;
       }
       std::exception_ptr error;
@@ -95,8 +98,7 @@ class Helpers {
   std::condition_variable wake_, done_;
   std::vector<std::thread> threads_;
   const std::function<void(int)>* work_ = nullptr;
-  int wanted_ = 0;
-  std::atomic<int> pending_{0};
+  std::atomic<int> wanted_{0}, pending_{0};
   std::atomic<uint64_t> job_{0};
   bool stop_ = false;
   std::exception_ptr error_;
@@ -105,6 +107,9 @@ class Helpers {
 }  // namespace
 
 void RunTogether(int threads, const std::function<void(int)>& work) {
+  // More threads than cores only wait for each other.
+  static const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  threads = std::min(threads, cores);
   if (threads <= 1) return work(0);
   // One set per calling thread: callers never wait for each other's helpers.
   static thread_local Helpers helpers;

@@ -6,10 +6,11 @@
 
 namespace omokage {
 
-/// Calls work(0) .. work(threads - 1) at the same time: work(0) on the calling thread,
-/// the others on helper threads that the calling thread keeps, idle, for its later
-/// calls. Returns when all calls are done; the first exception one threw is rethrown
-/// here. threads <= 1 calls work(0) alone. Not reentrant: work must not call it.
+/// Calls work(0) .. work(n - 1) at the same time, n = threads but at most one per core:
+/// work(0) on the calling thread, the others on helper threads that the calling thread
+/// keeps, idle, for its later calls. Returns when all calls are done; the first
+/// exception one threw is rethrown here. n <= 1 calls work(0) alone. Not reentrant:
+/// work must not call it.
 void RunTogether(int threads, const std::function<void(int)>& work);
 
 }  // namespace omokage
