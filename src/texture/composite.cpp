@@ -372,8 +372,8 @@ void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads, cv
   std::atomic<int> next{0};
   RunTogether(bands, [&](int) {
     for (int band; (band = next.fetch_add(1)) < bands;) {
-      CompositeRows<Sum>(layer, seam, region.rows * band / bands,
-                         region.rows * (band + 1) / bands, region);
+      CompositeRows<Sum>(layer, seam, region.rows * band / bands, region.rows * (band + 1) / bands,
+                         region);
     }
   });
 }

@@ -450,7 +450,8 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
   // write the same pixel. A chunk clears its own rows first, while they are in cache.
   const int chunks = (roi.height + kChunkRows - 1) / kChunkRows;
   std::atomic<int> next{0};
-  const int threads = std::clamp(request.threads, 1, std::max(1, chunks));
+  // As many as will run: a thread's next chunk, fetched ahead, is `threads` chunks on.
+  const int threads = std::min(RunTogetherWidth(request.threads), std::max(1, chunks));
   const auto work = [&] {
     std::vector<float> depth(depth_test ? static_cast<size_t>(kChunkRows) * roi.width : 0);
     Target target{roi, layer.colour, layer.coverage, depth_test ? depth.data() : nullptr, 0};

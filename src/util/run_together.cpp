@@ -106,10 +106,14 @@ class Helpers {
 
 }  // namespace
 
-void RunTogether(int threads, const std::function<void(int)>& work) {
+int RunTogetherWidth(int threads) {
   // More threads than cores only wait for each other.
   static const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  threads = std::min(threads, cores);
+  return std::clamp(threads, 1, cores);
+}
+
+void RunTogether(int threads, const std::function<void(int)>& work) {
+  threads = RunTogetherWidth(threads);
   if (threads <= 1) return work(0);
   // One set per calling thread: callers never wait for each other's helpers.
   static thread_local Helpers helpers;

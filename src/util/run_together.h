@@ -13,4 +13,8 @@ namespace omokage {
 /// work must not call it.
 void RunTogether(int threads, const std::function<void(int)>& work);
 
+/// The n of RunTogether(threads, ...): for work that shares itself out by the number
+/// of threads that run it.
+int RunTogetherWidth(int threads);
+
 }  // namespace omokage

@@ -32,6 +32,7 @@ TEST(RunTogether, CallsEveryIndexOnceAtTheSameTime) {
     for (int i = 0; i < threads; ++i) {
       EXPECT_EQ(calls[i], i < width ? 1 : 0) << i << " of " << threads;
     }
+    EXPECT_EQ(RunTogetherWidth(threads), width);
   }
 }
 
