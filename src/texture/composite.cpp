@@ -339,13 +339,22 @@ void CompositeRow(const uint8_t* face, const uint8_t* cover, const Sum* sums, in
   CompositeRowPortable(face, cover, sums, n, seam, dst);
 }
 
-// Rows [begin, end) of the layer over `region` (the canvas at the layer's roi), which
-// holds the background already.
+// Rows [begin, end) of the layer over the canvas. The canvas holds the background
+// already, or `background` (canvas-sized, or null) has it: then each canvas row is copied
+// from it just before it is blended, while it is in cache.
 template <typename Sum>
 void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int end,
-                   cv::Mat& region) {
+                   const cv::Mat* background, cv::Mat& canvas) {
+  cv::Mat region = canvas(layer.roi);
+  const size_t row_bytes = canvas.cols * canvas.elemSize();
+  const auto restore = [&](int y) {
+    if (background) {
+      std::memcpy(canvas.ptr(layer.roi.y + y), background->ptr(layer.roi.y + y), row_bytes);
+    }
+  };
   if (seam.radius() < 1) {
     for (int y = begin; y < end; ++y) {
+      restore(y);
       CompositeRow<Sum>(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), nullptr,
                         region.cols, seam, region.ptr<uint8_t>(y));
     }
@@ -355,6 +364,7 @@ void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int
   std::vector<Sum> sums(region.cols);
   for (int y = begin; y < end; ++y) {
     box.Next(y, sums.data());
+    restore(y);
     CompositeRow(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), sums.data(),
                  region.cols, seam, region.ptr<uint8_t>(y));
   }
@@ -365,15 +375,16 @@ void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int
 constexpr int kMinRowsPerThread = 64;
 
 template <typename Sum>
-void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads, cv::Mat& canvas) {
-  cv::Mat region = canvas(layer.roi);
-  const int bands = std::clamp(region.rows / kMinRowsPerThread, 1, std::max(1, threads));
+void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads,
+                  const cv::Mat* background, cv::Mat& canvas) {
+  const int rows = layer.roi.height;
+  const int bands = std::clamp(rows / kMinRowsPerThread, 1, std::max(1, threads));
   // The threads take bands in turn: RunTogether may run fewer of them than asked for.
   std::atomic<int> next{0};
   RunTogether(bands, [&](int) {
     for (int band; (band = next.fetch_add(1)) < bands;) {
-      CompositeRows<Sum>(layer, seam, region.rows * band / bands, region.rows * (band + 1) / bands,
-                         region);
+      CompositeRows<Sum>(layer, seam, rows * band / bands, rows * (band + 1) / bands, background,
+                         canvas);
     }
   });
 }
@@ -382,6 +393,22 @@ void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads, cv
 bool SumsFit16(const SeamAlpha& seam) {
   const int64_t side = 2 * seam.radius() + 1;
   return 255 * side * side <= 65535;
+}
+
+// CompositeOnto, restoring each row from `background` first when it is given.
+void CompositeLayer(const FaceLayer& layer, double feather, const cv::Mat* background,
+                    cv::Mat& canvas, int threads) {
+  if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
+      (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
+    throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
+  }
+  if (layer.roi.area() == 0) return;
+  const SeamAlpha seam(feather);
+  if (SumsFit16(seam)) {
+    CompositeRoi<uint16_t>(layer, seam, threads, background, canvas);
+  } else {
+    CompositeRoi<int64_t>(layer, seam, threads, background, canvas);
+  }
 }
 
 }  // namespace
@@ -410,17 +437,7 @@ cv::Mat FaceAlpha(const FaceLayer& layer, double feather) {
 }
 
 void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int threads) {
-  if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
-      (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
-    throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
-  }
-  if (layer.roi.area() == 0) return;
-  const SeamAlpha seam(feather);
-  if (SumsFit16(seam)) {
-    CompositeRoi<uint16_t>(layer, seam, threads, canvas);
-  } else {
-    CompositeRoi<int64_t>(layer, seam, threads, canvas);
-  }
+  CompositeLayer(layer, feather, nullptr, canvas, threads);
 }
 
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather, cv::Mat& out,
@@ -428,8 +445,19 @@ void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double fea
   if (background.type() != CV_8UC3) {
     throw Failure("Composite: the background must be 8-bit colour");
   }
-  background.copyTo(out);
-  CompositeOnto(layer, feather, out, threads);
+  if (background.data == out.data || layer.roi.area() == 0) {
+    background.copyTo(out);
+    return CompositeOnto(layer, feather, out, threads);
+  }
+  out.create(background.size(), CV_8UC3);
+  // The rows above and below the layer now; the layer's rows as they are blended.
+  const cv::Rect roi = layer.roi & cv::Rect(0, 0, out.cols, out.rows);
+  const auto copy_rows = [&](int begin, int end) {
+    for (int y = begin; y < end; ++y) std::memcpy(out.ptr(y), background.ptr(y), 3 * out.cols);
+  };
+  copy_rows(0, roi.y);
+  copy_rows(roi.y + roi.height, out.rows);
+  CompositeLayer(layer, feather, &background, out, threads);
 }
 
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather) {

@@ -126,5 +126,24 @@ TEST(Composite, RowsSharedAmongThreadsGiveTheSameImage) {
   }
 }
 
+TEST(Composite, AReusedOutputIsRewrittenWhole) {
+  // Layers inside, at the top and at the bottom of the canvas: every row of the reused
+  // output, above, beside and below the layer, must come from the new background.
+  const cv::Size canvas(90, 70);
+  const cv::Mat background = testing::MakePhoto(canvas, 26);
+  for (const cv::Rect roi : {cv::Rect(20, 15, 50, 40), cv::Rect(0, 0, 60, 30),
+                             cv::Rect(30, 40, 60, 30)}) {
+    const FaceLayer layer = BlobLayer(roi, 27);
+    const cv::Mat fresh = Composite(layer, background, 3.0);
+    cv::Mat reused(canvas, CV_8UC3, cv::Scalar(1, 2, 3));
+    const uint8_t* buffer = reused.data;
+    CompositeInto(layer, background, 3.0, reused);
+    EXPECT_EQ(reused.data, buffer);
+    cv::Mat diff;
+    cv::absdiff(fresh, reused, diff);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << roi;
+  }
+}
+
 }  // namespace
 }  // namespace omokage
