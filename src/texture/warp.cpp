@@ -273,6 +273,26 @@ bool OutgrowsCaches(const Contribution& c) {
   return int64_t{c.stride} * ((c.max_v >> span::kPositionBits) + 2) > kCacheBytes;
 }
 
+inline double EdgeX(const Eigen::Vector2d& p, double slope, double y) {
+  return p.x() + (y - p.y()) * slope;
+}
+
+// The columns [x0, x1] the triangle covers between rows y0 and y1 (within it): the
+// extremes of its edges there, and the middle vertex when it lies between.
+void ColumnsWithin(const DrawTriangle& d, double y0, double y1, double& x0, double& x1) {
+  const auto short_edge = [&](double y) {
+    return y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y) : EdgeX(d.middle, d.lower_slope, y);
+  };
+  const double xs[4] = {EdgeX(d.top, d.long_slope, y0), EdgeX(d.top, d.long_slope, y1),
+                        short_edge(y0), short_edge(y1)};
+  x0 = std::min({xs[0], xs[1], xs[2], xs[3]});
+  x1 = std::max({xs[0], xs[1], xs[2], xs[3]});
+  if (d.middle.y() >= y0 && d.middle.y() <= y1) {
+    x0 = std::min(x0, d.middle.x());
+    x1 = std::max(x1, d.middle.x());
+  }
+}
+
 // Asks for the texels that triangle `d` will read on rows [row_begin, row_end) from its
 // large photos, to come into the core's cache while other rows are drawn; they do not
 // stay in the caches from one frame to the next. Per photo it takes the source rectangle
@@ -285,8 +305,8 @@ __attribute__((always_inline)) inline void PrefetchTriangle(
   constexpr int kTexelsPerLine = 16;  // 64-byte lines of 4-byte texels
   const double y0 = std::max<double>(row_begin, d.top.y());
   const double y1 = std::min<double>(row_end, d.bottom.y());
-  const double x0 = std::min({d.top.x(), d.middle.x(), d.bottom.x()});
-  const double x1 = std::max({d.top.x(), d.middle.x(), d.bottom.x()});
+  double x0, x1;
+  ColumnsWithin(d, y0, y1, x0, x1);
   for (int i = d.first; i < d.first + d.count; ++i) {
     const Contribution& c = contributions[i];
     if (!OutgrowsCaches(c)) continue;  // still cached from the frame before
@@ -311,10 +331,6 @@ __attribute__((always_inline)) inline void PrefetchTriangle(
 
 bool Overlaps(const DrawTriangle& d, int row_begin, int row_end) {
   return d.bottom.y() >= row_begin && d.top.y() < row_end;
-}
-
-inline double EdgeX(const Eigen::Vector2d& p, double slope, double y) {
-  return p.x() + (y - p.y()) * slope;
 }
 
 // Row y's span of the triangle, [x0, x1) clipped to [x_min, x_max): the pixel centres
