@@ -146,7 +146,8 @@ int LevelFor(const span::Plane& u, const span::Plane& v, int level_count) {
   // 3% of a frame.
   const double reach2 = std::max(u.a * u.a + v.a * v.a, u.b * u.b + v.b * v.b);
   int level = 0;
-  while (level + 1 < level_count && reach2 >= std::ldexp(1.0, 2 * (level + 1))) ++level;
+  // Level k + 1 from a reach of 2^(k+1), a squared reach of 4^(k+1): exact in doubles.
+  for (double next = 4; level + 1 < level_count && reach2 >= next; next *= 4) ++level;
   return level;
 }
 
@@ -459,6 +460,7 @@ void WarpFace(const TextureSource& source, const WarpRequest& request, FaceLayer
   const bool depth_test = request.depth.size() > 0;
   std::vector<DrawTriangle> draw;
   std::vector<Contribution> contributions;
+  draw.reserve(source.mesh().size());
   PrepareTriangles(source, request, draw, contributions);
 
   static_assert(kChunkRows <= 64, "a triangle's rows of a chunk are gathered on the stack");
