@@ -278,14 +278,16 @@ inline double EdgeX(const Eigen::Vector2d& p, double slope, double y) {
   return p.x() + (y - p.y()) * slope;
 }
 
+// Where row y crosses the triangle's upper or lower short edge, whichever it meets.
+inline double ShortEdgeX(const DrawTriangle& d, double y) {
+  return y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y) : EdgeX(d.middle, d.lower_slope, y);
+}
+
 // The columns [x0, x1] the triangle covers between rows y0 and y1 (within it): the
 // extremes of its edges there, and the middle vertex when it lies between.
 void ColumnsWithin(const DrawTriangle& d, double y0, double y1, double& x0, double& x1) {
-  const auto short_edge = [&](double y) {
-    return y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y) : EdgeX(d.middle, d.lower_slope, y);
-  };
   const double xs[4] = {EdgeX(d.top, d.long_slope, y0), EdgeX(d.top, d.long_slope, y1),
-                        short_edge(y0), short_edge(y1)};
+                        ShortEdgeX(d, y0), ShortEdgeX(d, y1)};
   x0 = std::min({xs[0], xs[1], xs[2], xs[3]});
   x1 = std::max({xs[0], xs[1], xs[2], xs[3]});
   if (d.middle.y() >= y0 && d.middle.y() <= y1) {
@@ -297,8 +299,8 @@ void ColumnsWithin(const DrawTriangle& d, double y0, double y1, double& x0, doub
 // Asks for the texels that triangle `d` will read on rows [row_begin, row_end) from its
 // large photos, to come into the core's cache while other rows are drawn; they do not
 // stay in the caches from one frame to the next. Per photo it takes the source rectangle
-// of the triangle's part of the rows (its corners mapped through the planes), which
-// holds more than the triangle reads but is cheap to find. Inlined: GCC drops calls to a
+// of the columns the triangle covers in those rows (its corners mapped through the
+// planes), which holds more than the triangle reads but is cheap to find. Inlined: GCC drops calls to a
 // function that only prefetches, as if it did nothing.
 __attribute__((always_inline)) inline void PrefetchTriangle(
     const DrawTriangle& d, const std::vector<Contribution>& contributions, int row_begin,
@@ -338,8 +340,7 @@ bool Overlaps(const DrawTriangle& d, int row_begin, int row_end) {
 // inside, or on a left edge.
 inline void RowSpan(const DrawTriangle& d, int y, int x_min, int x_max, int& x0, int& x1) {
   const double x_long = EdgeX(d.top, d.long_slope, y);
-  const double x_short =
-      y < d.middle.y() ? EdgeX(d.top, d.upper_slope, y) : EdgeX(d.middle, d.lower_slope, y);
+  const double x_short = ShortEdgeX(d, y);
   const double left = std::clamp(std::min(x_long, x_short), -1e9, 1e9);
   const double right = std::clamp(std::max(x_long, x_short), -1e9, 1e9);
   x0 = std::max(x_min, CeilToInt(left));
