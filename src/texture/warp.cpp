@@ -300,8 +300,8 @@ void ColumnsWithin(const DrawTriangle& d, double y0, double y1, double& x0, doub
 // large photos, to come into the core's cache while other rows are drawn; they do not
 // stay in the caches from one frame to the next. Per photo it takes the source rectangle
 // of the columns the triangle covers in those rows (its corners mapped through the
-// planes), which holds more than the triangle reads but is cheap to find. Inlined: GCC drops calls to a
-// function that only prefetches, as if it did nothing.
+// planes), which holds more than the triangle reads but is cheap to find. Inlined: GCC
+// drops calls to a function that only prefetches, as if it did nothing.
 __attribute__((always_inline)) inline void PrefetchTriangle(
     const DrawTriangle& d, const std::vector<Contribution>& contributions, int row_begin,
     int row_end) {
