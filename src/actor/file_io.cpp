@@ -13,6 +13,7 @@
 
 #include "util/error.h"
 #include "util/image_file.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 
@@ -25,6 +26,7 @@ std::string ReadWholeFile(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(FileLoc{path}, "is a directory, not a file; give the file's path");
   }
+  NoteInputFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(FileLoc{path}, std::string("cannot open: ") + std::strerror(errno) +
@@ -36,7 +38,21 @@ std::string ReadWholeFile(const std::string& path) {
   return text.str();
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+namespace {
+
+// Writes `bytes` into the device or pipe at `path` itself (a rename would replace it).
+void WriteInto(const std::string& path, const std::string& bytes) {
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  if (!out) throw Failure("cannot write " + path + ": " + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+  if (std::fclose(out) != 0 || !written) throw Failure("cannot write " + path);
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& given, const std::string& bytes) {
+  if (IsSpecialFile(given)) return WriteInto(given, bytes);
+  const std::string path = RenameTarget(given);
   static std::atomic<int> counter{0};
   // Beside the destination, so the rename stays on one file system; unique per process
   // and call, so parallel writers never share a temporary.
@@ -57,8 +73,13 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   }
 }
 
+void WriteOutputFile(const std::string& path, const std::string& bytes) {
+  CheckNotAnInput(path);
+  WriteFileAtomically(path, bytes);
+}
+
 void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
-  WriteFileAtomically(path, EncodeImage(image, path));
+  WriteOutputFile(path, EncodeImage(image, path));
 }
 
 }  // namespace omokage

@@ -10,11 +10,17 @@ namespace omokage {
 std::string ReadWholeFile(const std::string& path);
 
 /// Writes `bytes` to a temporary file beside `path`, then renames it onto `path`, so the
-/// destination is either untouched or complete. Failure when the disk refuses.
+/// destination is either untouched or complete. A device or pipe at `path` (/dev/null, a
+/// FIFO) is written into instead, and a symbolic link's target is written, not the link.
+/// Failure when the disk refuses.
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
 
-/// Writes `image` (8-bit BGR or grey) the same way, as PNG or JPEG by `path`'s extension
-/// (util/image_file.h).
+/// A command's output file: InputError when `path` is one of the files the run has read
+/// (util/output_guard.h), else WriteFileAtomically.
+void WriteOutputFile(const std::string& path, const std::string& bytes);
+
+/// Writes a command's output `image` (8-bit BGR or grey) so, as PNG or JPEG by `path`'s
+/// extension (util/image_file.h).
 void WriteImageAtomically(const std::string& path, const cv::Mat& image);
 
 }  // namespace omokage

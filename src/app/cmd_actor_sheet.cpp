@@ -58,7 +58,7 @@ int RunActorSheet(const Args& args) {
   }
   const Actor actor = LoadActor(manifest);
   const cv::Mat sheet = DrawReviewSheet(actor, options);
-  WriteFileAtomically(*output, EncodeImage(sheet, ".png"));  // PNG whatever the name
+  WriteOutputFile(*output, EncodeImage(sheet, ".png"));  // PNG whatever the name
   std::cerr << "omokage: wrote " << *output << ": " << actor.views.size() << " photos, "
             << sheet.cols << "x" << sheet.rows << "\n";
   return 0;

@@ -16,6 +16,7 @@
 #include "synthetic/truth_comparison.h"
 #include "util/error.h"
 #include "util/image_file.h"
+#include "video/output_file.h"
 
 namespace omokage {
 namespace {
@@ -27,7 +28,8 @@ constexpr const char* kUsage =
     "\n"
     "The built-in synthetic actor, a procedural 3D head whose true views are known.\n"
     "  --out DIR      write DIR/actor.yaml, mesh.tri and each photo's .png and .pts\n"
-    "                 (DIR must be absent, empty, or hold an earlier actor, which is replaced)\n"
+    "                 (DIR must be absent, empty, or hold only an earlier actor's files,\n"
+    "                 which are replaced)\n"
     "  --size N       photos of N by N pixels (default 512)\n"
     "  --views LIST   the photos: comma-separated NAME:YAW:PITCH[:ROLL], degrees, e.g.\n"
     "                 neutral:-30:5,neutral:30:-5,smiling:-30:5,smiling:30:-5\n"
@@ -56,7 +58,12 @@ int RunTruth(const ParsedArgs& args, int size) {
   const auto output = args.Get("output");
   if (!output) throw InputError("actor synth --truth needs -o TRUTH.png (see --help)");
   CheckPngPath("-o", *output);
+  CheckOutputPath(*output);
   if (const auto mask = args.Get("mask")) CheckPngPath("--mask", *mask);
+  // Every destination before the first is written: none or all of them appear.
+  for (const char* name : {"points", "mask"}) {
+    if (const auto path = args.Get(name)) CheckOutputPath(*path);
+  }
   const Pose pose = *PoseFromArgs(args);
   const std::vector<std::string> names = SyntheticExpressionNames();
   const Eigen::VectorXd weights = ExpressionWeightsFromArgs(args, names);
@@ -66,9 +73,9 @@ int RunTruth(const ParsedArgs& args, int size) {
   }
   if (mix.empty()) throw InputError("--expression: the weights are all zero; give e.g. neutral=1");
   const TrueView view = RenderTrueView(pose, mix, size);
-  WriteFileAtomically(*output, EncodePng(view.image));
+  WriteOutputFile(*output, EncodePng(view.image));
   if (const auto points = args.Get("points")) SavePts(*points, view.points);
-  if (const auto mask = args.Get("mask")) WriteFileAtomically(*mask, EncodePng(view.mask));
+  if (const auto mask = args.Get("mask")) WriteOutputFile(*mask, EncodePng(view.mask));
   return 0;
 }
 
@@ -115,7 +122,7 @@ int RunSheet(const std::string& path) {
     Thumbnail(view.image, kThumb, t.label)
         .copyTo(sheet(cv::Rect(col++ * kThumb, 2 * kThumb, kThumb, kThumb)));
   }
-  WriteFileAtomically(path, EncodePng(sheet));
+  WriteOutputFile(path, EncodePng(sheet));
   return 0;
 }
 
@@ -172,7 +179,7 @@ int RunQualitySheet(const std::string& path) {
     }
     ++col;
   }
-  WriteFileAtomically(path, EncodePng(sheet));
+  WriteOutputFile(path, EncodePng(sheet));
   return 0;
 }
 
@@ -214,8 +221,10 @@ int RunActorSynth(const Args& raw) {
   SyntheticActorOptions options;
   options.size = size;
   if (const auto views = args.Get("views")) options.views = ParseSyntheticViews(*views);
-  const bool replace = std::filesystem::exists(std::filesystem::path(*out) / "actor.yaml");
-  CheckActorFolder(*out, replace);
+  // An earlier actor is replaced; a folder with anything else in it is left alone.
+  const bool replace = HoldsOnlyAnActor(*out);
+  CheckActorFolder(*out, replace,
+                   "empty it (a folder holding only an earlier actor's files is replaced)");
   const Actor actor = MakeSyntheticActor(options);
   SaveActorFolder(actor, *out, replace);
   return 0;

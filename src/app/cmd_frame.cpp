@@ -135,7 +135,7 @@ int RunFrame(const Args& args) {
   CheckImageName(*output);
   FaceRequest request;
   if (const auto size = parsed.Get("size")) {
-    const auto [w, h] = ParseSize("--size", *size);
+    const auto [w, h] = ParseSize("size", *size);
     request.canvas = cv::Size(w, h);
   }
   if (const auto bg = parsed.Get("background")) request.background = ParseBackground(*bg);

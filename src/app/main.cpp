@@ -75,9 +75,28 @@ int Dispatch(const std::vector<std::string>& argv) {
 }  // namespace
 }  // namespace omokage
 
+namespace omokage {
+namespace {
+
+// A command that printed its answer succeeded only if the answer got out: a full disk
+// or a bad descriptor behind stdout is a failure (exit 1), not a silent loss.
+int CheckedStdout(int status) {
+  std::cout.flush();
+  const bool lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (status == 0 && lost) {
+    std::cerr << "omokage: error: cannot write to standard output (disk full or output closed?)\n";
+    return 1;
+  }
+  return status;
+}
+
+}  // namespace
+}  // namespace omokage
+
 int main(int argc, char** argv) {
   try {
-    return omokage::Dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    return omokage::CheckedStdout(
+        omokage::Dispatch(std::vector<std::string>(argv + 1, argv + argc)));
   } catch (const omokage::InputError& e) {
     std::cerr << "omokage: error: " << e.what() << "\n";
     return 2;

@@ -33,6 +33,11 @@ std::pair<std::string, double> ParseWeightItem(const std::string& item) {
     throw InputError("--expression: the weight of '" + name + "' must be a finite number, got '" +
                      item.substr(eq + 1) + "'");
   }
+  // As in timelines: beyond, the extrapolated face is no face, and sums can overflow.
+  if (std::abs(weight) > 10) {
+    throw InputError("--expression: the weight of '" + name + "' is " + item.substr(eq + 1) +
+                     "; give a weight from -10 to 10");
+  }
   return {name, weight};
 }
 

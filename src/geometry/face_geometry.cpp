@@ -198,8 +198,9 @@ Eigen::MatrixX2d FaceGeometry::Synthesize(const StableTarget& target,
                      std::to_string(expression_count()) + ")");
   }
   const double sum = expression_weights.sum();
-  if (!(std::abs(sum) >= 1e-9)) {
-    throw InputError("the expression weights sum to 0; give weights with a nonzero sum");
+  if (!(std::abs(sum) >= 1e-9) || !std::isfinite(sum)) {
+    throw InputError("the expression weights sum to 0 or beyond the largest number; give "
+                     "weights with a nonzero, finite sum");
   }
   const Eigen::VectorXd b = expression_weights / sum;
   const Eigen::VectorXi visible = VisibleRows(target);

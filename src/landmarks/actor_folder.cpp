@@ -28,7 +28,21 @@ fs::path Target(const std::string& dir) {
 
 }  // namespace
 
-void CheckActorFolder(const std::string& dir, bool replace) {
+bool HoldsOnlyAnActor(const std::string& dir) {
+  std::error_code ec;
+  const fs::path target = Target(dir);
+  if (!fs::is_regular_file(target / "actor.yaml", ec)) return false;
+  for (const fs::directory_entry& entry : fs::directory_iterator(target, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    const bool actor_file =
+        name == "actor.yaml" || name == "mesh.tri" || ext == ".png" || ext == ".pts";
+    if (!actor_file || !entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
+  }
+  return !ec;
+}
+
+void CheckActorFolder(const std::string& dir, bool replace, const std::string& how_to_replace) {
   std::error_code ec;
   const fs::path target = Target(dir);
   if (target.empty()) throw InputError("-o wants a folder name");
@@ -37,9 +51,8 @@ void CheckActorFolder(const std::string& dir, bool replace) {
     throw InputError(FileLoc{dir}, "exists and is not a folder; choose another -o");
   }
   if (!replace && !fs::is_empty(target, ec)) {
-    throw InputError(FileLoc{dir},
-                     "the folder exists and is not empty; choose another -o or add --force "
-                     "to replace it");
+    throw InputError(FileLoc{dir}, "the folder exists and is not empty; choose another folder or " +
+                                       how_to_replace);
   }
 }
 

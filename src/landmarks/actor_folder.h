@@ -10,7 +10,13 @@ namespace omokage {
 
 /// InputError unless `dir` can receive an actor: absent, an empty folder, or (with
 /// `replace`) any folder. Call it before slow work so that a bad -o fails at once.
-void CheckActorFolder(const std::string& dir, bool replace);
+/// `how_to_replace` ends the message for a folder that is not empty.
+void CheckActorFolder(const std::string& dir, bool replace,
+                      const std::string& how_to_replace = "add --force to replace it");
+
+/// Whether `dir` holds an actor.yaml and nothing but the files an actor folder has
+/// (actor.yaml, mesh.tri, .png and .pts files; no subfolders): one safe to replace.
+bool HoldsOnlyAnActor(const std::string& dir);
 
 /// SaveActor into a temporary folder beside `dir`, then the rename. With `replace`, an
 /// existing `dir` is moved aside first and removed once the new one is in place.

@@ -17,8 +17,9 @@ void InstallInterruptHandlers() {
   struct sigaction action = {};
   action.sa_handler = RecordSignal;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  // A closed terminal (HUP) and a reader of stderr that went away (PIPE) end a render
+  // as Ctrl-C does, without leaving its temporary file.
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaction(signal, &action, nullptr);
 }
 
 int InterruptSignal() { return g_signal.load(); }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "util/error.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 namespace {
@@ -29,6 +30,7 @@ std::string WithoutComment(const std::string& line) {
 }  // namespace
 
 std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_seconds) {
+  NoteInputFile(path);
   std::ifstream in(path);
   if (!in) {
     throw InputError("the timing file " + path +

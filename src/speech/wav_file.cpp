@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "util/error.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 namespace {
@@ -116,11 +117,13 @@ float SampleAt(const unsigned char* p, const WavInfo& info) {
 }  // namespace
 
 WavInfo ReadWavInfo(const std::string& path) {
+  NoteInputFile(path);
   std::ifstream in(path, std::ios::binary);
   return ReadLayout(path, in).info;
 }
 
 std::vector<float> ReadWavMono(const std::string& path, WavInfo* info) {
+  NoteInputFile(path);
   std::ifstream in(path, std::ios::binary);
   const WavLayout layout = ReadLayout(path, in);
   std::vector<unsigned char> bytes(layout.data_size);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 namespace {
@@ -208,6 +209,7 @@ cv::Mat DecodeImage(const std::string& bytes) {
 }
 
 cv::Mat ReadImageFile(const std::string& path) {
+  NoteInputFile(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return {};
   const auto size = std::filesystem::file_size(path, ec);

@@ -9,7 +9,9 @@ namespace omokage {
 class OutputFile {
  public:
   /// Picks the temporary path "<dir>/.<name>.partial-<pid><ext>" (same folder, so the
-  /// rename is atomic; same extension, for writers that choose the format by it).
+  /// rename is atomic; same extension, for writers that choose the format by it). A
+  /// symbolic link's target is the destination; a device or pipe (/dev/null, a FIFO)
+  /// gets the finished file copied into it, from a temporary file in the temp folder.
   explicit OutputFile(std::string destination);
   /// Deletes the temporary file unless Commit() succeeded.
   ~OutputFile();
@@ -19,12 +21,15 @@ class OutputFile {
   const std::string& destination() const { return destination_; }
   const std::string& temp_path() const { return temp_path_; }
 
-  /// Renames the temporary file to the destination; Failure when that is impossible.
+  /// Renames the temporary file to the destination (or copies it into a device or pipe);
+  /// InputError when the destination is one of the run's inputs, Failure when the
+  /// disk refuses.
   void Commit();
   /// Deletes the temporary file now (safe to call from any thread, more than once).
   void Discard();
 
  private:
+  bool into_special_;
   std::string destination_;
   std::string temp_path_;
   bool committed_ = false;

@@ -142,7 +142,8 @@ TEST_F(RenderCliTest, BadInputsExitWith2AndOneLineAndWriteNothing) {
 }
 
 TEST_F(RenderCliTest, InterruptedRenderLeavesNoFile) {
-  for (int signal : {SIGINT, SIGTERM}) {
+  // Ctrl-C, kill, a closed terminal, a reader of stderr gone.
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
     const std::string timeline = Write("long.yaml", R"(format: omokage-timeline/1
 actor: builtin:synthetic
 video: {width: 256, height: 256, fps: 30}

@@ -1,0 +1,170 @@
+// What the commands' outputs never do: overwrite one of the run's inputs, turn a device
+// or pipe given as the destination into a regular file, replace a symbolic link, delete
+// a folder of other files, or report success when the answer could not be written.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "util/image_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+std::string Quoted(const std::string& s) { return "'" + s + "'"; }
+
+// Runs the shell command line `command` (OMOKAGE stands for the binary), stderr captured.
+Result Shell(std::string command) {
+  for (size_t at; (at = command.find("OMOKAGE")) != std::string::npos;) {
+    command.replace(at, 7, Quoted(OMOKAGE_BINARY));
+  }
+  const fs::path err =
+      fs::temp_directory_path() / ("omokage_outputs_err_" + std::to_string(::getpid()));
+  const int raw = std::system(("(" + command + ") 2>" + err.string()).c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
+
+std::string Bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+class OutputsCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("omokage_outputs_test_" + std::to_string(std::random_device{}())));
+    fs::create_directories(*dir_);
+    ASSERT_EQ(Shell("OMOKAGE actor synth --size 128 --out " + Quoted(Path("actor"))).status, 0);
+    std::ofstream(Path("t.yaml")) << "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+                                     "video: {width: 64, height: 64, fps: 10}\nduration: 0.3\n"
+                                     "keyframes:\n  - {time: 0, yaw: 10}\n";
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string Path(const std::string& name) { return (*dir_ / name).string(); }
+  static std::string Actor() { return Quoted(Path("actor/actor.yaml")); }
+  static fs::path* dir_;
+};
+fs::path* OutputsCli::dir_ = nullptr;
+
+TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
+  const std::string photo = Path("actor/neutral-0.png"), timeline = Path("t.yaml");
+  const std::string photo_before = Bytes(photo), timeline_before = Bytes(timeline);
+  fs::create_hard_link(timeline, Path("t-link.mp4"));
+  const std::vector<std::string> commands = {
+      "OMOKAGE frame " + Actor() + " --yaw 5 -o " + Quoted(photo),
+      "OMOKAGE render " + Quoted(timeline) + " -o " + Quoted(timeline),
+      "OMOKAGE render " + Quoted(timeline) + " -o " + Quoted(Path("t-link.mp4")),  // same file
+      // A copy of the photo, which `still` on the built-in actor does not read.
+      "OMOKAGE still " + Quoted(timeline) + " --time 0 -o " + Quoted(Path("copy.png")),
+  };
+  fs::copy_file(photo, Path("copy.png"));
+  for (size_t i = 0; i < 3; ++i) {
+    const Result r = Shell(commands[i]);
+    EXPECT_EQ(r.status, 2) << commands[i] << ": " << r.err;
+    EXPECT_NE(r.err.find("one of the inputs"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(Bytes(photo), photo_before);
+  EXPECT_EQ(Bytes(timeline), timeline_before);
+  // A file the command does not read may be replaced, as asked.
+  EXPECT_EQ(Shell(commands[3]).status, 0);
+  EXPECT_NE(Bytes(Path("copy.png")), photo_before);
+}
+
+TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
+  const std::string fifo = Path("pipe.png"), copy = Path("from-pipe.png");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  // The reader takes what the pipe carries; the shell waits for it.
+  const Result r = Shell("cat " + Quoted(fifo) + " >" + Quoted(copy) + " & OMOKAGE frame " +
+                         Actor() + " --yaw 5 -o " + Quoted(fifo) + "; s=$?; wait; exit $s");
+  EXPECT_EQ(r.status, 0) << r.err;
+  struct stat info;
+  ASSERT_EQ(::stat(fifo.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISFIFO(info.st_mode));
+  EXPECT_EQ(omokage::ReadImageFile(copy).size(), cv::Size(128, 128));
+  if (::geteuid() != 0) GTEST_SKIP() << "making a device node (a second /dev/null) needs root";
+  const std::string null_device = Path("null.mp4");
+  ASSERT_EQ(::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+  EXPECT_EQ(
+      Shell("OMOKAGE render " + Quoted(Path("t.yaml")) + " -o " + Quoted(null_device) + " --quiet")
+          .status,
+      0);
+  ASSERT_EQ(::stat(null_device.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISCHR(info.st_mode));
+}
+
+TEST_F(OutputsCli, ALinkStaysALinkAndItsTargetIsWritten) {
+  fs::create_symlink("linked.png", Path("link.png"));  // dangling until written
+  EXPECT_EQ(Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o " + Quoted(Path("link.png"))).status,
+            0);
+  EXPECT_TRUE(fs::is_symlink(Path("link.png")));
+  EXPECT_EQ(omokage::ReadImageFile(Path("linked.png")).size(), cv::Size(128, 128));
+}
+
+TEST_F(OutputsCli, SynthReplacesOnlyAFolderOfAnEarlierActor) {
+  const fs::path project = Path("project");
+  fs::create_directories(project / "src");
+  std::ofstream(project / "actor.yaml") << "hello\n";
+  std::ofstream(project / "notes.txt") << "keep me\n";
+  const Result refused = Shell("OMOKAGE actor synth --size 64 --out " + Quoted(project.string()));
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(Bytes(project / "notes.txt"), "keep me\n");
+  EXPECT_TRUE(fs::is_directory(project / "src"));
+  EXPECT_EQ(Bytes(project / "actor.yaml"), "hello\n");
+  // An earlier actor's folder, and nothing else, is replaced.
+  ASSERT_EQ(Shell("OMOKAGE actor synth --size 64 --out " + Quoted(Path("again"))).status, 0);
+  const Result replaced = Shell("OMOKAGE actor synth --size 96 --out " + Quoted(Path("again")));
+  EXPECT_EQ(replaced.status, 0) << replaced.err;
+  EXPECT_EQ(omokage::ReadImageFile(Path("again/neutral-0.png")).size(), cv::Size(96, 96));
+}
+
+TEST_F(OutputsCli, AnAnswerThatCannotBeWrittenIsAFailure) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  for (const std::string& command : {"OMOKAGE points " + Actor() + " --yaw 5",
+                                     "OMOKAGE check " + Actor(), std::string("OMOKAGE --help")}) {
+    const Result r = Shell(command + " >/dev/full");
+    EXPECT_EQ(r.status, 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot write to standard output"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(OutputsCli, NoOutputAppearsWhenAnotherCannot) {
+  const Result r =
+      Shell("OMOKAGE actor synth --truth --yaw 5 --size 64 -o " + Quoted(Path("t9.png")) +
+            " --mask " + Quoted(Path("no-such-folder/m.png")));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_FALSE(fs::exists(Path("t9.png")));
+}
+
+TEST_F(OutputsCli, WeightsTooLargeToAddUpAreRefused) {
+  const Result r =
+      Shell("OMOKAGE points " + Actor() + " --yaw 5 --expression neutral=1e308,smiling=1e308");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("from -10 to 10"), std::string::npos) << r.err;
+}
+
+}  // namespace
