@@ -110,6 +110,10 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
   const ExactActor actor(ExactActorSpec{}, dir.path() / "a");
   testing::WriteText(dir.File("short.pts"), "version: 1\nn_points: 2\n{\n1 2\n3 4\n}\n");
   testing::WriteText(dir.File("broken.pts"), "version: 1\nn_points: 5\n{\n1 2\n");
+  // Every stable point in one spot: no head direction, so no face to place.
+  std::string same = "version: 1\nn_points: " + std::to_string(ExactActor::kStableCount) + "\n{\n";
+  for (int i = 0; i < ExactActor::kStableCount; ++i) same += "10 10\n";
+  testing::WriteText(dir.File("same.pts"), same + "}\n");
   const std::vector<BadRun> cases = {
       {{"--yaw", "ten"}, "--yaw wants a finite number, got 'ten'"},
       {{"--yaw", "nan"}, "--yaw wants a finite number"},
@@ -124,6 +128,8 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
       {{"--sample", "@/none.pts"}, "none.pts: no such file"},
       {{"--sample", "@/short.pts"}, "short.pts"},
       {{"--sample", "@/broken.pts"}, "broken.pts:5:1: missing '}'"},
+      {{"--sample", "@/same.pts"}, "same.pts: a view's points do not determine a head direction"},
+      {{"--expression", "neutral=11"}, "give a weight from -10 to 10"},
       {{"--yaw"}, "--yaw needs a value"},
       {{"extra.yaml"}, "exactly one actor manifest"},
   };
