@@ -63,7 +63,11 @@ StableTarget TargetFromArgs(const ParsedArgs& args, const FaceGeometry& geometry
   const std::string path = *args.Get("sample");
   const Eigen::MatrixX2d sample = LoadPts(path, /*allow_nan=*/true);
   try {
-    return geometry.TargetFromSample(sample);
+    const StableTarget target = geometry.TargetFromSample(sample);
+    // A sample that fixes no head direction (its points in one spot or on a line) would
+    // give a face squashed flat; `frame` needs the direction anyway.
+    geometry.TargetRotation(target);
+    return target;
   } catch (const InputError& e) {
     throw e.WithFileIfMissing(FileLoc{path});
   }

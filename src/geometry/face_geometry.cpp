@@ -167,9 +167,6 @@ StableTarget FaceGeometry::TargetFromSample(const Eigen::MatrixX2d& sample) cons
     throw InputError("the sample shows only " + std::to_string(visible) +
                      " stable points; at least 4, not coplanar, must be visible");
   }
-  // A sample that fixes no head direction (its points all in one spot or on a line)
-  // gives a face squashed flat: refused here for every use, not only for the texture.
-  TargetRotation(target);
   return target;
 }
 

@@ -45,8 +45,7 @@ class FaceGeometry {
   /// The stable points at a head pose ("angles" mode).
   StableTarget TargetFromPose(const Pose& pose) const;
   /// The stable points of a sample: either all #P points or exactly #S (stable order);
-  /// NaN rows are hidden. Throws InputError on a wrong count, fewer than 4 visible, or
-  /// points that fix no head direction (all in one spot, on one line).
+  /// NaN rows are hidden. Throws InputError on a wrong count or fewer than 4 visible.
   StableTarget TargetFromSample(const Eigen::MatrixX2d& sample) const;
 
   /// All feature points (#P by 2, pixels) at the target with expression weights

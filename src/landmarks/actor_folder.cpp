@@ -20,6 +20,16 @@ fs::path Beside(const fs::path& dir, const std::string& what) {
   return parent / ("." + name.string() + "." + what + "-" + std::to_string(::getpid()));
 }
 
+// The checks `check` makes, on the actor as written (in the temporary folder): one that
+// would not load is an error now, not once it is at the destination.
+void CheckLoadable(const fs::path& written) {
+  try {
+    BuildFaceGeometry(LoadActor((written / "actor.yaml").string()));
+  } catch (const InputError& e) {
+    throw InputError("the actor would not load: " + e.detail());
+  }
+}
+
 fs::path Target(const std::string& dir) {
   fs::path path(dir);
   if (path.filename().empty()) path = path.parent_path();
@@ -56,7 +66,7 @@ void CheckActorFolder(const std::string& dir, bool replace, const std::string& h
   }
 }
 
-void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace) {
+void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace, bool must_load) {
   CheckActorFolder(dir, replace);
   const fs::path target = Target(dir);
   const fs::path temp = Beside(target, "new"), old = Beside(target, "old");
@@ -64,6 +74,7 @@ void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace) {
   fs::remove_all(temp, ec);
   try {
     SaveActor(actor, temp.string());
+    if (must_load) CheckLoadable(temp);
     if (fs::exists(target)) fs::rename(target, old);
     fs::rename(temp, target);
   } catch (const fs::filesystem_error& e) {

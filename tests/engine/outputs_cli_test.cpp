@@ -142,6 +142,15 @@ TEST_F(OutputsCli, SynthReplacesOnlyAFolderOfAnEarlierActor) {
   EXPECT_EQ(omokage::ReadImageFile(Path("again/neutral-0.png")).size(), cv::Size(96, 96));
 }
 
+TEST_F(OutputsCli, NoActorIsWrittenThatCheckWouldRefuse) {
+  for (const std::string views : {"neutral:-30:5", "neutral:-30:5,neutral:-30:5"}) {
+    const std::string out = Path("refused");
+    const Result r = Shell("OMOKAGE actor synth --size 32 --views " + views + " --out " + out);
+    EXPECT_EQ(r.status, 2) << views << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << views;
+  }
+}
+
 TEST_F(OutputsCli, AnAnswerThatCannotBeWrittenIsAFailure) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
   for (const std::string& command : {"OMOKAGE points " + Actor() + " --yaw 5",
