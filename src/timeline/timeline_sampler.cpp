@@ -1,6 +1,7 @@
 #include "timeline/timeline_sampler.h"
 
 #include <optional>
+#include <string>
 
 #include "util/did_you_mean.h"
 
@@ -32,6 +33,28 @@ std::string Listed(const std::vector<std::string>& names) {
   return s;
 }
 
+// The framing scale between the keyframes that set it must stay a usable size (the
+// engine takes 0 < scale < 10000): a cubic-bezier whose y control points lie far beyond
+// 0..1 can carry it below zero or past that. Sampled, as a frame would be, 256 times a
+// segment; the error names the keyframe whose easing does it.
+void CheckScaleStaysUsable(const Timeline& t, const Track& scale) {
+  const Keyframe* from = nullptr;
+  for (const Keyframe& k : t.keyframes) {
+    if (!k.scale) continue;
+    for (int i = 1; from && i < 256; ++i) {
+      const double time = from->time + (k.time - from->time) * i / 256.0;
+      const double value = scale.At(time)[0];
+      if (!(value > 0 && value < 10000)) {
+        throw InputError(from->loc, "this keyframe's easing carries the framing scale to " +
+                                        std::to_string(value) + " at " + std::to_string(time) +
+                                        " s; it must stay above 0 and below 10000: give a "
+                                        "gentler easing");
+      }
+    }
+    from = &k;
+  }
+}
+
 Eigen::VectorXd ValueOr(const Track& track, double seconds, const Eigen::VectorXd& fallback) {
   return track.empty() ? fallback : track.At(seconds);
 }
@@ -45,6 +68,7 @@ TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::stri
   pitch_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.pitch; });
   roll_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.roll; });
   scale_ = BuildTrack<double>(timeline, smooth, [](const Keyframe& k) { return k.scale; });
+  CheckScaleStaysUsable(timeline, scale_);
   offset_ = BuildTrack<Eigen::VectorXd>(timeline, smooth, [](const Keyframe& k) {
     return k.offset ? std::optional<Eigen::VectorXd>(*k.offset) : std::nullopt;
   });

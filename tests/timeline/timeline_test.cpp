@@ -173,6 +173,10 @@ TEST(TimelineTest, ErrorsNameTheirPlaceAndTheFix) {
   ExpectError(h + "keyframes:\n  - {time: 0, ease: 'cubic-bezier(2, 0, 1, 1)'}\n", 5, 21,
               "[0, 1]");
   ExpectError(h + "keyframes:\n  - {time: -1}\n", 5, 12, "between 0 and");
+  // An easing that overshoots far enough to turn the framing scale negative.
+  ExpectError(h + "keyframes:\n  - {time: 0, scale: 0.5, ease: 'cubic-bezier(0.5, -100, 0.5, "
+                  "-100)'}\n  - {time: 1, scale: 2}\n",
+              5, 5, "carries the framing scale to -");
   ExpectError(h + "keyframes:\n  - {time: 0, expression: {neutral: 0}}\n", 5, 27, "sum to 0");
   ExpectError(h + "duration: -2\nkeyframes:\n  - {time: 0}\n", 4, 11, "between 0 and");
   ExpectError(h + "duration: 1\nkeyframes:\n  - {time: 2}\n", 4, 11, "last keyframe");
