@@ -100,8 +100,9 @@ TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   // The reader takes what the pipe carries; the shell waits for it (a minute at most:
   // were the pipe never opened for writing, the reader would wait for ever).
-  const Result r = Shell("timeout 60 cat " + Quoted(fifo) + " >" + Quoted(copy) + " & OMOKAGE frame " +
-                         Actor() + " --yaw 5 -o " + Quoted(fifo) + "; s=$?; wait; exit $s");
+  const Result r =
+      Shell("timeout 60 cat " + Quoted(fifo) + " >" + Quoted(copy) + " & OMOKAGE frame " + Actor() +
+            " --yaw 5 -o " + Quoted(fifo) + "; s=$?; wait; exit $s");
   EXPECT_EQ(r.status, 0) << r.err;
   struct stat info;
   ASSERT_EQ(::stat(fifo.c_str(), &info), 0);
