@@ -1,6 +1,8 @@
 // The real `omokage actor build` and `omokage actor sheet` on real files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -23,13 +25,14 @@ using testing::TempDir;
 
 const std::string kBinary = OMOKAGE_BINARY;
 
-// Three photos of the astronaut: as is, turned left, turned right.
+// Three views of the synthetic actor: from the front, turned left, turned right (an
+// actor needs views from different directions; `actor build` refuses one that `check`
+// would).
 std::vector<std::string> WritePhotos(const TempDir& dir) {
-  const cv::Mat photo = testing::AstronautPhoto();
   std::vector<std::string> paths = {dir / "front.png", dir / "left.png", dir / "right.png"};
-  WriteImageAtomically(paths[0], photo);
-  WriteImageAtomically(paths[1], testing::Rotated(photo, 12));
-  WriteImageAtomically(paths[2], testing::Rotated(photo, -12));
+  testing::WriteSyntheticView(paths[0], 0);
+  testing::WriteSyntheticView(paths[1], -20);
+  testing::WriteSyntheticView(paths[2], 20);
   return paths;
 }
 
@@ -45,19 +48,20 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
   TempDir dir;
   const std::vector<std::string> photos = WritePhotos(dir);
   std::string err;
-  ASSERT_EQ(Build(photos[0] + " " + photos[1] + " " + photos[2] + ":smiling " + photos[2] +
-                      ":smiling -o " + (dir / "actor"),
+  ASSERT_EQ(Build(photos[0] + " " + photos[1] + " " + photos[1] + ":smiling " + photos[2] +
+                      ":smiling " + photos[2] + ":smiling -o " + (dir / "actor"),
                   &err),
             0)
       << err;
   const Actor actor = LoadActor(dir / "actor/actor.yaml");
   EXPECT_EQ(actor.point_count, kExtendedPointCount);
-  ASSERT_EQ(actor.views.size(), 4u);
+  ASSERT_EQ(actor.views.size(), 5u);
   EXPECT_EQ(actor.expressions, (std::vector<std::string>{"neutral", "smiling"}));
   EXPECT_EQ(actor.stable, DefaultStablePoints());
   ASSERT_TRUE(actor.reference.has_value());
   EXPECT_GT(actor.triangles.size(), 100u);
-  EXPECT_NE(actor.views[2].image_file, actor.views[3].image_file);  // same photo twice
+  EXPECT_NE(actor.views[3].image_file, actor.views[4].image_file);  // same photo twice
+  EXPECT_EQ(RunShell(kBinary + " check " + (dir / "actor/actor.yaml"), &err), 0) << err;
   for (const fs::path& entry : fs::directory_iterator(dir.path())) {
     EXPECT_EQ(entry.filename().string().find(".actor."), std::string::npos) << "left behind";
   }
@@ -79,29 +83,36 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
     }
     return n;
   };
-  EXPECT_LT(yellow(testing::AstronautPhoto()), 50);
+  EXPECT_LT(yellow(ReadImageFile(photos[0])), 50);
   EXPECT_GT(yellow(image), 4 * kExtendedPointCount);
 }
 
 TEST(ActorBuildCliTest, SeveralFacesUsesTheLargestAndSaysSo) {
   TempDir dir;
-  const cv::Mat photo = testing::AstronautPhoto();
-  cv::Mat big;
+  const std::vector<std::string> photos = WritePhotos(dir);
+  // Beside a smaller face from the front, the face turned left, larger.
+  const cv::Mat front = ReadImageFile(photos[0]), photo = ReadImageFile(photos[1]);
+  cv::Mat small, big;
+  cv::resize(front, small, cv::Size(), 0.8, 0.8, cv::INTER_AREA);
   cv::resize(photo, big, cv::Size(), 1.3, 1.3, cv::INTER_LINEAR);
   cv::Mat wide(big.rows, photo.cols + big.cols, CV_8UC3, cv::Scalar(90, 90, 90));
-  photo.copyTo(wide(cv::Rect(0, 0, photo.cols, photo.rows)));
+  small.copyTo(wide(cv::Rect(0, 0, small.cols, small.rows)));
   big.copyTo(wide(cv::Rect(photo.cols, 0, big.cols, big.rows)));
   WriteImageAtomically(dir / "two.png", wide);
   WriteImageAtomically(dir / "one.png", photo);
   std::string err;
-  ASSERT_EQ(Build((dir / "two.png") + " " + (dir / "one.png") + " -o " + (dir / "out"), &err), 0)
+  ASSERT_EQ(Build((dir / "two.png") + " " + (dir / "one.png") + " " + photos[2] + " -o " +
+                      (dir / "out"),
+                  &err),
+            0)
       << err;
   EXPECT_NE(err.find("two.png: 2 faces found; the largest is used"), std::string::npos) << err;
   // The larger face was kept: its points are the original's, scaled by 1.3 and shifted.
   const Eigen::MatrixX2d two = LoadPts(dir / "out/two.pts");
   Eigen::MatrixX2d expected = (LoadPts(dir / "out/one.pts").array() + 0.5) * 1.3 - 0.5;
   expected.col(0).array() += photo.cols;
-  EXPECT_LT((two - expected).rowwise().norm().mean(), 4.0);
+  // (The smaller face's points lie hundreds of pixels away.)
+  EXPECT_LT((two - expected).rowwise().norm().mean(), 15.0);
 }
 
 TEST(ActorBuildCliTest, PhotoWithoutAFaceIsExit2NamingIt) {
@@ -133,7 +144,7 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
   // Points of a mirrored photo whose labels were not swapped (left eye where the right is).
   const LandmarkDetector detector;
   Eigen::MatrixX2d p = detector.Detect(ReadImageFile(photos[1]), photos[1]).points;
-  p.col(0) = 511.0 - p.col(0).array();
+  p.col(0) = (ReadImageFile(photos[1]).cols - 1.0) - p.col(0).array();
   WriteImageAtomically(dir / "flipped.png", testing::Mirrored(ReadImageFile(photos[1])));
   SavePts(dir / "flipped.pts", p);
   std::string err;
@@ -145,13 +156,30 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
   EXPECT_NE(err.find("flipped.png: the face's points are mirrored"), std::string::npos) << err;
 }
 
+// `image` lit from the right: darker to the left of the middle, where the face is. The synthetic actor is
+// shaded symmetrically, and real light is not.
+cv::Mat LitFromTheRight(const cv::Mat& image) {
+  cv::Mat out = image.clone();
+  for (int y = 0; y < out.rows; ++y) {
+    for (int x = 0; x < out.cols; ++x) {
+      out.at<cv::Vec3b>(y, x) *= std::clamp(0.5 + 1.5 * (x / (out.cols - 1.0) - 0.5), 0.2, 1.0);
+    }
+  }
+  return out;
+}
+
 // A flipped photo whose points dlib found (and so labelled as usual): only its picture
 // tells, which is a warning, not a stop.
 TEST(ActorBuildCliTest, FlippedPhotoWithFoundPointsIsAWarningNamingIt) {
   TempDir dir;
-  const std::vector<std::string> photos = WritePhotos(dir);
+  std::vector<std::string> photos;
+  for (const std::string& photo : WritePhotos(dir)) {
+    photos.push_back(dir / ("lit-" + fs::path(photo).filename().string()));
+    WriteImageAtomically(photos.back(), LitFromTheRight(ReadImageFile(photo)));
+  }
+  testing::WriteSyntheticView(dir / "turned.png", 10, 5);
   WriteImageAtomically(dir / "flipped.png",
-              testing::Mirrored(testing::Rotated(testing::AstronautPhoto(), 5)));
+                       testing::Mirrored(LitFromTheRight(ReadImageFile(dir / "turned.png"))));
   std::string err;
   ASSERT_EQ(Build(photos[0] + " " + photos[1] + " " + photos[2] + " " + (dir / "flipped.png") +
                       " -o " + (dir / "out"),
@@ -164,20 +192,24 @@ TEST(ActorBuildCliTest, FlippedPhotoWithFoundPointsIsAWarningNamingIt) {
   EXPECT_EQ(err.find("right.png: the photo looks mirrored"), std::string::npos) << err;
 }
 
-// Photos of any scheme: 12 points per photo in .pts files beside them.
+// Photos of any scheme: 12 points per photo in .pts files beside them, the views of
+// random 3D points turned by -20, 0 and 20 degrees.
 TEST(ActorBuildCliTest, ImportsPtsFilesAsTheyAre) {
   TempDir dir;
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(40, 280);
-  Eigen::MatrixX2d base(12, 2);
-  for (Eigen::Index i = 0; i < base.size(); ++i) base.data()[i] = u(rng);
+  std::uniform_real_distribution<double> u(-100, 100);
+  Eigen::MatrixX3d shape(12, 3);
+  for (Eigen::Index i = 0; i < shape.size(); ++i) shape.data()[i] = u(rng);
   std::string args;
   std::vector<Eigen::MatrixX2d> written;
   for (int k = 0; k < 3; ++k) {
     const std::string name = dir / ("p" + std::to_string(k) + ".png");
     WriteImageAtomically(name, cv::Mat(320, 320, CV_8UC3, cv::Scalar(60 * k, 100, 140)));
-    Eigen::MatrixX2d p = base;
-    p.col(0).array() += 4.0 * k;
+    const double yaw = (k - 1) * 20 * M_PI / 180;
+    Eigen::MatrixX2d p(12, 2);
+    p.col(0) = std::cos(yaw) * shape.col(0) - std::sin(yaw) * shape.col(2);
+    p.col(1) = shape.col(1);
+    p.array() += 160;
     SavePts(dir / ("p" + std::to_string(k) + ".pts"), p);
     written.push_back(p);
     args += name + " ";
@@ -215,6 +247,13 @@ TEST(ActorBuildCliTest, BadUsageIsExit2AndWritesNothing) {
                   &err),
             2);
   EXPECT_NE(err.find("'angry' has 1 photo"), std::string::npos) << err;
+  // The same photo twice: one direction, an actor `check` would refuse.
+  EXPECT_EQ(Build(photos[1] + " " + photos[1] + " -o " + (dir / "out"), &err), 2);
+  EXPECT_TRUE(OneLine(err.substr(err.find("error:")))) << err;
+  EXPECT_NE(err.find("views of expression 'neutral' are from nearly the same direction"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
   // A non-empty destination without --force.
   fs::create_directories(dir / "full");
   std::ofstream(dir / "full/keep.txt") << "mine";

@@ -1,5 +1,6 @@
-// Photos for the landmark tests: a real photo that a Debian package ships, and simple
-// transforms of it (mirror, rotation) that keep a face findable. Header-only: the test
+// Photos for the landmark tests: a real photo that a Debian package ships, simple
+// transforms of it (mirror, rotation) that keep a face findable, and the synthetic
+// actor's views from several directions. Header-only: the test
 // build compiles *_test.cpp files only.
 #pragma once
 
@@ -48,6 +49,12 @@ inline cv::Mat Rotated(const cv::Mat& image, double degrees) {
   return out;
 }
 
+/// Writes the synthetic actor's true view at (yaw, pitch) to `path` (512 by 512), as
+/// `omokage actor synth --truth` makes it: a face seen from a real direction, which a
+/// set of photos needs (turning a photo in its plane does not change the direction).
+/// Fails the calling test when it cannot.
+inline void WriteSyntheticView(const std::string& path, int yaw, int pitch = 0);
+
 /// Runs `command` through the shell; its exit status, and stderr in `*err` when given.
 inline int RunShell(const std::string& command, std::string* err = nullptr) {
   TempDir dir;
@@ -63,6 +70,15 @@ inline int RunShell(const std::string& command, std::string* err = nullptr) {
     }
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline void WriteSyntheticView(const std::string& path, int yaw, int pitch) {
+  std::string err;
+  const std::string pose = "--yaw " + std::to_string(yaw) + " --pitch " + std::to_string(pitch);
+  EXPECT_EQ(RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose + " -o " + path,
+                     &err),
+            0)
+      << err;
 }
 
 }  // namespace omokage::testing
