@@ -9,6 +9,7 @@
 #include "timeline/timeline.h"
 #include "actor/file_io.h"
 #include "util/error.h"
+#include "util/output_guard.h"
 #include "util/image_file.h"
 #include "video/output_file.h"
 
@@ -44,6 +45,7 @@ int RunStill(const Args& argv) {
   const Timeline timeline = LoadTimeline(args.positional[0]);
   // The speech is spoken here, and the video's length depends on where it ends.
   const FrameRenderer frames(timeline);
+  CheckNotAnInput(*output);  // the actor's photos and points are read by now
   int frame = 0;
   try {
     frame = VideoLengthOf(frames).FrameAtTime(*seconds);

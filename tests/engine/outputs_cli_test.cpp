@@ -88,6 +88,18 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
     EXPECT_EQ(r.status, 2) << commands[i] << ": " << r.err;
     EXPECT_NE(r.err.find("one of the inputs"), std::string::npos) << r.err;
   }
+  // One of the actor's photos, found out before any frame is drawn: the error is all
+  // that `render` prints (no progress).
+  std::ofstream(Path("t-actor.yaml")) << "format: omokage-timeline/1\nactor: actor/actor.yaml\n"
+                                         "video: {width: 64, height: 64, fps: 10}\n"
+                                         "duration: 60\nkeyframes:\n  - {time: 0, yaw: 10}\n";
+  for (const std::string command : {"render", "still --time 1"}) {
+    const Result r =
+        Shell("OMOKAGE " + command + " " + Quoted(Path("t-actor.yaml")) + " -o " + Quoted(photo));
+    EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("one of the inputs"), std::string::npos) << r.err;
+  }
   EXPECT_EQ(Bytes(photo), photo_before);
   EXPECT_EQ(Bytes(timeline), timeline_before);
   // A file the command does not read may be replaced, as asked.
