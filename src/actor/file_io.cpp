@@ -13,20 +13,14 @@
 
 #include "util/error.h"
 #include "util/image_file.h"
+#include "util/input_file.h"
 #include "util/output_guard.h"
 
 namespace omokage {
 
 std::string ReadWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw InputError(FileLoc{path}, "no such file; check the path (relative paths are taken "
-                                    "from the current directory or the manifest's folder)");
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(FileLoc{path}, "is a directory, not a file; give the file's path");
-  }
-  NoteInputFile(path);
+  CheckInputFile(path, "check the path (a relative path is taken from the current folder, "
+                       "or from the folder of the file that names it)");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(FileLoc{path}, std::string("cannot open: ") + std::strerror(errno) +

@@ -14,6 +14,7 @@
 #include "landmarks/shape_mesh.h"
 #include "util/error.h"
 #include "util/image_file.h"
+#include "util/input_file.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -29,14 +30,12 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
                       std::unique_ptr<LandmarkDetector>* detector, BuildLog* log) {
   FoundPhoto found;
   found.shape.name = photo.path;
-  std::error_code ec;
-  if (!fs::is_regular_file(photo.path, ec)) {
-    throw InputError(FileLoc{photo.path}, "no such photo; check the path");
-  }
+  CheckInputFile(photo.path, "check the photo's path");
   found.image = ReadImageFile(photo.path);
   if (found.image.empty()) {
     throw InputError(FileLoc{photo.path}, "cannot read the photo; give a PNG or JPEG file");
   }
+  std::error_code ec;
   const std::string pts = fs::path(photo.path).replace_extension(".pts").string();
   if (fs::is_regular_file(pts, ec)) {
     found.shape.points = LoadPts(pts);

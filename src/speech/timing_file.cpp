@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -31,6 +32,10 @@ std::string WithoutComment(const std::string& line) {
 
 std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_seconds) {
   NoteInputFile(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError("the timing file " + path + " is a folder; give the timing file's path");
+  }
   std::ifstream in(path);
   if (!in) {
     throw InputError("the timing file " + path +

@@ -59,6 +59,8 @@ WavInfo ParseFormat(const std::string& path, const unsigned char* fmt, uint32_t 
 }
 
 WavLayout ReadLayout(const std::string& path, std::ifstream& in) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) Bad(path, "is a folder; give the WAV file's path");
   if (!in)
     Bad(path, "does not exist or cannot be read; check the audio: path (relative to the timeline)");
   unsigned char riff[12];

@@ -10,7 +10,7 @@
 
 #include "timeline/yaml_read.h"
 #include "util/did_you_mean.h"
-#include "util/output_guard.h"
+#include "actor/file_io.h"
 
 namespace omokage {
 namespace {
@@ -253,14 +253,7 @@ Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
 }
 
 Timeline LoadTimeline(const std::string& path) {
-  NoteInputFile(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(FileLoc{path}, "cannot read this timeline file; check the path");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseTimeline(text.str(), path);
+  return ParseTimeline(ReadWholeFile(path), path);
 }
 
 }  // namespace omokage

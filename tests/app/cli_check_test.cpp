@@ -1,6 +1,8 @@
 // `omokage check` through the real binary.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cli_run.h"
 
 namespace omokage {
@@ -73,6 +75,11 @@ TEST(CliCheck, FormatErrorsListTheKnownFormats) {
   WriteText(dir.File("c.yaml"), "format: [omokage-actor/1\n");
   ExpectOneLineError(RunOmokage({"check", dir.File("c.yaml")}, dir), "not valid YAML");
   ExpectOneLineError(RunOmokage({"check", dir.File("none.yaml")}, dir), "none.yaml: no such file");
+  std::filesystem::create_directory(dir.File("folder.yaml"));
+  ExpectOneLineError(RunOmokage({"check", dir.File("folder.yaml")}, dir),
+                     "folder.yaml: is a folder, not a file");
+  ExpectOneLineError(RunOmokage({"render", dir.File("folder.yaml")}, dir),
+                     "folder.yaml: is a folder, not a file");
   ExpectOneLineError(RunOmokage({"check"}, dir), "give a file to check");
   ExpectOneLineError(RunOmokage({"check", "--frobnicate", dir.File("a.yaml")}, dir),
                      "unknown option '--frobnicate'");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "actor/pts_file.h"
@@ -114,6 +115,7 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
   std::string same = "version: 1\nn_points: " + std::to_string(ExactActor::kStableCount) + "\n{\n";
   for (int i = 0; i < ExactActor::kStableCount; ++i) same += "10 10\n";
   testing::WriteText(dir.File("same.pts"), same + "}\n");
+  std::filesystem::create_directory(dir.File("folder.pts"));
   const std::vector<BadRun> cases = {
       {{"--yaw", "ten"}, "--yaw wants a finite number, got 'ten'"},
       {{"--yaw", "nan"}, "--yaw wants a finite number"},
@@ -126,6 +128,7 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
       {{"--expression", "neutral=1,neutral=2"}, "twice"},
       {{"--expression", "neutral=1,smiling=-1"}, "sum to 0"},
       {{"--sample", "@/none.pts"}, "none.pts: no such file"},
+      {{"--sample", "@/folder.pts"}, "folder.pts: is a folder, not a file"},
       {{"--sample", "@/short.pts"}, "short.pts"},
       {{"--sample", "@/broken.pts"}, "broken.pts:5:1: missing '}'"},
       {{"--sample", "@/same.pts"}, "same.pts: a view's points do not determine a head direction"},

@@ -262,7 +262,12 @@ TEST(ActorBuildCliTest, BadUsageIsExit2AndWritesNothing) {
   EXPECT_TRUE(fs::exists(dir / "full/keep.txt"));
   // A photo that is not there.
   EXPECT_EQ(Build(photos[0] + " " + (dir / "nope.png") + " -o " + (dir / "out"), &err), 2);
-  EXPECT_NE(err.find("nope.png"), std::string::npos) << err;
+  EXPECT_NE(err.find("nope.png: no such file"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // A folder given as a photo.
+  fs::create_directories(dir / "folder.png");
+  EXPECT_EQ(Build(photos[0] + " " + (dir / "folder.png") + " -o " + (dir / "out"), &err), 2);
+  EXPECT_NE(err.find("folder.png: is a folder, not a file"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // --force replaces.
   EXPECT_EQ(Build(photos[0] + " " + photos[1] + " --force -o " + (dir / "full"), &err), 0) << err;

@@ -1,6 +1,8 @@
 // The real omokage binary on timelines with bad speech lines: errors on the command line.
 // (What a talking timeline renders is tested with the render stage, tests/render.)
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <sys/wait.h>
 
 #include <array>
@@ -58,6 +60,16 @@ TEST_F(SpeechCliTest, BadSpeechLinesExitTwoWithOneLocatedLine) {
   const CommandResult missing = Omokage("check " + path);
   EXPECT_EQ(missing.status, 2) << missing.err;
   EXPECT_NE(missing.err.find(path + ":8:24: the WAV file"), std::string::npos) << missing.err;
+
+  // A folder where the file should be.
+  std::filesystem::create_directory(std::filesystem::path(path).parent_path() / "folder.wav");
+  Write("t.yaml",
+        std::string(kHead) + "speech:\n  - {time: 0.2, audio: folder.wav, timing: gone.txt}\n");
+  const CommandResult folder = Omokage("check " + path);
+  EXPECT_EQ(folder.status, 2) << folder.err;
+  EXPECT_NE(folder.err.find(":8:24: the WAV file "), std::string::npos) << folder.err;
+  EXPECT_NE(folder.err.find("folder.wav is a folder; give the WAV file's path"), std::string::npos)
+      << folder.err;
 }
 
 }  // namespace
