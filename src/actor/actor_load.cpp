@@ -14,6 +14,7 @@
 #include "util/did_you_mean.h"
 #include "util/image_file.h"
 #include "util/parallel_for.h"
+#include "util/yaml_keys.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -38,6 +39,7 @@ class ManifestLoader {
     } catch (const YAML::Exception& e) {
       throw InputError(Loc(e.mark), "not valid YAML: " + e.msg + "; fix the syntax");
     }
+    CheckUniqueKeys(root, path_);
     if (!root.IsMap()) {
       throw InputError(Loc(root), "an actor manifest is a YAML map starting with 'format: " +
                                       std::string(kFormat) + "'");
@@ -80,7 +82,6 @@ class ManifestLoader {
                               (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                               " (known keys: " + list + ")");
       }
-      if (keys.count(key)) Fail(entry.first, "key '" + where + key + "' is given twice; keep one");
       keys[key] = entry.second;
     }
     return keys;

@@ -8,9 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "actor/file_io.h"
 #include "timeline/yaml_read.h"
 #include "util/did_you_mean.h"
-#include "actor/file_io.h"
+#include "util/yaml_keys.h"
 
 namespace omokage {
 namespace {
@@ -180,12 +181,15 @@ void CheckSpeechStartsBeforeTheEnd(const Timeline& t) {
 }
 
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(FileLoc{file, e.mark.line + 1, e.mark.column + 1},
                      "this is not valid YAML (" + e.msg + "); fix the syntax here");
   }
+  CheckUniqueKeys(root, file);
+  return root;
 }
 
 }  // namespace

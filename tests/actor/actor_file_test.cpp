@@ -184,7 +184,7 @@ TEST_F(ActorFileTest, StableErrors) {
 
 TEST_F(ActorFileTest, ReferenceErrors) {
   ExpectError("  4: [", "  7: [", 11, "point 7, which is not in stable");
-  ExpectError("  4: [", "  3: [", 11, "gives point 3 twice");
+  ExpectError("  4: [", "  3: [", 11, "the key '3' is given twice");
   ExpectError("  4: [", "  x: [", 11, "a reference key must be a whole number");
   const std::string manifest = actor_.ManifestText();
   ErrorOf(manifest.substr(0, manifest.find("reference:")) + "reference: [1, 2]\n" +

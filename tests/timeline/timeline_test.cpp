@@ -173,6 +173,11 @@ TEST(TimelineTest, ErrorsNameTheirPlaceAndTheFix) {
   ExpectError(h + "keyframes:\n  - {time: 0, ease: 'cubic-bezier(2, 0, 1, 1)'}\n", 5, 21,
               "[0, 1]");
   ExpectError(h + "keyframes:\n  - {time: -1}\n", 5, 12, "between 0 and");
+  // A key twice: yaml-cpp would keep the first value and drop the second unseen.
+  ExpectError(h + "keyframes:\n  - time: 0\n    yaw: 10\n    yaw: 20\n", 7, 5,
+              "the key 'yaw' is given twice in this map (first on line 6)");
+  ExpectError(h + "keyframes:\n  - {time: 0, expression: {smiling: 1, smiling: 0}}\n", 5, 40,
+              "'smiling' is given twice");
   // An easing that overshoots far enough to turn the framing scale negative.
   ExpectError(h + "keyframes:\n  - {time: 0, scale: 0.5, ease: 'cubic-bezier(0.5, -100, 0.5, "
                   "-100)'}\n  - {time: 1, scale: 2}\n",
