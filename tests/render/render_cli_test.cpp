@@ -101,6 +101,29 @@ TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
   }
 }
 
+// /dev/stdout is a link to the process's fd 1: into a pipe the finished file is copied
+// (a rename cannot reach a pipe), onto a redirected file it is renamed as usual. Either
+// way the link stays a link and the bytes are the whole faststart MP4.
+TEST_F(RenderCliTest, StdoutTakesTheVideoThroughAPipeOrARedirect) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string piped = Path("piped.mp4"), redirected = Path("redirected.mp4");
+  const Result through_pipe =
+      Run("render " + timeline + " -o /dev/stdout --quiet | cat > " + piped);
+  ASSERT_EQ(through_pipe.status, 0) << through_pipe.err;
+  const Result into_file = Run("render " + timeline + " -o /dev/stdout --quiet > " + redirected);
+  ASSERT_EQ(into_file.status, 0) << into_file.err;
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  for (const std::string& out : {piped, redirected}) {
+    const testing::ProbedVideo v = testing::ProbeVideo(out);
+    EXPECT_EQ(v.codec, "h264") << out;
+    EXPECT_EQ(v.frames.size(), 12u) << out;
+    const auto boxes = testing::TopLevelBoxes(out);
+    const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+    EXPECT_LT(moov, std::find(boxes.begin(), boxes.end(), "mdat")) << out;
+  }
+  EXPECT_EQ(Files().size(), 2u);  // no temporary file left beside them
+}
+
 TEST_F(RenderCliTest, BadInputsExitWith2AndOneLineAndWriteNothing) {
   const std::string head = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
   const std::string kf = "keyframes:\n  - {time: 0}\n  - {time: 1}\n";
