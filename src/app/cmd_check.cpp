@@ -52,7 +52,9 @@ std::string FormatOf(const std::string& path) {
 
 void CheckFile(const std::string& path) {
   if (FormatOf(path) == kTimelineFormat) {
-    CheckTimelineFile(path);
+    for (const std::string& warning : CheckTimelineFile(path)) {
+      std::fprintf(stderr, "omokage: warning: %s: %s\n", path.c_str(), warning.c_str());
+    }
     std::printf("ok: timeline %s\n", path.c_str());
     return;
   }

@@ -1,6 +1,7 @@
 // omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
 //                [--preset P] [--quiet]
 #include <cstdio>
+#include <iostream>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "render/frame_renderer.h"
 #include "render/interrupt.h"
 #include "render/render_video.h"
+#include "render/turned_away.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
 #include "video/output_file.h"
@@ -136,6 +138,9 @@ int RunRender(const Args& argv) {
   const FrameRenderer frames(timeline);
   std::tie(job.first_frame, job.end_frame) =
       FrameRange(frame_spec, VideoLengthOf(frames).FrameCount());
+  for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
+    std::cerr << "omokage: warning: " << args.positional[0] << ": " << warning << "\n";
+  }
   return RenderVideo(frames, job);
 }
 

@@ -1,11 +1,13 @@
 // omokage still TIMELINE.yaml --time SEC -o OUT.png
 #include <cstdio>
+#include <iostream>
 #include <thread>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
+#include "render/turned_away.h"
 #include "timeline/timeline.h"
 #include "actor/file_io.h"
 #include "util/error.h"
@@ -51,6 +53,9 @@ int RunStill(const Args& argv) {
     frame = VideoLengthOf(frames).FrameAtTime(*seconds);
   } catch (const InputError& e) {
     throw InputError("--time: " + e.detail());
+  }
+  for (const std::string& warning : TurnedAwayFrames(frames, frame, frame + 1)) {
+    std::cerr << "omokage: warning: " << args.positional[0] << ": " << warning << "\n";
   }
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const cv::Mat image = frames.Render(frame, threads);
