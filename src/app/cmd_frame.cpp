@@ -2,8 +2,10 @@
 //                [--texture blend|nearest|EXPRESSION] [--threads N]
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <set>
 #include <string>
@@ -146,6 +148,11 @@ int RunFrame(const Args& args) {
   SetTexture(parsed.Get("texture").value_or("blend"), actor, request);
   request.target = TargetFromArgs(parsed, engine.geometry());
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
+  if (const auto pose = PoseFromArgs(parsed); pose && FacesAwayFromCamera(*pose)) {
+    std::cerr << "omokage: warning: the head is turned " << std::lround(TurnFromCamera(*pose))
+              << " degrees from the camera, so the face looks away: the image shows at most its "
+                 "edge; give angles within 90 degrees of the camera\n";
+  }
   const cv::Mat image = engine.Render(request);
 
   WriteImageAtomically(*output, image);

@@ -44,4 +44,8 @@ double ViewingAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return angle * 180.0 / std::numbers::pi;
 }
 
+double TurnFromCamera(const Pose& pose) {
+  return ViewingAngleDegrees(CameraFromHead(pose), Eigen::Matrix3d::Identity());
+}
+
 }  // namespace omokage

@@ -26,4 +26,11 @@ Eigen::MatrixX2d ProjectAboutCentroid(const Eigen::MatrixX3d& reference, const P
 /// rotations; roll about the viewing axis does not count.
 double ViewingAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
+/// How far (degrees, 0..180) a head at `pose` is turned from facing the camera.
+double TurnFromCamera(const Pose& pose);
+
+/// Whether the face at `pose` looks away from the camera (turned 90 degrees or more):
+/// then every front-facing triangle is seen from behind and culled.
+inline bool FacesAwayFromCamera(const Pose& pose) { return TurnFromCamera(pose) >= 90; }
+
 }  // namespace omokage

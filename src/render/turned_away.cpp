@@ -1,17 +1,10 @@
 #include "render/turned_away.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 namespace omokage {
 namespace {
-
-// The angle (degrees) between the head's frontal direction and the camera's.
-double TurnFromCamera(const Pose& pose) {
-  const double z = (CameraFromHead(pose) * Eigen::Vector3d(0, 0, -1)).z();
-  return std::acos(std::clamp(-z, -1.0, 1.0)) * 180 / M_PI;
-}
 
 std::string Describe(const Timeline& timeline, int first, int last, double widest) {
   char which[64], text[320];
@@ -24,14 +17,12 @@ std::string Describe(const Timeline& timeline, int first, int last, double wides
   }
   std::snprintf(text, sizeof text,
                 "%s the head up to %.0f degrees from the camera, so the face looks away: %s "
-                "only the background; check the angles and easing of the keyframes around %s",
+                "at most its edge; check the angles and easing of the keyframes around %s",
                 which, widest, one ? "it shows" : "they show", one ? "it" : "them");
   return text;
 }
 
 }  // namespace
-
-bool FacesAway(const Pose& pose) { return TurnFromCamera(pose) >= 90; }
 
 std::vector<std::string> TurnedAwayFrames(const FrameRenderer& frames, int first, int end) {
   constexpr size_t kMostRuns = 3;  // a spinning head would list every turn
@@ -39,10 +30,10 @@ std::vector<std::string> TurnedAwayFrames(const FrameRenderer& frames, int first
   int run_start = -1, runs = 0;
   double widest = 0;
   for (int index = first; index <= end; ++index) {
-    const double turn = index < end ? TurnFromCamera(frames.StateAt(index).pose) : 0;
-    if (turn >= 90) {
+    const Pose pose = index < end ? frames.StateAt(index).pose : Pose{};
+    if (index < end && FacesAwayFromCamera(pose)) {
       if (run_start < 0) run_start = index, widest = 0;
-      widest = std::max(widest, turn);
+      widest = std::max(widest, TurnFromCamera(pose));
     } else if (run_start >= 0) {
       if (++runs <= static_cast<int>(kMostRuns)) {
         lines.push_back(Describe(frames.timeline(), run_start, index - 1, widest));

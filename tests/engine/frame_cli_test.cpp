@@ -108,6 +108,24 @@ TEST_F(FrameCli, ACanvasThatMissesTheFaceIsTheBackground) {
   EXPECT_EQ(cv::countNonZero(missed.reshape(1) != 255), 0);
 }
 
+// Turned away from the camera, the face shows its edge at most: drawn as asked, but said.
+TEST_F(FrameCli, AFaceTurnedAwayIsAWarning) {
+  const auto drawn = [this](const std::string& name) {
+    return cv::countNonZero(ReadImageFile(Out(name)).reshape(1) != 255);
+  };
+  const Result r = RunOmokage("frame " + Actor() + " --yaw 160 --background white -o " +
+                              Out("away.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the head is turned 160 degrees from the camera"),
+            std::string::npos)
+      << r.err;
+  const Result facing =
+      RunOmokage("frame " + Actor() + " --yaw 60 --background white -o " + Out("side.png"));
+  ASSERT_EQ(facing.status, 0) << facing.err;
+  EXPECT_EQ(facing.err, "");
+  EXPECT_LT(drawn("away.png") * 20, drawn("side.png"));
+}
+
 TEST_F(FrameCli, AnUnknownVectorPathIsNamedAndIgnored) {
   const Result r = RunOmokage("OMOKAGE_SIMD=avx3 " + std::string(OMOKAGE_BINARY) + " frame " +
                                   Actor() + " --size 300x280 -o " + Out("ignored.png"),

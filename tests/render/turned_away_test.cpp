@@ -12,14 +12,14 @@ namespace omokage {
 namespace {
 
 TEST(TurnedAway, TheFaceLooksAwayPastNinetyDegrees) {
-  EXPECT_FALSE(FacesAway({0, 0, 0}));
-  EXPECT_FALSE(FacesAway({89, 0, 45}));
-  EXPECT_TRUE(FacesAway({91, 0, 0}));
-  EXPECT_TRUE(FacesAway({-120, 0, 0}));
-  EXPECT_TRUE(FacesAway({0, 100, 0}));
-  EXPECT_FALSE(FacesAway({60, 60, 0}));  // 75.5 degrees from the camera
-  EXPECT_FALSE(FacesAway({180, 180, 0}));         // turned and tipped over: facing again
-  EXPECT_FALSE(FacesAway({0, 0, 170}));           // roll turns the picture only
+  EXPECT_FALSE(FacesAwayFromCamera({0, 0, 0}));
+  EXPECT_FALSE(FacesAwayFromCamera({89, 0, 45}));
+  EXPECT_TRUE(FacesAwayFromCamera({91, 0, 0}));
+  EXPECT_TRUE(FacesAwayFromCamera({-120, 0, 0}));
+  EXPECT_TRUE(FacesAwayFromCamera({0, 100, 0}));
+  EXPECT_NEAR(TurnFromCamera({60, 60, 0}), 75.52, 0.01);  // acos(cos 60 cos 60)
+  EXPECT_FALSE(FacesAwayFromCamera({180, 180, 0}));  // turned and tipped over: facing again
+  EXPECT_FALSE(FacesAwayFromCamera({0, 0, 170}));    // roll turns the picture only
 }
 
 std::string TimelineWithYawEasing(const std::string& ease) {
