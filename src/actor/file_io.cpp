@@ -19,8 +19,9 @@
 namespace omokage {
 
 std::string ReadWholeFile(const std::string& path) {
-  CheckInputFile(path, "check the path (a relative path is taken from the current folder, "
-                       "or from the folder of the file that names it)");
+  CheckInputFile(path,
+                 "check the path (a relative path is taken from the current folder, "
+                 "or from the folder of the file that names it)");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(FileLoc{path}, std::string("cannot open: ") + std::strerror(errno) +

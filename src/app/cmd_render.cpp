@@ -1,9 +1,9 @@
 // omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
 //                [--preset P] [--quiet]
 #include <cstdio>
-#include <iostream>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <utility>

@@ -3,16 +3,16 @@
 #include <iostream>
 #include <thread>
 
+#include "actor/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/turned_away.h"
 #include "timeline/timeline.h"
-#include "actor/file_io.h"
 #include "util/error.h"
-#include "util/output_guard.h"
 #include "util/image_file.h"
+#include "util/output_guard.h"
 #include "video/output_file.h"
 
 namespace omokage {

@@ -256,8 +256,6 @@ Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
   return t;
 }
 
-Timeline LoadTimeline(const std::string& path) {
-  return ParseTimeline(ReadWholeFile(path), path);
-}
+Timeline LoadTimeline(const std::string& path) { return ParseTimeline(ReadWholeFile(path), path); }
 
 }  // namespace omokage

@@ -24,7 +24,8 @@ void CheckNode(const YAML::Node& node, const std::string& file) {
       const auto [at, fresh] = seen.emplace(pair.first.Scalar(), pair.first);
       if (!fresh) {
         throw InputError(LocOf(pair.first, file),
-                         "the key '" + pair.first.Scalar() + "' is given twice in this map (first on line " +
+                         "the key '" + pair.first.Scalar() +
+                             "' is given twice in this map (first on line " +
                              std::to_string(LocOf(at->second, file).line) + "); keep one of them");
       }
     } else {

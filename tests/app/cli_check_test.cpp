@@ -89,15 +89,17 @@ TEST(CliCheck, FormatErrorsListTheKnownFormats) {
 // timeline is ok, with a warning naming the frames that show no face.
 TEST(CliCheck, FramesThatShowNoFaceAreAWarning) {
   TempDir dir("cli-check");
-  WriteText(dir.File("t.yaml"), "format: omokage-timeline/1\nactor: builtin:synthetic\n"
-                                "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
-                                "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.5, -10, 0.5, 10)'}\n"
-                                "  - {time: 2, yaw: 30}\n");
+  WriteText(dir.File("t.yaml"),
+            "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+            "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
+            "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.5, -10, 0.5, 10)'}\n"
+            "  - {time: 2, yaw: 30}\n");
   const auto run = RunOmokage({"check", dir.File("t.yaml")}, dir);
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + "\n");
-  EXPECT_NE(run.err.find("omokage: warning: " + dir.File("t.yaml") + ": frames 2-8 (0.200-0.800 s)"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find("omokage: warning: " + dir.File("t.yaml") + ": frames 2-8 (0.200-0.800 s)"),
+      std::string::npos)
       << run.err;
 }
 

@@ -113,8 +113,8 @@ TEST_F(FrameCli, AFaceTurnedAwayIsAWarning) {
   const auto drawn = [this](const std::string& name) {
     return cv::countNonZero(ReadImageFile(Out(name)).reshape(1) != 255);
   };
-  const Result r = RunOmokage("frame " + Actor() + " --yaw 160 --background white -o " +
-                              Out("away.png"));
+  const Result r =
+      RunOmokage("frame " + Actor() + " --yaw 160 --background white -o " + Out("away.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: the head is turned 160 degrees from the camera"),
             std::string::npos)

@@ -13,8 +13,8 @@
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
-#include "util/image_file.h"
 #include "test_photos.h"
+#include "util/image_file.h"
 
 namespace omokage {
 namespace {
@@ -101,10 +101,10 @@ TEST(ActorBuildCliTest, SeveralFacesUsesTheLargestAndSaysSo) {
   WriteImageAtomically(dir / "two.png", wide);
   WriteImageAtomically(dir / "one.png", photo);
   std::string err;
-  ASSERT_EQ(Build((dir / "two.png") + " " + (dir / "one.png") + " " + photos[2] + " -o " +
-                      (dir / "out"),
-                  &err),
-            0)
+  ASSERT_EQ(
+      Build((dir / "two.png") + " " + (dir / "one.png") + " " + photos[2] + " -o " + (dir / "out"),
+            &err),
+      0)
       << err;
   EXPECT_NE(err.find("two.png: 2 faces found; the largest is used"), std::string::npos) << err;
   // The larger face was kept: its points are the original's, scaled by 1.3 and shifted.
@@ -156,8 +156,8 @@ TEST(ActorBuildCliTest, MirroredPointsAmongOthersIsExit2NamingThePhoto) {
   EXPECT_NE(err.find("flipped.png: the face's points are mirrored"), std::string::npos) << err;
 }
 
-// `image` lit from the right: darker to the left of the middle, where the face is. The synthetic actor is
-// shaded symmetrically, and real light is not.
+// `image` lit from the right: darker to the left of the middle, where the face is. The synthetic
+// actor is shaded symmetrically, and real light is not.
 cv::Mat LitFromTheRight(const cv::Mat& image) {
   cv::Mat out = image.clone();
   for (int y = 0; y < out.rows; ++y) {

@@ -75,9 +75,9 @@ inline int RunShell(const std::string& command, std::string* err = nullptr) {
 inline void WriteSyntheticView(const std::string& path, int yaw, int pitch) {
   std::string err;
   const std::string pose = "--yaw " + std::to_string(yaw) + " --pitch " + std::to_string(pitch);
-  EXPECT_EQ(RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose + " -o " + path,
-                     &err),
-            0)
+  EXPECT_EQ(
+      RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose + " -o " + path, &err),
+      0)
       << err;
 }
 

@@ -18,14 +18,15 @@ TEST(TurnedAway, TheFaceLooksAwayPastNinetyDegrees) {
   EXPECT_TRUE(FacesAwayFromCamera({-120, 0, 0}));
   EXPECT_TRUE(FacesAwayFromCamera({0, 100, 0}));
   EXPECT_NEAR(TurnFromCamera({60, 60, 0}), 75.52, 0.01);  // acos(cos 60 cos 60)
-  EXPECT_FALSE(FacesAwayFromCamera({180, 180, 0}));  // turned and tipped over: facing again
-  EXPECT_FALSE(FacesAwayFromCamera({0, 0, 170}));    // roll turns the picture only
+  EXPECT_FALSE(FacesAwayFromCamera({180, 180, 0}));       // turned and tipped over: facing again
+  EXPECT_FALSE(FacesAwayFromCamera({0, 0, 170}));         // roll turns the picture only
 }
 
 std::string TimelineWithYawEasing(const std::string& ease) {
   return "format: omokage-timeline/1\nactor: builtin:synthetic\n"
          "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
-         "  - {time: 0, yaw: -30, ease: '" + ease + "'}\n  - {time: 2, yaw: 30}\n";
+         "  - {time: 0, yaw: -30, ease: '" +
+         ease + "'}\n  - {time: 2, yaw: 30}\n";
 }
 
 TEST(TurnedAway, AnOvershootingEasingIsNamedByFramesAndTimes) {

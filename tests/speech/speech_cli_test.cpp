@@ -1,12 +1,11 @@
 // The real omokage binary on timelines with bad speech lines: errors on the command line.
 // (What a talking timeline renders is tested with the render stage, tests/render.)
 #include <gtest/gtest.h>
-
-#include <filesystem>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "speech_test_util.h"
