@@ -30,7 +30,7 @@ double ViewingAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 double TurnFromCamera(const Pose& pose);
 
 /// Whether the face at `pose` looks away from the camera (turned 90 degrees or more):
-/// then every front-facing triangle is seen from behind and culled.
+/// then most or all of its triangles are seen from behind and culled.
 inline bool FacesAwayFromCamera(const Pose& pose) { return TurnFromCamera(pose) >= 90; }
 
 }  // namespace omokage

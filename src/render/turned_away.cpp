@@ -32,7 +32,10 @@ std::vector<std::string> TurnedAwayFrames(const FrameRenderer& frames, int first
   for (int index = first; index <= end; ++index) {
     const Pose pose = index < end ? frames.StateAt(index).pose : Pose{};
     if (index < end && FacesAwayFromCamera(pose)) {
-      if (run_start < 0) run_start = index, widest = 0;
+      if (run_start < 0) {
+        run_start = index;
+        widest = 0;
+      }
       widest = std::max(widest, TurnFromCamera(pose));
     } else if (run_start >= 0) {
       if (++runs <= static_cast<int>(kMostRuns)) {

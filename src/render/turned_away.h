@@ -1,8 +1,8 @@
 // Frames whose head faces away from the camera show no face, or only its edge: the
 // triangles facing the camera are then few or none (the rest are culled). A timeline
 // may ask for that (a yaw past 90°, or an easing that overshoots far beyond its
-// keyframes, as CSS allows), so it is not an error; check and render say so instead
-// of quietly writing such frames.
+// keyframes, as CSS allows), so it is not an error; check, render and still say so
+// instead of quietly writing such frames.
 #pragma once
 
 #include <string>
