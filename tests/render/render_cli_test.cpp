@@ -124,6 +124,28 @@ TEST_F(RenderCliTest, StdoutTakesTheVideoThroughAPipeOrARedirect) {
   EXPECT_EQ(Files().size(), 2u);  // no temporary file left beside them
 }
 
+// An easing that turns the face away renders as asked, with a warning naming the frames
+// (render) or the frame (still); --quiet keeps the progress out, not the warning.
+TEST_F(RenderCliTest, FramesWhoseFaceLooksAwayAreAWarning) {
+  const std::string timeline = Write("t.yaml",
+                                     "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+                                     "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
+                                     "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.5, -10, 0.5, "
+                                     "10)'}\n  - {time: 2, yaw: 30}\n");
+  const Result video = Run("render " + timeline + " -o " + Path("t.mp4") + " --quiet");
+  ASSERT_EQ(video.status, 0) << video.err;
+  EXPECT_EQ(video.err.rfind("omokage: warning: " + timeline + ": frames 2-8 (0.200-0.800 s)", 0),
+            0u)
+      << video.err;
+  EXPECT_NE(video.err.find(": frames 12-18 (1.200-1.800 s)"), std::string::npos) << video.err;
+  const Result one = Run("still " + timeline + " --time 0.5 -o " + Path("t.png"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.err.find(": frame 5 (0.500 s) turns the head"), std::string::npos) << one.err;
+  const Result facing = Run("still " + timeline + " --time 1 -o " + Path("t.png"));
+  ASSERT_EQ(facing.status, 0) << facing.err;
+  EXPECT_EQ(facing.err, "");
+}
+
 TEST_F(RenderCliTest, BadInputsExitWith2AndOneLineAndWriteNothing) {
   const std::string head = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
   const std::string kf = "keyframes:\n  - {time: 0}\n  - {time: 1}\n";
