@@ -109,8 +109,8 @@ int RunActorBuild(const Args& args) {
   BuildLog log;
   const Actor actor = BuildActorFromPhotos(photos, options, &log);
   for (const std::string& line : log.lines) std::cerr << "omokage: " << line << "\n";
-  for (const std::string& line : log.warnings) std::cerr << "omokage: warning: " << line << "\n";
-  SaveActorFolder(actor, *output, force, /*must_load=*/true);
+  for (const std::string& line : log.warnings) Warn(line);
+  SaveActorFolder(actor, *output, force);
   std::cerr << "omokage: wrote " << (dir / "actor.yaml").string() << ": " << actor.views.size()
             << " photos, " << actor.point_count << " points, " << actor.triangles.size()
             << " triangles\n";

@@ -226,7 +226,7 @@ int RunActorSynth(const Args& raw) {
   CheckActorFolder(*out, replace,
                    "empty it (a folder holding only an earlier actor's files is replaced)");
   const Actor actor = MakeSyntheticActor(options);
-  SaveActorFolder(actor, *out, replace, /*must_load=*/true);
+  SaveActorFolder(actor, *out, replace);
   return 0;
 }
 

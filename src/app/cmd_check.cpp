@@ -53,7 +53,7 @@ std::string FormatOf(const std::string& path) {
 void CheckFile(const std::string& path) {
   if (FormatOf(path) == kTimelineFormat) {
     for (const std::string& warning : CheckTimelineFile(path)) {
-      std::fprintf(stderr, "omokage: warning: %s: %s\n", path.c_str(), warning.c_str());
+      Warn(path + ": " + warning);
     }
     std::printf("ok: timeline %s\n", path.c_str());
     return;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <optional>
 #include <set>
 #include <string>
@@ -149,9 +148,9 @@ int RunFrame(const Args& args) {
   request.target = TargetFromArgs(parsed, engine.geometry());
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
   if (const auto pose = PoseFromArgs(parsed); pose && FacesAwayFromCamera(*pose)) {
-    std::cerr << "omokage: warning: the head is turned " << std::lround(TurnFromCamera(*pose))
-              << " degrees from the camera, so the face looks away: the image shows at most its "
-                 "edge; give angles within 90 degrees of the camera\n";
+    Warn("the head is turned " + std::to_string(std::lround(TurnFromCamera(*pose))) +
+         " degrees from the camera, so the face looks away: the image shows at most its edge; "
+         "give angles within 90 degrees of the camera");
   }
   const cv::Mat image = engine.Render(request);
 

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <optional>
 #include <string>
 #include <utility>
@@ -139,7 +138,7 @@ int RunRender(const Args& argv) {
   std::tie(job.first_frame, job.end_frame) =
       FrameRange(frame_spec, VideoLengthOf(frames).FrameCount());
   for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
-    std::cerr << "omokage: warning: " << args.positional[0] << ": " << warning << "\n";
+    Warn(args.positional[0] + ": " + warning);
   }
   return RenderVideo(frames, job);
 }

@@ -1,6 +1,5 @@
 // omokage still TIMELINE.yaml --time SEC -o OUT.png
 #include <cstdio>
-#include <iostream>
 #include <thread>
 
 #include "actor/file_io.h"
@@ -55,7 +54,7 @@ int RunStill(const Args& argv) {
     throw InputError("--time: " + e.detail());
   }
   for (const std::string& warning : TurnedAwayFrames(frames, frame, frame + 1)) {
-    std::cerr << "omokage: warning: " << args.positional[0] << ": " << warning << "\n";
+    Warn(args.positional[0] + ": " + warning);
   }
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const cv::Mat image = frames.Render(frame, threads);

@@ -66,7 +66,7 @@ void CheckActorFolder(const std::string& dir, bool replace, const std::string& h
   }
 }
 
-void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace, bool must_load) {
+void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace) {
   CheckActorFolder(dir, replace);
   const fs::path target = Target(dir);
   const fs::path temp = Beside(target, "new"), old = Beside(target, "old");
@@ -74,7 +74,7 @@ void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace, b
   fs::remove_all(temp, ec);
   try {
     SaveActor(actor, temp.string());
-    if (must_load) CheckLoadable(temp);
+    CheckLoadable(temp);
     if (fs::exists(target)) fs::rename(target, old);
     fs::rename(temp, target);
   } catch (const fs::filesystem_error& e) {

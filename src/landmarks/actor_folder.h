@@ -18,12 +18,10 @@ void CheckActorFolder(const std::string& dir, bool replace,
 /// (actor.yaml, mesh.tri, .png and .pts files; no subfolders): one safe to replace.
 bool HoldsOnlyAnActor(const std::string& dir);
 
-/// SaveActor into a temporary folder beside `dir`, then the rename. With `must_load`,
-/// InputError (and nothing at `dir`) for an actor that `check` would refuse: an
-/// expression with one view, views from one direction, points that fix no geometry.
-/// With `replace`, an existing `dir` is moved aside first and removed once the new one
-/// is in place.
-void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace,
-                     bool must_load = false);
+/// SaveActor into a temporary folder beside `dir`, then the rename. InputError (and
+/// nothing at `dir`) for an actor that `check` would refuse: an expression with one
+/// view, views from one direction, points that fix no geometry. With `replace`, an
+/// existing `dir` is moved aside first and removed once the new one is in place.
+void SaveActorFolder(const Actor& actor, const std::string& dir, bool replace);
 
 }  // namespace omokage

@@ -1,11 +1,11 @@
 #include "texture/span_kernel.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "texture/span_kernel_paths.h"
+#include "util/error.h"
 
 namespace omokage::span {
 namespace {
@@ -97,8 +97,7 @@ Path CappedPath(Path cpu) {
   if (name == "portable") return Path::kPortable;
   if (name == "avx2") return std::min(cpu, Path::kAvx2);
   if (!name.empty()) {
-    std::fprintf(stderr, "omokage: warning: OMOKAGE_SIMD=%s is ignored; give portable or avx2\n",
-                 cap);
+    Warn("OMOKAGE_SIMD=" + name + " is ignored; give portable or avx2");
   }
   return cpu;
 }

@@ -1,5 +1,7 @@
 #include "util/error.h"
 
+#include <cstdio>
+
 namespace omokage {
 
 std::string FileLoc::ToString() const {
@@ -29,5 +31,7 @@ InputError::InputError(const FileLoc& loc, const std::string& what_and_fix)
 InputError InputError::WithFileIfMissing(const FileLoc& loc) const {
   return loc_.file.empty() ? InputError(loc, detail_) : *this;
 }
+
+void Warn(const std::string& what) { std::fprintf(stderr, "omokage: warning: %s\n", what.c_str()); }
 
 }  // namespace omokage

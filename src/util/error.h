@@ -44,4 +44,8 @@ class Failure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Something allowed but likely unmeant, on stderr as "omokage: warning: <what>": the
+/// run goes on.
+void Warn(const std::string& what);
+
 }  // namespace omokage
