@@ -101,10 +101,17 @@ Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   return request.texture == TextureMode::kNearest ? NearestWeights(blend) : blend;
 }
 
-cv::Rect FaceEngine::RenderOnto(const FaceRequest& request, cv::Mat& canvas) const {
+cv::Rect FaceEngine::RenderInto(const FaceRequest& request, const cv::Rect& stale,
+                                cv::Mat& canvas) const {
   const cv::Size size = CanvasOf(actor_, request);
+  cv::Rect redraw = stale;
   if (canvas.size() != size || canvas.type() != CV_8UC3) {
-    throw Failure("RenderOnto: the canvas must be the request's size and 8-bit colour");
+    canvas.create(size, CV_8UC3);
+    redraw = cv::Rect(cv::Point(0, 0), size);
+  }
+  Backdrop backdrop{cv::Mat(), request.background.colour};
+  if (!request.background.image.empty()) {
+    backdrop.image = BackgroundImage(request.background, size);
   }
   WarpRequest warp;
   warp.points = Points(request);
@@ -114,36 +121,13 @@ cv::Rect FaceEngine::RenderOnto(const FaceRequest& request, cv::Mat& canvas) con
   warp.threads = request.threads;
   thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
   WarpFace(texture_, warp, layer);
-  CompositeOnto(layer, request.feather, canvas, request.threads);
+  CompositeFrame(layer, backdrop, request.feather, redraw, canvas, request.threads);
   return layer.roi;
-}
-
-void FaceEngine::FillBackground(const FaceRequest& request, cv::Mat& canvas) const {
-  const cv::Size size = CanvasOf(actor_, request);
-  if (request.background.image.empty()) {
-    canvas.create(size, CV_8UC3);
-    canvas.setTo(request.background.colour);
-  } else {
-    BackgroundImage(request.background, size).copyTo(canvas);
-  }
-}
-
-void FaceEngine::RestoreBackground(const FaceRequest& request, const cv::Rect& area,
-                                   cv::Mat& canvas) const {
-  const cv::Rect inside = area & cv::Rect(0, 0, canvas.cols, canvas.rows);
-  if (inside.area() == 0) return;
-  cv::Mat part = canvas(inside);
-  if (request.background.image.empty()) {
-    part.setTo(request.background.colour);
-  } else {
-    BackgroundImage(request.background, canvas.size())(inside).copyTo(part);
-  }
 }
 
 cv::Mat FaceEngine::Render(const FaceRequest& request) const {
   cv::Mat canvas;
-  FillBackground(request, canvas);
-  RenderOnto(request, canvas);
+  RenderInto(request, cv::Rect(), canvas);
   return canvas;
 }
 

@@ -53,15 +53,13 @@ class FaceEngine {
   /// count, unknown texture expression, absurd canvas or scale).
   cv::Mat Render(const FaceRequest& request) const;
 
-  /// The synthesized face composited onto `canvas`, which must hold the request's
-  /// background already (CV_8UC3, request.canvas sized); returns the rectangle of the
-  /// canvas it may have changed (so that a reused canvas needs only that put back).
-  cv::Rect RenderOnto(const FaceRequest& request, cv::Mat& canvas) const;
-
-  /// `canvas` (re)made request.canvas sized and filled with the request's background.
-  void FillBackground(const FaceRequest& request, cv::Mat& canvas) const;
-  /// Only `area` of `canvas` (request.canvas sized) put back to the request's background.
-  void RestoreBackground(const FaceRequest& request, const cv::Rect& area, cv::Mat& canvas) const;
+  /// The synthesized face over the request's background, drawn into `canvas`, which is
+  /// (re)made request.canvas sized CV_8UC3 when it is not (then it is drawn whole).
+  /// Otherwise it must show that background everywhere but perhaps within `stale`: the
+  /// rectangle this returned for the frame drawn into it before (so a reused canvas is
+  /// written only there and where the face is now), or the whole canvas when it holds
+  /// anything else. Returns the rectangle of the canvas the face may cover.
+  cv::Rect RenderInto(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas) const;
 
   /// The synthesized feature points in the output frame: #P by 2, pixels.
   Eigen::MatrixX2d Points(const FaceRequest& request) const;

@@ -129,15 +129,13 @@ cv::Mat FrameRenderer::Render(int index, int threads) const {
   cv::Mat held;
   PooledFrame* frame = TakeFrame(request.canvas, held);
   // Only the holder of a frame touches its record until it lets the frame go.
-  if (frame && frame->shows_background &&
+  const bool shows_background =
+      frame && frame->shows_background &&
       frame->background_image == request.background.image.data &&
-      (request.background.image.data || frame->colour == request.background.colour)) {
-    engine_->RestoreBackground(request, frame->face, held);
-  } else {
-    engine_->FillBackground(request, held);
-  }
+      (request.background.image.data || frame->colour == request.background.colour);
+  const cv::Rect stale = shows_background ? frame->face : cv::Rect(cv::Point(0, 0), held.size());
   if (frame) frame->shows_background = false;  // until drawn: an error may stop it half way
-  const cv::Rect face = engine_->RenderOnto(request, held);
+  const cv::Rect face = engine_->RenderInto(request, stale, held);
   if (frame) {
     frame->shows_background = true;
     frame->face = face;

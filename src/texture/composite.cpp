@@ -147,31 +147,49 @@ class BoxSums {
   std::vector<Sum> columns_;  // padded by radius replicated columns on both sides
 };
 
-inline void BlendPixel(const uint8_t* face, float alpha, uint8_t* dst) {
+// One row's pixels in and out: the face layer's colour (4 bytes a pixel) and coverage,
+// the box sums (null without a seam), the backdrop behind (BGR) and the canvas row
+// written (BGR). `back` may be `dst` itself (a canvas that holds the backdrop), else
+// they do not overlap.
+template <typename Sum>
+struct RowIo {
+  const uint8_t* face;
+  const uint8_t* cover;
+  const Sum* sums;
+  const uint8_t* back;
+  uint8_t* dst;
+
+  RowIo At(int x) const {
+    return {face + 4 * x, cover + x, sums ? sums + x : nullptr, back + 3 * x, dst + 3 * x};
+  }
+  // The backdrop of pixels [0, n) where the canvas does not hold it already.
+  void CopyBack(int n) const {
+    if (back != dst) std::memcpy(dst, back, 3 * static_cast<size_t>(n));
+  }
+};
+
+inline void BlendPixel(const uint8_t* face, float alpha, const uint8_t* back, uint8_t* dst) {
   for (int ch = 0; ch < 3; ++ch) {
-    const float mixed = dst[ch] + alpha * (face[ch] - dst[ch]);
+    const float mixed = back[ch] + alpha * (face[ch] - back[ch]);
     dst[ch] = static_cast<uint8_t>(std::clamp(mixed + 0.5f, 0.0f, 255.0f));
   }
 }
 
-// One pixel of a row: covered and opaque is the face, partly opaque a mix.
+// One pixel of a row: undrawn is the backdrop, covered and opaque the face, partly
+// opaque a mix.
 template <typename Sum>
-inline void CompositePixel(const uint8_t* face, uint8_t cover, Sum sum, const SeamAlpha& seam,
-                           uint8_t* dst) {
-  if (cover == 0) return;
-  if (seam.radius() == 0 || sum >= seam.opaque_from()) {
-    std::memcpy(dst, face, 3);
+inline void CompositePixel(const RowIo<Sum>& io, const SeamAlpha& seam) {
+  if (io.cover[0] == 0) return io.CopyBack(1);
+  if (seam.radius() == 0 || io.sums[0] >= seam.opaque_from()) {
+    std::memcpy(io.dst, io.face, 3);
     return;
   }
-  BlendPixel(face, seam.At(sum), dst);
+  BlendPixel(io.face, seam.At(io.sums[0]), io.back, io.dst);
 }
 
 template <typename Sum>
-void CompositeRowPortable(const uint8_t* face, const uint8_t* cover, const Sum* sums, int n,
-                          const SeamAlpha& seam, uint8_t* dst) {
-  for (int x = 0; x < n; ++x) {
-    CompositePixel(face + 4 * x, cover[x], sums ? sums[x] : Sum{0}, seam, dst + 3 * x);
-  }
+void CompositeRowPortable(const RowIo<Sum>& io, int n, const SeamAlpha& seam) {
+  for (int x = 0; x < n; ++x) CompositePixel(io.At(x), seam);
 }
 
 #ifdef OMOKAGE_HAVE_AVX2_PATH
@@ -207,25 +225,23 @@ __attribute__((target("avx2"), always_inline)) inline __m256 Channel(__m256i pix
 // elsewhere, in the same float operations. At alpha 1 the blend gives the face exactly,
 // at 0 the background, so the opaque and the undrawn pixels come out as CompositePixel
 // leaves them.
-__attribute__((target("avx2"), always_inline)) inline void BlendSeam8(const uint8_t* face,
-                                                                      const uint8_t* cover,
-                                                                      const uint16_t* sums,
-                                                                      float scale, float gain,
-                                                                      uint8_t* dst) {
+__attribute__((target("avx2"), always_inline)) inline void BlendSeam8(const RowIo<uint16_t>& io,
+                                                                      float scale, float gain) {
+  const uint16_t* sums = io.sums;
   const __m256 sum = _mm256_cvtepi32_ps(
       _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(sums))));
   const __m256 ramp =
       _mm256_mul_ps(_mm256_sub_ps(_mm256_mul_ps(sum, _mm256_set1_ps(scale)), _mm256_set1_ps(0.5f)),
                     _mm256_set1_ps(gain));
   const __m256i covered = _mm256_cmpgt_epi32(
-      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(cover))),
+      _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(io.cover))),
       _mm256_setzero_si256());
   // std::clamp(x, 0, 1) is max(0, min(x, 1)) for every x but NaN, which sums never give.
   const __m256 alpha =
       _mm256_and_ps(_mm256_max_ps(_mm256_min_ps(ramp, _mm256_set1_ps(1.0f)), _mm256_setzero_ps()),
                     _mm256_castsi256_ps(covered));
-  const __m256i front = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(face));
-  const __m256i back = LoadBgr8(dst);
+  const __m256i front = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(io.face));
+  const __m256i back = LoadBgr8(io.back);
   __m256i out = _mm256_setzero_si256();
   for (int shift = 0; shift <= 16; shift += 8) {
     const __m256 b = Channel(back, shift);
@@ -236,7 +252,7 @@ __attribute__((target("avx2"), always_inline)) inline void BlendSeam8(const uint
         _mm256_set1_ps(255.0f));
     out = _mm256_or_si256(out, _mm256_slli_epi32(_mm256_cvttps_epi32(rounded), shift));
   }
-  StoreBgr8(out, dst);
+  StoreBgr8(out, io.dst);
 }
 
 // Whether all eight sums reach `threshold`.
@@ -256,28 +272,30 @@ inline bool AllOpaque(const int64_t* sums, int64_t threshold) {
 // Blocks of eight: all covered and opaque are copied, none covered are skipped, the
 // rest (the seam) are blended; the same pixels as the portable row.
 template <typename Sum>
-__attribute__((target("avx2"))) void CompositeRowAvx2(const uint8_t* face, const uint8_t* cover,
-                                                      const Sum* sums, int n, const SeamAlpha& seam,
-                                                      uint8_t* dst) {
+__attribute__((target("avx2"))) void CompositeRowAvx2(const RowIo<Sum>& row, int n,
+                                                      const SeamAlpha& seam) {
   int x = 0;
   for (; x + 8 <= n; x += 8) {
+    const RowIo<Sum> io = row.At(x);
     uint64_t block;
-    std::memcpy(&block, cover + x, 8);
-    if (block == 0) continue;
-    if (block == ~uint64_t{0} && (!sums || AllOpaque(sums + x, seam.opaque_from()))) {
-      StoreBgr8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(face + 4 * x)), dst + 3 * x);
+    std::memcpy(&block, io.cover, 8);
+    if (block == 0) {
+      io.CopyBack(8);
+      continue;
+    }
+    if (block == ~uint64_t{0} && (!io.sums || AllOpaque(io.sums, seam.opaque_from()))) {
+      StoreBgr8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(io.face)), io.dst);
       continue;
     }
     if constexpr (sizeof(Sum) == 2) {
-      if (sums) {
-        BlendSeam8(face + 4 * x, cover + x, sums + x, seam.scale(), seam.gain(), dst + 3 * x);
+      if (io.sums) {
+        BlendSeam8(io, seam.scale(), seam.gain());
         continue;
       }
     }
-    CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, 8, seam, dst + 3 * x);
+    CompositeRowPortable(io, 8, seam);
   }
-  CompositeRowPortable(face + 4 * x, cover + x, sums ? sums + x : nullptr, n - x, seam,
-                       dst + 3 * x);
+  CompositeRowPortable(row.At(x), n - x, seam);
 }
 
 #define OMOKAGE_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl"), always_inline)) inline
@@ -307,66 +325,77 @@ inline bool AllOpaque16(const int64_t* sums, int64_t threshold) {
 // two blocks of eight on the AVX2 path. The interior is most of a face, so this halves
 // the per-block work of most of the layer.
 template <typename Sum>
-__attribute__((target("avx512f,avx512bw,avx512vl"))) void CompositeRowAvx512(const uint8_t* face,
-                                                                             const uint8_t* cover,
-                                                                             const Sum* sums, int n,
-                                                                             const SeamAlpha& seam,
-                                                                             uint8_t* dst) {
+__attribute__((target("avx512f,avx512bw,avx512vl"))) void CompositeRowAvx512(
+    const RowIo<Sum>& row, int n, const SeamAlpha& seam) {
   int x = 0;
   for (; x + 16 <= n; x += 16) {
-    const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cover + x));
+    const RowIo<Sum> io = row.At(x);
+    const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(io.cover));
     const __mmask16 covered = _mm_test_epi8_mask(block, block);
-    if (covered == 0) continue;
-    if (covered == 0xffff && (!sums || AllOpaque16(sums + x, seam.opaque_from()))) {
-      StoreBgr16(_mm512_loadu_si512(face + 4 * x), dst + 3 * x);
+    if (covered == 0) {
+      io.CopyBack(16);
       continue;
     }
-    CompositeRowAvx2(face + 4 * x, cover + x, sums ? sums + x : nullptr, 16, seam, dst + 3 * x);
+    if (covered == 0xffff && (!io.sums || AllOpaque16(io.sums, seam.opaque_from()))) {
+      StoreBgr16(_mm512_loadu_si512(io.face), io.dst);
+      continue;
+    }
+    CompositeRowAvx2(io, 16, seam);
   }
-  CompositeRowAvx2(face + 4 * x, cover + x, sums ? sums + x : nullptr, n - x, seam, dst + 3 * x);
+  CompositeRowAvx2(row.At(x), n - x, seam);
 }
 
 bool HasAvx512() { return span::FastestPath() >= span::Path::kAvx512; }
 #endif
 
 template <typename Sum>
-void CompositeRow(const uint8_t* face, const uint8_t* cover, const Sum* sums, int n,
-                  const SeamAlpha& seam, uint8_t* dst) {
+void CompositeRow(const RowIo<Sum>& io, int n, const SeamAlpha& seam) {
 #ifdef OMOKAGE_HAVE_AVX2_PATH
-  if (HasAvx512()) return CompositeRowAvx512(face, cover, sums, n, seam, dst);
-  if (HasAvx2()) return CompositeRowAvx2(face, cover, sums, n, seam, dst);
+  if (HasAvx512()) return CompositeRowAvx512(io, n, seam);
+  if (HasAvx2()) return CompositeRowAvx2(io, n, seam);
 #endif
-  CompositeRowPortable(face, cover, sums, n, seam, dst);
+  CompositeRowPortable(io, n, seam);
 }
 
-// Rows [begin, end) of the layer over the canvas. The canvas holds the background
-// already, or `background` (canvas-sized, or null) has it: then each canvas row is copied
-// from it just before it is blended, while it is in cache.
-template <typename Sum>
-void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int end,
-                   const cv::Mat* background, cv::Mat& canvas) {
-  cv::Mat region = canvas(layer.roi);
-  const size_t row_bytes = canvas.cols * canvas.elemSize();
-  const auto restore = [&](int y) {
-    if (background) {
-      std::memcpy(canvas.ptr(layer.roi.y + y), background->ptr(layer.roi.y + y), row_bytes);
+// The backdrop's BGR row behind canvas row y, from the roi's first column on: the
+// image's own row, or one row of the colour (for every y).
+class BackdropRows {
+ public:
+  BackdropRows(const Backdrop& backdrop, const cv::Rect& roi) : image_(backdrop.image), x_(roi.x) {
+    if (!image_.empty()) return;
+    colour_.resize(3 * static_cast<size_t>(roi.width));
+    for (size_t i = 0; i < colour_.size(); ++i) {
+      colour_[i] = cv::saturate_cast<uint8_t>(backdrop.colour[static_cast<int>(i % 3)]);
     }
+  }
+  const uint8_t* At(int y) const {
+    return colour_.empty() ? image_.ptr(y) + 3 * x_ : colour_.data();
+  }
+
+ private:
+  const cv::Mat& image_;
+  int x_;
+  std::vector<uint8_t> colour_;  // empty when there is an image
+};
+
+// Rows [begin, end) of the roi: the layer over the backdrop, into the canvas.
+template <typename Sum>
+void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, const BackdropRows& back,
+                   int begin, int end, cv::Mat& canvas) {
+  const cv::Rect& roi = layer.roi;
+  const auto io = [&](int y, const Sum* sums) {
+    return RowIo<Sum>{layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), sums,
+                      back.At(roi.y + y), canvas.ptr<uint8_t>(roi.y + y) + 3 * roi.x};
   };
   if (seam.radius() < 1) {
-    for (int y = begin; y < end; ++y) {
-      restore(y);
-      CompositeRow<Sum>(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), nullptr,
-                        region.cols, seam, region.ptr<uint8_t>(y));
-    }
+    for (int y = begin; y < end; ++y) CompositeRow(io(y, nullptr), roi.width, seam);
     return;
   }
   BoxSums<Sum> box(layer.coverage, seam.radius(), begin);
-  std::vector<Sum> sums(region.cols);
+  std::vector<Sum> sums(roi.width);
   for (int y = begin; y < end; ++y) {
     box.Next(y, sums.data());
-    restore(y);
-    CompositeRow(layer.colour.ptr<uint8_t>(y), layer.coverage.ptr<uint8_t>(y), sums.data(),
-                 region.cols, seam, region.ptr<uint8_t>(y));
+    CompositeRow(io(y, sums.data()), roi.width, seam);
   }
 }
 
@@ -375,16 +404,16 @@ void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, int begin, int
 constexpr int kMinRowsPerThread = 64;
 
 template <typename Sum>
-void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, int threads,
-                  const cv::Mat* background, cv::Mat& canvas) {
+void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, const Backdrop& backdrop,
+                  int threads, cv::Mat& canvas) {
+  const BackdropRows back(backdrop, layer.roi);
   const int rows = layer.roi.height;
   const int bands = std::clamp(rows / kMinRowsPerThread, 1, std::max(1, threads));
   // The threads take bands in turn: RunTogether may run fewer of them than asked for.
   std::atomic<int> next{0};
   RunTogether(bands, [&](int) {
     for (int band; (band = next.fetch_add(1)) < bands;) {
-      CompositeRows<Sum>(layer, seam, rows * band / bands, rows * (band + 1) / bands, background,
-                         canvas);
+      CompositeRows<Sum>(layer, seam, back, rows * band / bands, rows * (band + 1) / bands, canvas);
     }
   });
 }
@@ -395,20 +424,29 @@ bool SumsFit16(const SeamAlpha& seam) {
   return 255 * side * side <= 65535;
 }
 
-// CompositeOnto, restoring each row from `background` first when it is given.
-void CompositeLayer(const FaceLayer& layer, double feather, const cv::Mat* background,
-                    cv::Mat& canvas, int threads) {
-  if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
-      (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
-    throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
+// `area` of the canvas put back to the backdrop.
+void Restore(const Backdrop& backdrop, const cv::Rect& area, cv::Mat& canvas) {
+  if (area.area() == 0) return;
+  if (backdrop.image.empty()) {
+    canvas(area).setTo(backdrop.colour);
+  } else if (backdrop.image.data != canvas.data) {
+    backdrop.image(area).copyTo(canvas(area));
   }
-  if (layer.roi.area() == 0) return;
-  const SeamAlpha seam(feather);
-  if (SumsFit16(seam)) {
-    CompositeRoi<uint16_t>(layer, seam, threads, background, canvas);
-  } else {
-    CompositeRoi<int64_t>(layer, seam, threads, background, canvas);
-  }
+}
+
+// The parts of `stale` outside `roi` put back to the backdrop: the rows above and below
+// the roi, and beside it on its rows.
+void RestoreAround(const Backdrop& backdrop, const cv::Rect& stale, const cv::Rect& roi,
+                   cv::Mat& canvas) {
+  const cv::Rect inside = stale & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  if (roi.area() == 0) return Restore(backdrop, inside, canvas);
+  const int w = canvas.cols, h = canvas.rows, right = roi.x + roi.width,
+            bottom = roi.y + roi.height;
+  const cv::Rect rows(0, roi.y, w, roi.height);
+  Restore(backdrop, inside & cv::Rect(0, 0, w, roi.y), canvas);
+  Restore(backdrop, inside & cv::Rect(0, bottom, w, h - bottom), canvas);
+  Restore(backdrop, inside & rows & cv::Rect(0, 0, roi.x, h), canvas);
+  Restore(backdrop, inside & rows & cv::Rect(right, 0, w - right, h), canvas);
 }
 
 }  // namespace
@@ -436,8 +474,24 @@ cv::Mat FaceAlpha(const FaceLayer& layer, double feather) {
   return alpha;
 }
 
-void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int threads) {
-  CompositeLayer(layer, feather, nullptr, canvas, threads);
+void CompositeFrame(const FaceLayer& layer, const Backdrop& backdrop, double feather,
+                    const cv::Rect& stale, cv::Mat& canvas, int threads) {
+  if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
+      (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
+    throw Failure("Composite: the canvas must be 8-bit colour and hold the face layer");
+  }
+  if (!backdrop.image.empty() &&
+      (backdrop.image.type() != CV_8UC3 || backdrop.image.size() != canvas.size())) {
+    throw Failure("Composite: the backdrop image must be 8-bit colour and canvas-sized");
+  }
+  RestoreAround(backdrop, stale, layer.roi, canvas);
+  if (layer.roi.area() == 0) return;
+  const SeamAlpha seam(feather);
+  if (SumsFit16(seam)) {
+    CompositeRoi<uint16_t>(layer, seam, backdrop, threads, canvas);
+  } else {
+    CompositeRoi<int64_t>(layer, seam, backdrop, threads, canvas);
+  }
 }
 
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather, cv::Mat& out,
@@ -445,19 +499,13 @@ void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double fea
   if (background.type() != CV_8UC3) {
     throw Failure("Composite: the background must be 8-bit colour");
   }
-  if (background.data == out.data || layer.roi.area() == 0) {
-    background.copyTo(out);
-    return CompositeOnto(layer, feather, out, threads);
+  // Over itself: the canvas holds its backdrop already, nothing is stale.
+  if (background.data == out.data) {
+    return CompositeFrame(layer, Backdrop{out, {}}, feather, cv::Rect(), out, threads);
   }
   out.create(background.size(), CV_8UC3);
-  // The rows above and below the layer now; the layer's rows as they are blended.
-  const cv::Rect roi = layer.roi & cv::Rect(0, 0, out.cols, out.rows);
-  const auto copy_rows = [&](int begin, int end) {
-    for (int y = begin; y < end; ++y) std::memcpy(out.ptr(y), background.ptr(y), 3 * out.cols);
-  };
-  copy_rows(0, roi.y);
-  copy_rows(roi.y + roi.height, out.rows);
-  CompositeLayer(layer, feather, &background, out, threads);
+  CompositeFrame(layer, Backdrop{background, {}}, feather, cv::Rect(0, 0, out.cols, out.rows), out,
+                 threads);
 }
 
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather) {

@@ -17,13 +17,24 @@ namespace omokage {
 void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha);
 cv::Mat FaceAlpha(const FaceLayer& layer, double feather);
 
-/// The face layer blended into `canvas` (CV_8UC3 BGR, holding the background already),
-/// in place; only the layer's roi is touched. Up to `threads` threads share its rows
-/// (RunTogether), each at least 64 of them.
-void CompositeOnto(const FaceLayer& layer, double feather, cv::Mat& canvas, int threads = 1);
+/// What shows behind the face: an image (CV_8UC3, canvas-sized) or, when that is empty,
+/// a colour.
+struct Backdrop {
+  cv::Mat image;
+  cv::Scalar colour;  ///< B, G, R
+};
+
+/// One frame of a sequence drawn into the same canvas (CV_8UC3 BGR): `canvas` shows the
+/// backdrop everywhere but perhaps within `stale` (the rectangle the face was drawn in
+/// last time; the whole canvas when it holds anything else). Afterwards it shows the face
+/// layer over the backdrop. Only `stale` and the layer's roi are written, each pixel once:
+/// under the face the backdrop is read only where the seam or no triangle lets it show.
+/// Up to `threads` threads share the roi's rows (RunTogether), each at least 64 of them.
+void CompositeFrame(const FaceLayer& layer, const Backdrop& backdrop, double feather,
+                    const cv::Rect& stale, cv::Mat& canvas, int threads = 1);
 
 /// The face layer over `background` (CV_8UC3, canvas-sized) into `out` (its buffer is
-/// reused when it has the size already).
+/// reused when it has the size already; `out` may be `background` itself).
 void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
                    cv::Mat& out, int threads = 1);
 /// The same as a new image.

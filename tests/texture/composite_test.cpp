@@ -7,6 +7,7 @@
 
 #include "texture/warp.h"
 #include "texture_test_util.h"
+#include "util/error.h"
 
 namespace omokage {
 namespace {
@@ -143,6 +144,74 @@ TEST(Composite, AReusedOutputIsRewrittenWhole) {
     cv::absdiff(fresh, reused, diff);
     EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << roi;
   }
+}
+
+// Whether two images are the same in every byte.
+bool SameImage(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  return cv::countNonZero(diff.reshape(1)) == 0;
+}
+
+TEST(CompositeFrame, PutsBackTheStaleRectangleAndWritesNothingElse) {
+  const cv::Size size(120, 90);
+  const cv::Mat background = testing::MakePhoto(size, 28);
+  const FaceLayer layer = BlobLayer({30, 20, 60, 50}, 29);
+  const cv::Mat expected = Composite(layer, background, 3.0);
+  const cv::Vec3b marker(7, 8, 9);
+  // Inside the roi, around it, beside it, apart from it, partly off the canvas, none.
+  for (const cv::Rect stale :
+       {cv::Rect(35, 25, 20, 20), cv::Rect(20, 10, 80, 70), cv::Rect(5, 30, 60, 10),
+        cv::Rect(95, 0, 20, 15), cv::Rect(100, 70, 50, 50), cv::Rect()}) {
+    for (int threads : {1, 2}) {
+      cv::Mat canvas = background.clone();
+      canvas(stale & cv::Rect(cv::Point(0, 0), size)).setTo(cv::Scalar(200, 0, 200));
+      // Where neither the stale rectangle nor the face is, the canvas is left alone.
+      const cv::Point untouched(2, 88);
+      canvas.at<cv::Vec3b>(untouched) = marker;
+      CompositeFrame(layer, Backdrop{background, {}}, 3.0, stale, canvas, threads);
+      EXPECT_EQ(canvas.at<cv::Vec3b>(untouched), marker) << stale;
+      canvas.at<cv::Vec3b>(untouched) = background.at<cv::Vec3b>(untouched);
+      EXPECT_TRUE(SameImage(canvas, expected)) << stale << ", " << threads << " threads";
+    }
+  }
+}
+
+TEST(CompositeFrame, AColourBackdropIsThatColourEverywhere) {
+  const cv::Size size(100, 140);
+  const cv::Scalar colour(30, 140, 250);
+  const cv::Mat plain(size, CV_8UC3, colour);
+  for (const cv::Rect roi : {cv::Rect(10, 12, 70, 110), cv::Rect(0, 0, 0, 0)}) {
+    // An empty layer, as WarpFace leaves it for a face wholly off the canvas.
+    const FaceLayer layer = roi.area()
+                                ? BlobLayer(roi, 30)
+                                : FaceLayer{roi, cv::Mat(0, 0, CV_8UC4), cv::Mat(0, 0, CV_8U)};
+    for (double feather : {0.0, 3.0, 12.4}) {
+      cv::Mat canvas(size, CV_8UC3, cv::Scalar(1, 2, 3));  // stale all over
+      CompositeFrame(layer, Backdrop{cv::Mat(), colour}, feather, cv::Rect(cv::Point(0, 0), size),
+                     canvas, 2);
+      EXPECT_TRUE(SameImage(canvas, Composite(layer, plain, feather)))
+          << roi << ", feather " << feather;
+    }
+  }
+}
+
+TEST(CompositeFrame, ACanvasMayBeItsOwnBackground) {
+  const cv::Size size(90, 80);
+  const cv::Mat background = testing::MakePhoto(size, 31);
+  const FaceLayer layer = BlobLayer({15, 10, 60, 60}, 32);
+  cv::Mat canvas = background.clone();
+  CompositeInto(layer, canvas, 3.0, canvas);
+  EXPECT_TRUE(SameImage(canvas, Composite(layer, background, 3.0)));
+}
+
+TEST(CompositeFrame, RefusesABackdropOfAnotherSize) {
+  const FaceLayer layer = BlobLayer({5, 5, 20, 20}, 33);
+  cv::Mat canvas(40, 40, CV_8UC3, cv::Scalar::all(0));
+  const Backdrop small{cv::Mat(30, 40, CV_8UC3, cv::Scalar::all(9)), {}};
+  EXPECT_THROW(CompositeFrame(layer, small, 3.0, cv::Rect(), canvas), Failure);
+  const Backdrop grey{cv::Mat(40, 40, CV_8U, cv::Scalar::all(9)), {}};
+  EXPECT_THROW(CompositeFrame(layer, grey, 3.0, cv::Rect(), canvas), Failure);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // ms per frame of texture synthesis (warp + blend + composite) at 512x512 and
 // 1920x1080 with 2 and 8 photos, against the straightforward approach measured in the
 // same run: per triangle and photo, cv::warpAffine of the triangle's bounding box,
-// masked by the filled triangle, blended in float.
+// masked by the filled triangle, blended in float. Both draw a sequence of frames into
+// one canvas, as a render does, the face moving a few pixels from one frame to the next:
+// only where the last face was is the background put back.
 //   bench_texture --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //                 --benchmark_enable_random_interleaving=true
 // (interleaving the repetitions makes a ratio of two benchmarks fair on a machine whose
@@ -27,7 +29,7 @@ struct Scene {
   std::vector<cv::Mat> images;
   std::vector<Eigen::MatrixX2d> points;
   TriangleMesh mesh;
-  Eigen::MatrixX2d output;
+  Eigen::MatrixX2d output[2];  // the face in even and in odd frames
   Eigen::VectorXd weights, depth;
   cv::Mat background;
   cv::Size size;
@@ -68,9 +70,10 @@ Scene MakeScene(cv::Size size, int photos) {
       s.mesh.push_back({p + 1, p + 11, p + 10});
     }
   }
-  s.output = FacePoints(size, rng, 0.15);
+  s.output[0] = FacePoints(size, rng, 0.15);
+  s.output[1] = s.output[0].rowwise() + Eigen::RowVector2d(4, 3);
   s.weights = Eigen::VectorXd::Constant(photos, 1.0 / photos);  // every photo contributes
-  s.depth = Eigen::VectorXd::Zero(s.output.rows());
+  s.depth = Eigen::VectorXd::Zero(s.output[0].rows());
   s.background = cv::Mat(size, CV_8UC3, cv::Scalar(40, 80, 120));
   return s;
 }
@@ -81,26 +84,34 @@ cv::Size SizeOf(int64_t code) { return code == 0 ? cv::Size(512, 512) : cv::Size
 void BM_Scanline(benchmark::State& state) {
   const Scene s = MakeScene(SizeOf(state.range(0)), static_cast<int>(state.range(1)));
   const TextureSource source(s.images, s.points, s.mesh);
-  WarpRequest request{s.output, s.weights, s.depth, s.size, static_cast<int>(state.range(2))};
+  WarpRequest request{s.output[0], s.weights, s.depth, s.size, static_cast<int>(state.range(2))};
+  const Backdrop backdrop{s.background, {}};
   FaceLayer layer;
-  cv::Mat frame;
+  cv::Mat frame(s.size, CV_8UC3);
   WarpFace(source, request, layer);  // builds the photos' texels, as a render's first frame
+  cv::Rect stale(cv::Point(0, 0), s.size);
+  int index = 0;
   for (auto _ : state) {
+    request.points = s.output[index++ % 2];
     WarpFace(source, request, layer);
-    CompositeInto(layer, s.background, 3.0, frame, request.threads);
+    CompositeFrame(layer, backdrop, 3.0, stale, frame, request.threads);
+    stale = layer.roi;
     benchmark::DoNotOptimize(frame.data);
   }
   state.SetLabel("ms/frame = real_time");
 }
 
-// The straightforward approach, single-threaded, as most face-morphing code does it.
-void BaselineFrame(const Scene& s, cv::Mat& out) {
-  s.background.copyTo(out);
+// The straightforward approach, single-threaded, as most face-morphing code does it,
+// with the face at `output`; `stale` is the box the last face covered, put back first.
+void BaselineFrame(const Scene& s, const Eigen::MatrixX2d& output, cv::Rect& stale, cv::Mat& out) {
+  s.background(stale).copyTo(out(stale));
+  stale = cv::Rect();
   for (const Triangle& t : s.mesh) {
     std::vector<cv::Point2f> dst(3);
-    for (int k = 0; k < 3; ++k) dst[k] = cv::Point2f(s.output(t[k], 0), s.output(t[k], 1));
+    for (int k = 0; k < 3; ++k) dst[k] = cv::Point2f(output(t[k], 0), output(t[k], 1));
     const cv::Rect box = cv::boundingRect(dst) & cv::Rect(0, 0, s.size.width, s.size.height);
     if (box.area() == 0) continue;
+    stale |= box;
     std::vector<cv::Point2f> local(3);
     std::vector<cv::Point> corners(3);
     for (int k = 0; k < 3; ++k) {
@@ -127,9 +138,11 @@ void BaselineFrame(const Scene& s, cv::Mat& out) {
 
 void BM_WarpAffineBaseline(benchmark::State& state) {
   const Scene s = MakeScene(SizeOf(state.range(0)), static_cast<int>(state.range(1)));
-  cv::Mat out;
+  cv::Mat out(s.size, CV_8UC3);
+  cv::Rect stale(cv::Point(0, 0), s.size);
+  int index = 0;
   for (auto _ : state) {
-    BaselineFrame(s, out);
+    BaselineFrame(s, s.output[index++ % 2], stale, out);
     benchmark::DoNotOptimize(out.data);
   }
 }
