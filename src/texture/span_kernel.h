@@ -31,6 +31,10 @@ struct Sampler {
   int32_t max_u, max_v;   ///< (width - 1) << 16, (height - 1) << 16: positions are clamped
   Plane u, v;             ///< source position (pixels) of an output pixel centre
   int16_t weight;         ///< share of the average out of 1 << 15; unused for a lone sampler
+  /// The positions of the rows' pixels, and of the 15 pixels past each row's end, lie a
+  /// texel or more inside the photo: a path that samples whole blocks of pixels may then
+  /// leave out the clamping.
+  bool inside = false;
 };
 
 /// One row of a triangle: output pixels x0 .. x1 - 1 of row y, and where they go.

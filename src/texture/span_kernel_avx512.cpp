@@ -64,10 +64,14 @@ OMOKAGE_AVX512 __m512i Bilinear8(const uint8_t* top, int32_t stride, const uint6
   return _mm512_add_epi16(s, _mm512_set1_epi16(128 << 7));
 }
 
-// The samples at sixteen positions (the first eight only when `eight`).
+// The samples at sixteen positions (the first eight only when `eight`), clamped into
+// the photo when `kClamp`.
+template <bool kClamp>
 OMOKAGE_AVX512 Samples16 Bilinear16(const Sampler& s, __m512i u, __m512i v, bool eight) {
-  u = _mm512_min_epi32(_mm512_max_epi32(u, _mm512_setzero_si512()), _mm512_set1_epi32(s.max_u));
-  v = _mm512_min_epi32(_mm512_max_epi32(v, _mm512_setzero_si512()), _mm512_set1_epi32(s.max_v));
+  if (kClamp) {
+    u = _mm512_min_epi32(_mm512_max_epi32(u, _mm512_setzero_si512()), _mm512_set1_epi32(s.max_u));
+    v = _mm512_min_epi32(_mm512_max_epi32(v, _mm512_setzero_si512()), _mm512_set1_epi32(s.max_v));
+  }
   const __m512i mask = _mm512_set1_epi32(kFractionMask);
   const __m512i fx = _mm512_and_si512(_mm512_srli_epi32(u, kFractionShift), mask);
   const __m512i fy =
@@ -119,8 +123,26 @@ OMOKAGE_AVX512 __m512i Broadcast(__m512i lanes, int k) {
   return _mm512_permutexvar_epi32(_mm512_set1_epi32(k), lanes);
 }
 
-// The rows with `count` photos (kCount of them when it is not 0).
-template <int kCount>
+// The weighted sum of the photos' samples of a block, in lo and hi (left as the sample
+// itself for a lone photo).
+template <bool kClamp, int kCount>
+OMOKAGE_AVX512 void SampleAll(const Sampler* samplers, const Walk* walks, const __m512i* weight,
+                              int count, bool eight, __m512i& lo, __m512i& hi) {
+#pragma GCC unroll 2
+  for (int i = 0; i < count; ++i) {
+    const Samples16 sample = Bilinear16<kClamp>(samplers[i], walks[i].u, walks[i].v, eight);
+    if (kCount == 1) {
+      lo = sample.lo, hi = sample.hi;
+    } else {
+      lo = _mm512_add_epi16(lo, _mm512_mulhrs_epi16(sample.lo, weight[i]));
+      hi = _mm512_add_epi16(hi, _mm512_mulhrs_epi16(sample.hi, weight[i]));
+    }
+  }
+}
+
+// The rows with `count` photos (kCount of them when it is not 0), their source
+// positions clamped into the photos when `kClamp`.
+template <int kCount, bool kClamp>
 __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* rows, int row_count,
                                                                      const Sampler* samplers,
                                                                      int count,
@@ -172,16 +194,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* 
       if (pass != 0) {
         const bool eight = pass < 256;  // the short ends of rows
         __m512i lo = _mm512_setzero_si512(), hi = _mm512_setzero_si512();
-#pragma GCC unroll 2
-        for (int i = 0; i < count; ++i) {
-          const Samples16 sample = Bilinear16(samplers[i], walks[i].u, walks[i].v, eight);
-          if (count == 1) {
-            lo = sample.lo, hi = sample.hi;
-          } else {
-            lo = _mm512_add_epi16(lo, _mm512_mulhrs_epi16(sample.lo, weight[i]));
-            hi = _mm512_add_epi16(hi, _mm512_mulhrs_epi16(sample.hi, weight[i]));
-          }
-        }
+        SampleAll<kClamp, kCount>(samplers, walks, weight, count, eight, lo, hi);
         const __m512i pixels = _mm512_permutexvar_epi64(
             pair_order, _mm512_packus_epi16(_mm512_srai_epi16(_mm512_add_epi16(lo, half), 7),
                                             _mm512_srai_epi16(_mm512_add_epi16(hi, half), 7)));
@@ -201,8 +214,15 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void DrawAvx512(const Row* 
 
 void DrawRowsAvx512(const Row* rows, int row_count, const Sampler* samplers, int count,
                     const Plane& depth_plane) {
+  const bool inside =
+      std::all_of(samplers, samplers + count, [](const Sampler& s) { return s.inside; });
   WithCountConstant(count, [&](auto photos) {
-    DrawAvx512<decltype(photos)::value>(rows, row_count, samplers, count, depth_plane);
+    constexpr int kCount = decltype(photos)::value;
+    if (inside) {
+      DrawAvx512<kCount, false>(rows, row_count, samplers, count, depth_plane);
+    } else {
+      DrawAvx512<kCount, true>(rows, row_count, samplers, count, depth_plane);
+    }
   });
 }
 

@@ -158,6 +158,25 @@ span::Plane AtLevel(const span::Plane& p, int level) {
   return {p.a * scale, p.b * scale, (p.c - offset) * scale};
 }
 
+// Whether the source triangle with corners (sx, sy) in level-0 pixels lies far enough
+// inside level `level` of its photo (`size` texels) for span::Sampler::inside, where
+// the planes `u` and `v` (at that level) step a row's pixels: the positions of the
+// output triangle's pixels lie in it (up to the rounding of their 16.16 steps), and
+// those up to 15 pixels past a row's end at most 15 steps from it.
+bool WellInside(const double sx[3], const double sy[3], int level, cv::Size size,
+                const span::Plane& u, const span::Plane& v) {
+  const double scale = 1.0 / (1 << level), offset = ((1 << level) - 1) / 2.0;
+  const double margin_u = 1 + 15 * std::abs(u.a), margin_v = 1 + 15 * std::abs(v.a);
+  for (int k = 0; k < 3; ++k) {
+    const double tu = (sx[k] - offset) * scale, tv = (sy[k] - offset) * scale;
+    if (!(tu >= margin_u && tv >= margin_v && tu <= size.width - 1 - margin_u &&
+          tv <= size.height - 1 - margin_v)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Everything needed to draw the triangles, in draw order (near to far with depth).
 void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
                       std::vector<DrawTriangle>& draw, std::vector<Contribution>& contributions) {
@@ -200,6 +219,7 @@ void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
       Contribution c = SamplerOf(source, view, level, shares[i]);
       c.u = AtLevel(u, level);
       c.v = AtLevel(v, level);
+      c.inside = WellInside(sx, sy, level, source.level_size(view, level), c.u, c.v);
       contributions.push_back(c);
     }
     draw.push_back(d);
@@ -259,6 +279,7 @@ void DrawFarRows(const std::vector<Contribution>& contributions, const DrawTrian
                           row->depth ? row->depth + k : nullptr};
       for (int i = 0; i < d.count; ++i) {
         samplers[i] = contributions[d.first + i];
+        samplers[i].inside = false;  // clamped far away, not into the photo
         samplers[i].u = clamped(samplers[i].u, x, row->y);
         samplers[i].v = clamped(samplers[i].v, x, row->y);
       }

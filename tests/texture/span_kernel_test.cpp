@@ -114,6 +114,43 @@ TEST_P(VectorPath, GivesThePortablePathsPixels) {
   }
 }
 
+TEST_P(VectorPath, SamplersMarkedInsideGiveTheSamePixelsUnclamped) {
+  const span::Path path = GetParam();
+  if (path > span::FastestPath()) GTEST_SKIP() << "this CPU has no " << NameOf(path);
+  const cv::Size size(97, 61);
+  const std::vector<cv::Mat> photos = {testing::MakePhoto(size, 34), testing::MakePhoto(size, 35)};
+  Eigen::MatrixX2d points(3, 2);
+  points << 0, 0, 96, 0, 0, 60;
+  const TextureSource source(photos, {points, points}, {{0, 1, 2}});
+  std::mt19937 rng(6);
+  // Over the rows' 40 pixels and the 15 past their ends the positions stay in
+  // [1.7, 88] x [1.7, 58.3]: a texel or more inside, as `inside` asks.
+  std::uniform_real_distribution<double> u_start(25, 70), v_start(20, 40), step(-0.3, 0.3);
+  std::uniform_int_distribution<int> start(0, kWidth - 1), photos_used(1, 2);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<span::Sampler> samplers(photos_used(rng));
+    for (size_t i = 0; i < samplers.size(); ++i) {
+      span::Sampler& s = samplers[i];
+      s = SamplerOf(source, static_cast<int>(i));
+      s.u = {step(rng), step(rng), u_start(rng)};
+      s.v = {step(rng), step(rng), v_start(rng)};
+      s.weight = static_cast<int16_t>((1 << span::kWeightBits) / samplers.size());
+    }
+    if (samplers.size() == 2) samplers[1].weight = (1 << span::kWeightBits) - samplers[0].weight;
+    std::vector<std::pair<int, int>> spans;
+    for (int y = 0; y < kHeight; ++y) {
+      const int a = start(rng), b = start(rng);
+      spans.emplace_back(std::min(a, b), std::max(a, b) + 1);
+    }
+    const span::Plane depth{0, 0, 0};
+    const Drawn clamped = Draw(span::Path::kPortable, spans, samplers, false, depth);
+    for (span::Sampler& s : samplers) s.inside = true;
+    const Drawn unclamped = Draw(path, spans, samplers, false, depth);
+    ASSERT_EQ(unclamped.coverage, clamped.coverage) << "trial " << trial;
+    ASSERT_EQ(unclamped.colour, clamped.colour) << "trial " << trial;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(SpanKernel, VectorPath,
                          ::testing::Values(span::Path::kAvx2, span::Path::kAvx512),
                          [](const auto& info) { return NameOf(info.param); });
