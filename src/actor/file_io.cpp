@@ -74,7 +74,11 @@ void WriteOutputFile(const std::string& path, const std::string& bytes) {
 }
 
 void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
-  WriteOutputFile(path, EncodeImage(image, path));
+  const std::string format = OutputImageFormat(path);
+  if (format.empty()) {
+    throw InputError(FileLoc{path}, "cannot write images of this type; give a .png or .jpg name");
+  }
+  WriteOutputFile(path, EncodeImage(image, format));
 }
 
 }  // namespace omokage

@@ -19,8 +19,8 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes);
 /// (util/output_guard.h), else WriteFileAtomically.
 void WriteOutputFile(const std::string& path, const std::string& bytes);
 
-/// Writes a command's output `image` (8-bit BGR or grey) so, as PNG or JPEG by `path`'s
-/// extension (util/image_file.h).
+/// Writes a command's output `image` (8-bit BGR or grey) so, as PNG or JPEG by
+/// OutputImageFormat(path) (util/image_file.h): InputError when it names neither.
 void WriteImageAtomically(const std::string& path, const cv::Mat& image);
 
 }  // namespace omokage

@@ -42,8 +42,7 @@ int RunActorSheet(const Args& args) {
   }
   const auto output = parsed.Get("output");
   if (!output) throw InputError("actor sheet: -o SHEET.png is missing");
-  const std::string ext = std::filesystem::path(*output).extension().string();
-  if (ext != ".png" && ext != ".PNG") {
+  if (OutputImageFormat(*output) != ".png") {
     throw InputError("actor sheet: -o wants a .png file name, got '" + *output + "'");
   }
   SheetOptions options;
@@ -58,7 +57,7 @@ int RunActorSheet(const Args& args) {
   }
   const Actor actor = LoadActor(manifest);
   const cv::Mat sheet = DrawReviewSheet(actor, options);
-  WriteOutputFile(*output, EncodeImage(sheet, ".png"));  // PNG whatever the name
+  WriteOutputFile(*output, EncodeImage(sheet, ".png"));
   std::cerr << "omokage: wrote " << *output << ": " << actor.views.size() << " photos, "
             << sheet.cols << "x" << sheet.rows << "\n";
   return 0;

@@ -45,8 +45,7 @@ constexpr const char* kUsage =
 std::string EncodePng(const cv::Mat& image) { return EncodeImage(image, ".png"); }
 
 void CheckPngPath(const std::string& option, const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext != ".png" && ext != ".PNG") {
+  if (OutputImageFormat(path) != ".png") {
     throw InputError(option + " '" + path + "' must name a .png file");
   }
 }

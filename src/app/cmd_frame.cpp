@@ -102,12 +102,13 @@ void SetTexture(const std::string& mode, const Actor& actor, FaceRequest& reques
   request.texture_expression = e;
 }
 
-// The image format comes from the extension; an unknown one is refused before the work.
+// The image format comes from the name; an unknown one is refused before the work.
 void CheckImageName(const std::string& path) {
-  if (IsImageFileName(path)) return;
-  throw InputError("-o " + path + ": unknown image type '" +
-                   std::filesystem::path(path).extension().string() +
-                   "'; end the name with .png or .jpg");
+  if (!OutputImageFormat(path).empty()) return;
+  const std::string type = std::filesystem::path(path).extension().string();
+  throw InputError("-o " + path + ": " +
+                   (type.empty() ? "no image type" : "unknown image type '" + type + "'") +
+                   "; end the name with .png or .jpg");
 }
 
 int Threads(const ParsedArgs& parsed) {

@@ -39,7 +39,7 @@ int RunStill(const Args& argv) {
   const auto output = args.Get("output");
   if (!output) throw InputError("still needs -o OUT.png, the image to write");
   CheckOutputPath(*output);
-  if (!IsImageFileName(*output)) {
+  if (OutputImageFormat(*output).empty()) {
     throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png or .jpg "
                                        "name");
   }

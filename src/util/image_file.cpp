@@ -230,6 +230,13 @@ bool IsImageFileName(const std::string& path) {
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
+std::string OutputImageFormat(const std::string& path) {
+  if (IsImageFileName(path)) return LowerExtension(path);
+  if (IsSpecialFile(path)) return ".png";
+  const std::string target = RenameTarget(path);
+  return IsImageFileName(target) ? LowerExtension(target) : "";
+}
+
 std::string EncodeImage(const cv::Mat& image, const std::string& path) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1)) {
     throw Failure("cannot encode " + path + ": only 8-bit colour or grey pictures are written");

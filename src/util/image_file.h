@@ -19,6 +19,12 @@ cv::Mat DecodeImage(const std::string& bytes);
 /// Whether EncodeImage knows the format `path` names: .png, .jpg or .jpeg (any case).
 bool IsImageFileName(const std::string& path);
 
+/// The format a command writes its picture to `path` in, as EncodeImage takes it:
+/// ".png", ".jpg" or ".jpeg" by the name (any case); for a name without one of those, a
+/// device or pipe (a FIFO, /dev/stdout into a pipe) is ".png" and a symbolic link goes
+/// by its target's name (/dev/stdout redirected to out.jpg is ".jpg"). Empty otherwise.
+std::string OutputImageFormat(const std::string& path);
+
 /// The bytes of 8-bit BGR or grey `image` in the format `path`'s extension names (or
 /// `path` itself, such as ".png"); JPEG at quality 95, 4:4:4. Failure for other images
 /// or extensions.

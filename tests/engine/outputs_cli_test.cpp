@@ -131,6 +131,34 @@ TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
   EXPECT_TRUE(S_ISCHR(info.st_mode));
 }
 
+// -o /dev/stdout: into a pipe the picture is a PNG; redirected to a file, the file's
+// name says the type. A name that says none is refused before the work.
+TEST_F(OutputsCli, StdoutTakesAPictureThroughAPipeOrARedirect) {
+  const std::string piped = Path("piped"), redirected = Path("redirected.jpg");
+  for (const std::string& command :
+       {"OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout | cat > " + Quoted(piped),
+        "OMOKAGE still " + Quoted(Path("t.yaml")) + " --time 0 -o /dev/stdout | cat > " +
+            Quoted(piped),
+        "OMOKAGE actor synth --truth --yaw 5 --size 64 -o /dev/stdout | cat > " + Quoted(piped)}) {
+    fs::remove(piped);
+    const Result r = Shell(command);
+    EXPECT_EQ(r.status, 0) << command << ": " << r.err;
+    EXPECT_EQ(Bytes(piped).substr(0, 8), "\x89PNG\r\n\x1a\n") << command;
+    EXPECT_FALSE(omokage::ReadImageFile(piped).empty()) << command;
+  }
+  const Result r =
+      Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " + Quoted(redirected));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(Bytes(redirected).substr(0, 2), "\xff\xd8") << "a JPEG";
+  EXPECT_EQ(omokage::ReadImageFile(redirected).size(), cv::Size(128, 128));
+  const Result untyped =
+      Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " + Quoted(Path("untyped")));
+  EXPECT_EQ(untyped.status, 2);
+  EXPECT_NE(untyped.err.find("no image type"), std::string::npos) << untyped.err;
+  EXPECT_EQ(Bytes(Path("untyped")), "");
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+}
+
 TEST_F(OutputsCli, ALinkStaysALinkAndItsTargetIsWritten) {
   fs::create_symlink("linked.png", Path("link.png"));  // dangling until written
   EXPECT_EQ(Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o " + Quoted(Path("link.png"))).status,

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -186,6 +187,25 @@ TEST(ImageFile, ReadsFilesAndRefusesMissingOnes) {
   EXPECT_EQ(cv::norm(ReadImageFile((dir / "a.png").string()), image, cv::NORM_INF), 0);
   EXPECT_TRUE(ReadImageFile((dir / "missing.png").string()).empty());
   EXPECT_TRUE(ReadImageFile(dir.string()).empty()) << "a folder";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ImageFile, AnOutputsFormatComesFromItsNameOrWhatItIs) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("omokage_format_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(OutputImageFormat("out.PNG"), ".png");
+  EXPECT_EQ(OutputImageFormat("x/out.jpeg"), ".jpeg");
+  EXPECT_EQ(OutputImageFormat((dir / "untyped").string()), "");
+  EXPECT_EQ(OutputImageFormat((dir / "out.tif").string()), "");
+  EXPECT_EQ(OutputImageFormat("/dev/null"), ".png") << "a device";
+  const std::string fifo = (dir / "pipe").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_EQ(OutputImageFormat(fifo), ".png");
+  std::filesystem::create_symlink("target.jpg", dir / "link");  // dangling until written
+  EXPECT_EQ(OutputImageFormat((dir / "link").string()), ".jpg");
+  std::filesystem::create_symlink("target", dir / "untyped-link");
+  EXPECT_EQ(OutputImageFormat((dir / "untyped-link").string()), "");
   std::filesystem::remove_all(dir);
 }
 
