@@ -24,13 +24,14 @@ inline void Bilinear(const Sampler& s, int32_t u, int32_t v, int32_t out[4]) {
   const int32_t fx = (u >> kFractionShift) & kFractionMask;
   const int32_t fy = ((v >> kFractionShift) & kFractionMask) << 8;
   const uint8_t* top = s.texels + static_cast<ptrdiff_t>(v >> kPositionBits) * s.stride +
-                       static_cast<ptrdiff_t>(u >> kPositionBits) * 4;
+                       static_cast<ptrdiff_t>(u >> kPositionBits) * 3;
   const uint8_t* bottom = top + s.stride;
-  for (int c = 0; c < 4; ++c) {
-    const int32_t h0 = (top[c] << 7) + (top[4 + c] - top[c]) * fx;
-    const int32_t h1 = (bottom[c] << 7) + (bottom[4 + c] - bottom[c]) * fx;
+  for (int c = 0; c < 3; ++c) {
+    const int32_t h0 = (top[c] << 7) + (top[3 + c] - top[c]) * fx;
+    const int32_t h1 = (bottom[c] << 7) + (bottom[3 + c] - bottom[c]) * fx;
     out[c] = h0 + (((h1 - h0) * fy + (1 << 14)) >> 15);
   }
+  out[3] = 0;
 }
 
 // One row's samplers: the position of its first pixel and the step.

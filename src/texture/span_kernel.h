@@ -14,10 +14,12 @@ inline constexpr int kWeightBits = 15;  ///< blend weights: 1 << 15 is the whole
 /// At most this many photos per triangle (so the 16-bit sum of their shares cannot
 /// overflow).
 inline constexpr int kMaxSamplers = 64;
-/// The texels extend this far beyond the photo (replicated), for the right and lower
-/// neighbours of a bilinear sample at the last pixel.
+/// Texels are 3 bytes (B, G, R). They extend this far beyond the photo (replicated),
+/// for the right and lower neighbours of a bilinear sample at the last pixel; the second
+/// row below is there for the vector paths, which read a texel and its right neighbour
+/// as 8 bytes (2 bytes more) and so reach past the end of the lower neighbours' row.
 inline constexpr int kTexelPaddingRight = 1;
-inline constexpr int kTexelPaddingBelow = 1;
+inline constexpr int kTexelPaddingBelow = 2;
 
 /// f(x, y) = a x + b y + c over output pixel centres.
 struct Plane {
@@ -26,7 +28,7 @@ struct Plane {
 
 /// One photo's samples over a triangle.
 struct Sampler {
-  const uint8_t* texels;  ///< TextureSource::texels: 4-byte texels, padded right and below
+  const uint8_t* texels;  ///< TextureSource::texels: 3-byte texels, padded right and below
   int32_t stride;         ///< bytes from one texel row to the next
   int32_t max_u, max_v;   ///< (width - 1) << 16, (height - 1) << 16: positions are clamped
   Plane u, v;             ///< source position (pixels) of an output pixel centre
@@ -55,8 +57,8 @@ Path FastestPath();
 /// then takes z), z = float(depth_plane at x0) + (x - x0) * float(depth_plane.a); a
 /// passing pixel gets coverage 255 and the average of the samplers' bilinear samples:
 /// a lone sampler's sample rounded, or the sum of sample * weight >> 15 (rounded) over
-/// two or more, whose weights sum to 1 << 15. The caller keeps the source positions
-/// (in 16.16) of every pixel within int32. Takes the fastest path.
+/// two or more, whose weights sum to 1 << 15 (its fourth byte is 0). The caller keeps
+/// the source positions (in 16.16) of every pixel within int32. Takes the fastest path.
 void DrawRows(const Row* rows, int row_count, const Sampler* samplers, int count,
               const Plane& depth_plane);
 

@@ -37,7 +37,7 @@ OMOKAGE_AVX2 Fractions8 FractionsOf(__m256i u, __m256i v) {
           _mm256_permutevar8x32_epi32(wy2, lo), _mm256_permutevar8x32_epi32(wy2, hi)};
 }
 
-// Texel pairs interleaved per channel (B0 B1 G0 G1 R0 R1 X0 X1), minus 128 each: then
+// Texel pairs interleaved per channel (B0 B1 G0 G1 R0 R1 0 0), minus 128 each: then
 // _mm256_maddubs_epi16 with the weight pairs (128 - fx, fx) gives the horizontal blend
 // << 7, minus 128 << 7 (the offset cancels in the vertical difference and is added back).
 OMOKAGE_AVX2 __m256i Signed(__m256i interleaved) {
@@ -49,7 +49,10 @@ OMOKAGE_AVX2 __m256i Vertical(__m256i top, __m256i bottom, __m256i wy) {
   return _mm256_add_epi16(s, _mm256_set1_epi16(128 << 7));
 }
 
-// A texel and its right neighbour.
+// Texel columns x as byte offsets in their row (3 bytes a texel).
+OMOKAGE_AVX2 __m256i ColumnBytes(__m256i x) { return _mm256_add_epi32(x, _mm256_slli_epi32(x, 1)); }
+
+// A texel and its right neighbour (and two bytes beyond).
 OMOKAGE_AVX2 __m128i LoadPair(const uint8_t* at) {
   return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(at));
 }
@@ -62,8 +65,9 @@ OMOKAGE_AVX2 __m256i LoadPairs4(const uint8_t* row, const uint64_t* offsets) {
   const __m128i second = _mm_unpacklo_epi64(LoadPair(AtLowHalf(row, offsets[1])),
                                             LoadPair(AtHighHalf(row, offsets[1])));
   const __m256i pairs = _mm256_inserti128_si256(_mm256_castsi128_si256(first), second, 1);
-  const __m256i interleave = _mm256_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15,
-                                              0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15);
+  const __m256i interleave =
+      _mm256_setr_epi8(0, 3, 1, 4, 2, 5, -1, -1, 8, 11, 9, 12, 10, 13, -1, -1, 0, 3, 1, 4, 2, 5, -1,
+                       -1, 8, 11, 9, 12, 10, 13, -1, -1);
   return Signed(_mm256_shuffle_epi8(pairs, interleave));
 }
 
@@ -77,7 +81,7 @@ OMOKAGE_AVX2 Samples8 Bilinear8(const Sampler& s, __m256i u, __m256i v, bool fou
   _mm256_store_si256(reinterpret_cast<__m256i*>(offsets),
                      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(v, kPositionBits),
                                                          _mm256_set1_epi32(s.stride)),
-                                      _mm256_slli_epi32(_mm256_srli_epi32(u, kPositionBits), 2)));
+                                      ColumnBytes(_mm256_srli_epi32(u, kPositionBits))));
   const uint8_t* top = s.texels;
   const uint8_t* bottom = s.texels + s.stride;
   Samples8 out;

@@ -32,11 +32,12 @@ OMOKAGE_AVX512 __m512i PerPixelHi(__m512i lanes) {
       _mm512_setr_epi32(8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14, 15, 15), lanes);
 }
 
-// Gathered texel pairs (B0 G0 R0 X0 B1 G1 R1 X1 per pixel), interleaved per channel and
-// minus 128 each (see the AVX2 path's Signed).
+// Gathered texel pairs (B0 G0 R0 B1 G1 R1 and two bytes beyond, per pixel), interleaved
+// per channel with zeros for the fourth (B0 B1 G0 G1 R0 R1 0 0), minus 128 each (see the
+// AVX2 path's Signed).
 OMOKAGE_AVX512 __m512i Interleaved(__m512i pairs) {
   const __m512i interleave =
-      _mm512_broadcast_i32x4(_mm_setr_epi8(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15));
+      _mm512_broadcast_i32x4(_mm_setr_epi8(0, 3, 1, 4, 2, 5, -1, -1, 8, 11, 9, 12, 10, 13, -1, -1));
   return _mm512_xor_si512(_mm512_shuffle_epi8(pairs, interleave), _mm512_set1_epi8(-128));
 }
 
@@ -52,6 +53,11 @@ OMOKAGE_AVX512 __m512i LoadPairs8(const uint8_t* row, const uint64_t* offsets) {
   const __m256i low = _mm256_inserti128_si256(_mm256_castsi128_si256(two(0)), two(1), 1);
   const __m256i high = _mm256_inserti128_si256(_mm256_castsi128_si256(two(2)), two(3), 1);
   return _mm512_inserti64x4(_mm512_castsi256_si512(low), high, 1);
+}
+
+// Texel columns x as byte offsets in their row (3 bytes a texel).
+OMOKAGE_AVX512 __m512i ColumnBytes(__m512i x) {
+  return _mm512_add_epi32(x, _mm512_slli_epi32(x, 1));
 }
 
 // Eight pixels' bilinear samples from the texel pairs at `offsets[0..3]` (see LoadPairs8) in rows
@@ -85,7 +91,7 @@ OMOKAGE_AVX512 Samples16 Bilinear16(const Sampler& s, __m512i u, __m512i v, bool
   _mm512_store_si512(offsets,
                      _mm512_add_epi32(_mm512_mullo_epi32(_mm512_srli_epi32(v, kPositionBits),
                                                          _mm512_set1_epi32(s.stride)),
-                                      _mm512_slli_epi32(_mm512_srli_epi32(u, kPositionBits), 2)));
+                                      ColumnBytes(_mm512_srli_epi32(u, kPositionBits))));
   Samples16 out;
   out.lo = Bilinear8(s.texels, s.stride, offsets, PerPixelLo(wx2), PerPixelLo(wy2));
   out.hi = eight ? _mm512_setzero_si512()

@@ -54,16 +54,16 @@ constexpr int kSmallestLevelSide = 8;
 // Plain loops below: they run once per photo, and OpenCV's would first start its
 // thread pool.
 
-// The photo as padded 4-byte texels, in one pass.
+// The photo as padded texels, in one pass.
 cv::Mat TexelsOf(const cv::Mat& image) {
   const int w = image.cols, h = image.rows;
-  cv::Mat texels(h + span::kTexelPaddingBelow, w + span::kTexelPaddingRight, CV_8UC4);
+  cv::Mat texels(h + span::kTexelPaddingBelow, w + span::kTexelPaddingRight, CV_8UC3);
   for (int y = 0; y < texels.rows; ++y) {
     const uint8_t* in = image.ptr<uint8_t>(std::min(y, h - 1));
     uint8_t* out = texels.ptr<uint8_t>(y);
     for (int x = 0; x < texels.cols; ++x) {
       const uint8_t* p = in + 3 * std::min(x, w - 1);
-      out[4 * x] = p[0], out[4 * x + 1] = p[1], out[4 * x + 2] = p[2], out[4 * x + 3] = 0;
+      out[3 * x] = p[0], out[3 * x + 1] = p[1], out[3 * x + 2] = p[2];
     }
   }
   return texels;
@@ -73,16 +73,16 @@ cv::Mat TexelsOf(const cv::Mat& image) {
 // pairs with its replicated padding), padded again.
 cv::Mat HalfOf(const cv::Mat& texels, cv::Size size, cv::Size half) {
   cv::Mat out(half.height + span::kTexelPaddingBelow, half.width + span::kTexelPaddingRight,
-              CV_8UC4);
+              CV_8UC3);
   for (int y = 0; y < out.rows; ++y) {
     const int y0 = std::min(2 * y, size.height - 1), y1 = std::min(2 * y + 1, size.height);
     const uint8_t* top = texels.ptr<uint8_t>(y0);
     const uint8_t* bottom = texels.ptr<uint8_t>(y1);
     uint8_t* row = out.ptr<uint8_t>(y);
     for (int x = 0; x < out.cols; ++x) {
-      const int x0 = 4 * std::min(2 * x, size.width - 1), x1 = 4 * std::min(2 * x + 1, size.width);
-      for (int c = 0; c < 4; ++c) {
-        row[4 * x + c] = static_cast<uint8_t>(
+      const int x0 = 3 * std::min(2 * x, size.width - 1), x1 = 3 * std::min(2 * x + 1, size.width);
+      for (int c = 0; c < 3; ++c) {
+        row[3 * x + c] = static_cast<uint8_t>(
             (top[x0 + c] + top[x1 + c] + bottom[x0 + c] + bottom[x1 + c] + 2) >> 2);
       }
     }

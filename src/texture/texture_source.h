@@ -33,9 +33,10 @@ class TextureSource {
   /// much smaller than a photo shows it samples a smaller level: smooth instead of
   /// aliased, and fewer texels to read.
   int level_count(int view) const { return static_cast<int>(level_sizes_[view].size()); }
-  /// Level `level` of photo `view` as 4-byte texels (B, G, R, unused: one 32-bit load per
-  /// texel), CV_8UC4, with replicated rows below and columns at the right
-  /// (span_kernel.h: a bilinear sample at the last pixel reads its neighbours).
+  /// Level `level` of photo `view` as 3-byte texels (B, G, R), CV_8UC3, with replicated
+  /// rows below and columns at the right (span_kernel.h: a bilinear sample at the last
+  /// pixel reads its neighbours). Three bytes, not four: a face drawn from large photos
+  /// waits on memory, and reads a quarter less.
   /// A photo's levels are made when first asked for (thread-safe): a render that never
   /// uses a photo never pays for them.
   const cv::Mat& texels(int view, int level = 0) const { return LevelsOf(view)[level]; }

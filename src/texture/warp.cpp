@@ -326,7 +326,7 @@ void ColumnsWithin(const DrawTriangle& d, double y0, double y1, double& x0, doub
 __attribute__((always_inline)) inline void PrefetchTriangle(
     const DrawTriangle& d, const std::vector<Contribution>& contributions, int row_begin,
     int row_end) {
-  constexpr int kTexelsPerLine = 16;  // 64-byte lines of 4-byte texels
+  constexpr int kTexelsPerLine = 21;  // 64-byte lines of 3-byte texels
   const double y0 = std::max<double>(row_begin, d.top.y());
   const double y1 = std::min<double>(row_end, d.bottom.y());
   double x0, x1;
@@ -347,7 +347,7 @@ __attribute__((always_inline)) inline void PrefetchTriangle(
     for (int v = v0; v <= v1; ++v) {
       const uint8_t* line = c.texels + static_cast<ptrdiff_t>(v) * c.stride;
       for (int u = u0; u < u1 + kTexelsPerLine; u += kTexelsPerLine) {
-        __builtin_prefetch(line + 4 * static_cast<ptrdiff_t>(std::min(u, u1 + 1)), 0, 2);
+        __builtin_prefetch(line + 3 * static_cast<ptrdiff_t>(std::min(u, u1 + 1)), 0, 2);
       }
     }
   }
