@@ -17,10 +17,20 @@ endif()
 
 option(OMOKAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMOKAGE_BENCHMARKS "Build the benchmark executables" ON)
+option(OMOKAGE_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(OMOKAGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OMOKAGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OMOKAGE_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer in every library; the harnesses add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -37,6 +47,11 @@ pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
 # a stage may use only the stages listed before it here.
 #   see src/CMakeLists.txt for the stages and their order
 add_subdirectory(src)
+
+if(OMOKAGE_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 enable_testing()
 add_subdirectory(tests)

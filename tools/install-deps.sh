@@ -16,6 +16,7 @@ packages=(
   python3-skimage                       # tests: its astronaut.png is a real face photo for detection
   libespeak-ng-dev espeak-ng-data       # speech synthesis with phoneme events
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  clang libclang-rt-14-dev              # fuzzing: libFuzzer (tools/fuzz.sh)
 )
 
 missing=()

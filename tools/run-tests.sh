@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what it needs, builds, runs every test in parallel,
 # first in the normal build, then in an AddressSanitizer + UndefinedBehaviorSanitizer
-# build. --quick runs the normal build only, --sanitize the sanitizer build only.
+# build, then fuzzes every file reader for a short time (tools/fuzz.sh). --quick runs
+# the normal build only, --sanitize the sanitizer build only, --fuzz the fuzzing only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,8 +14,9 @@ run_suite() {
 }
 
 case "${1:-}" in
-  "") run_suite && run_suite --sanitize ;;
+  "") run_suite && run_suite --sanitize && bash tools/fuzz.sh 20 ;;
   --quick) run_suite ;;
   --sanitize) run_suite --sanitize ;;
-  *) echo "usage: tools/run-tests.sh [--quick|--sanitize]" >&2; exit 2 ;;
+  --fuzz) bash tools/fuzz.sh 20 ;;
+  *) echo "usage: tools/run-tests.sh [--quick|--sanitize|--fuzz]" >&2; exit 2 ;;
 esac

@@ -8,6 +8,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "util/error.h"
+#include "util/printable.h"
 
 namespace omokage {
 namespace {
@@ -125,7 +126,8 @@ int main(int argc, char** argv) {
     std::cerr << "omokage: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "omokage: error: " << e.what() << "\n";
+    // Not an InputError: a library's message may carry input bytes or several lines.
+    std::cerr << "omokage: error: " << omokage::Printable(e.what()) << "\n";
     return 1;
   }
 }

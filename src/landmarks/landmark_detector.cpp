@@ -19,6 +19,21 @@ struct LandmarkDetector::Impl {
   mutable dlib::shape_predictor predictor;
 };
 
+namespace {
+
+// dlib's serialization errors span several lines (the error, then its context); the
+// first says what went wrong, and the contract's errors are one line.
+std::string FirstLine(const std::string& text) {
+  const size_t start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos) return "no reason given";
+  const size_t end = text.find_first_of("\r\n", start);
+  std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+  return line;
+}
+
+}  // namespace
+
 LandmarkDetector::LandmarkDetector(const std::string& model_path) : impl_(new Impl) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(model_path, ec)) {
@@ -29,7 +44,7 @@ LandmarkDetector::LandmarkDetector(const std::string& model_path) : impl_(new Im
     dlib::deserialize(model_path) >> impl_->predictor;
   } catch (const std::exception& e) {
     throw InputError(FileLoc{model_path},
-                     std::string("not a dlib shape predictor (") + e.what() +
+                     "not a dlib shape predictor (" + FirstLine(e.what()) +
                          "); reinstall it with 'apt-get install --reinstall libdlib-data'");
   }
   if (impl_->predictor.num_parts() != kIbugPointCount) {

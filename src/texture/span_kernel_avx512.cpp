@@ -5,7 +5,9 @@
 
 // GCC 12's AVX-512 headers start vectors as `__m512i __Y = __Y;` and then warn of it
 // (GCC bug 105593, fixed in 13); it must be off before the headers are read.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include "texture/span_kernel_paths.h"
 

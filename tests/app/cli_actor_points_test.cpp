@@ -151,6 +151,7 @@ TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {
   testing::WriteText(dir / "text.png", "not a picture\n");
   WriteImageAtomically(dir / "wall.png", cv::Mat(300, 300, CV_8UC3, cv::Scalar(200, 180, 160)));
   fs::create_directory(dir / "folder.png");
+  testing::WriteText(dir / "garbage.dat", std::string(4096, 'x'));
   const std::string out = dir / "out.pts";
   struct Case {
     std::vector<std::string> args;
@@ -171,6 +172,8 @@ TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {
       {{dir / "photo.png", dir / "wall.png", "-o", out}, "give exactly one photo"},
       {{dir / "photo.png", "--ibug", "-o", out}, "unknown option '--ibug'"},
       {{dir / "photo.png", "--model", dir / "none.dat", "-o", out}, "apt-get install libdlib-data"},
+      // dlib explains a bad model in several lines; the error stays one.
+      {{dir / "photo.png", "--model", dir / "garbage.dat", "-o", out}, "not a dlib shape predictor"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"actor", "points"};
