@@ -1,5 +1,5 @@
 // omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
-//                [--preset P] [--quiet]
+//                [--preset P] [--data FILE [--truth]] [--quiet]
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <utility>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/turned_away.h"
@@ -27,7 +29,7 @@ namespace {
 
 const char kUsage[] =
     "usage: omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N]\n"
-    "                      [--crf N] [--preset P] [--quiet]\n\n"
+    "                      [--crf N] [--preset P] [--data FILE [--truth]] [--quiet]\n\n"
     "Renders a timeline to an MP4 (H.264, yuv420p, faststart).\n"
     "  -o OUT.mp4     output file (default: the timeline's `output:`, else TIMELINE.mp4)\n"
     "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
@@ -38,6 +40,10 @@ const char kUsage[] =
     "  --threads N    synthesis threads (default: one per core)\n"
     "  --crf N        libx264 quality 0..51, lower is better (default: the timeline's, else 18)\n"
     "  --preset P     libx264 preset, ultrafast..placebo (default: the timeline's, else medium)\n"
+    "  --data FILE    also write what every frame shows, one row a frame: pose, expression\n"
+    "                 weights, speech and phoneme, every feature point in output pixels\n"
+    "                 and whether the frame shows it (FILE.jsonl: JSON Lines, FILE.csv)\n"
+    "  --truth        with --data on builtin:synthetic: the true projections of its points\n"
     "  --quiet        no progress on stderr\n"
     "Ctrl-C stops the render and leaves no output file (exit status 130).\n";
 
@@ -122,6 +128,30 @@ void CheckMemoryFits(const RenderJob& job, const std::string& timeline_file) {
   throw InputError(FileLoc{timeline_file}, text);
 }
 
+// --data names its file by kind; --truth only adds to it. Checked before any frame is
+// made, so a bad name costs no render.
+void CheckDataOutput(const std::optional<std::string>& data, bool truth,
+                     const std::string& video, const Timeline& timeline) {
+  if (!data) {
+    if (truth) throw InputError("--truth adds true points to --data FILE; give --data too");
+    return;
+  }
+  if (truth && timeline.actor != "builtin:synthetic") {
+    throw InputError(timeline.actor_loc,
+                     "--truth: true points exist only for the built-in synthetic actor "
+                     "(actor: builtin:synthetic); leave out --truth");
+  }
+  if (!IsFrameDataFileName(*data) && !IsSpecialFile(*data)) {
+    throw InputError(FileLoc{*data},
+                     "--data writes JSON Lines or CSV; give a name ending in .jsonl or .csv");
+  }
+  CheckOutputPath(*data);
+  std::error_code ec;
+  if (RenameTarget(*data) == RenameTarget(video) || std::filesystem::equivalent(*data, video, ec)) {
+    throw InputError(FileLoc{*data}, "--data and the video are the same file; give two names");
+  }
+}
+
 std::string DefaultOutput(const Timeline& t) {
   if (!t.output.empty()) return t.output;
   return std::filesystem::path(t.file).replace_extension(".mp4").string();
@@ -157,7 +187,8 @@ EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
 
 int RunRender(const Args& argv) {
   const ParsedArgs args =
-      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset"}, {"quiet", "help"});
+      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset", "data"},
+                {"quiet", "help", "truth"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -180,6 +211,8 @@ int RunRender(const Args& argv) {
     job.threads = *threads;
   }
   job.quiet = args.Has("quiet");
+  const std::optional<std::string> data = args.Get("data");
+  CheckDataOutput(data, args.Has("truth"), job.output, timeline);
   CheckMemoryFits(job, args.positional[0]);
   // The speech is spoken here, and the video's length depends on where it ends.
   const FrameRenderer frames(timeline);
@@ -188,7 +221,11 @@ int RunRender(const Args& argv) {
   for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
     Warn(args.positional[0] + ": " + warning);
   }
-  return RenderVideo(frames, job);
+  const int status = RenderVideo(frames, job);
+  if (status == 0 && data) {
+    WriteFrameData(frames, job.first_frame, job.end_frame, *data, args.Has("truth"));
+  }
+  return status;
 }
 
 }  // namespace omokage

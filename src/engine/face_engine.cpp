@@ -76,6 +76,27 @@ Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
   return out;
 }
 
+std::vector<bool> FaceEngine::PointsShown(const FaceRequest& request,
+                                          const Eigen::MatrixX2d& points) const {
+  const cv::Size canvas = CanvasOf(actor_, request);
+  const TriangleMesh& mesh = texture_.mesh();
+  std::vector<bool> on_mesh(points.rows(), false), faces_camera(points.rows(), false);
+  for (size_t t = 0; t < mesh.size(); ++t) {
+    const bool front = SignedTriangleArea2(points, mesh[t]) * texture_.front_sign(int(t)) > 0;
+    for (int i : mesh[t]) {
+      on_mesh[i] = true;
+      if (front) faces_camera[i] = true;
+    }
+  }
+  std::vector<bool> shown(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const double x = points(i, 0), y = points(i, 1);
+    const bool inside = x >= 0 && y >= 0 && x < canvas.width && y < canvas.height;
+    shown[i] = inside && (faces_camera[i] || !on_mesh[i]);
+  }
+  return shown;
+}
+
 Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   const int expressions = geometry_.expression_count();
   if (request.expression_weights.size() != expressions) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "actor/actor.h"
 #include "geometry/face_geometry.h"
@@ -66,6 +67,12 @@ class FaceEngine {
 
   /// The synthesized feature points in the output frame: #P by 2, pixels.
   Eigen::MatrixX2d Points(const FaceRequest& request) const;
+
+  /// Which of `points` (#P by 2, output pixels, as Points(request) gives them) the frame
+  /// shows: inside the canvas, and a vertex of a triangle that faces the camera there
+  /// (the triangles drawn; a point only on turned-away triangles is hidden). A point in
+  /// no triangle counts as shown when it is inside the canvas.
+  std::vector<bool> PointsShown(const FaceRequest& request, const Eigen::MatrixX2d& points) const;
 
   /// The texture weight of every photo for a request (#V, sums to 1), before per-triangle
   /// visibility; exposed for tests and diagnostics.

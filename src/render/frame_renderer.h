@@ -37,6 +37,8 @@ class FrameRenderer {
   /// saves a frame's worth of fresh memory and background fill per frame.
   cv::Mat Render(int index, int threads) const;
 
+  /// The timeline's speech (voice and phoneme timing), or null when it has none.
+  const SpeechTrack* speech() const { return speech_ ? &*speech_ : nullptr; }
   /// The voice of the timeline's speech lines, or null when it has none.
   const AudioTrack* audio() const { return speech_ ? &speech_->sound : nullptr; }
 

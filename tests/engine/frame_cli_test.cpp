@@ -36,7 +36,8 @@ Result RunOmokage(const std::string& args, bool prefixed = false) {
     std::fclose(f);
   }
   fs::remove(err);
-  return {WEXITSTATUS(raw), text};
+  // A crash has no exit status: -1 then, so that it never passes for one.
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
 }
 
 class FrameCli : public ::testing::Test {

@@ -1,0 +1,266 @@
+#include "render/frame_data.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "synthetic/head_render.h"
+#include "synthetic/synthetic_actor.h"
+#include "util/error.h"
+#include "util/output_guard.h"
+#include "util/temp_file.h"
+
+namespace omokage {
+namespace {
+
+std::string Lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+bool EndsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+bool IsCsv(const std::string& path) { return EndsWith(Lower(path), ".csv"); }
+
+// Ten significant digits: within 1e-6 px of the engine's double for any frame up to
+// 8192 pixels, and short enough for files of many frames.
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value == 0 ? 0.0 : value);  // no "-0"
+  return text;
+}
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+std::string CsvString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// The line spoken at `t` and its phoneme. The voice track holds one span per line, in
+// time order, so a line is being spoken while its span plays.
+void SpeechAt(const FrameRenderer& frames, double t, FrameData* data) {
+  const SpeechTrack* track = frames.speech();
+  if (track == nullptr) return;
+  std::vector<const SpeechLine*> lines;
+  for (const SpeechLine& line : frames.timeline().speech) lines.push_back(&line);
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const SpeechLine* a, const SpeechLine* b) { return a->time < b->time; });
+  const Sound& sound = track->sound;
+  if (lines.size() == sound.spans.size()) {
+    for (size_t i = 0; i < lines.size(); ++i) {
+      const double start = double(sound.spans[i].first) / sound.sample_rate;
+      const double end = start + double(sound.spans[i].samples.size()) / sound.sample_rate;
+      if (t >= start && t < end) data->speech = lines[i]->text;
+    }
+  }
+  const auto& phonemes = track->phonemes;
+  const auto after = std::upper_bound(phonemes.begin(), phonemes.end(), t,
+                                      [](double time, const PhonemeEvent& e) { return time < e.start; });
+  if (after != phonemes.begin() && t < std::prev(after)->end) data->phoneme = std::prev(after)->phoneme;
+}
+
+// The synthetic actor's true feature points for the frame, in output pixels: its 3D
+// points at the frame's pose and expression, projected as its photos are, then framed
+// as the engine frames the synthesized ones.
+Eigen::MatrixX2d TruePoints(const FrameRenderer& frames, const FaceRequest& request,
+                            const FrameState& state) {
+  const std::vector<std::string> truth_names = SyntheticExpressionNames();
+  const std::vector<std::string>& names = frames.sampler().expressions();
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(truth_names.size()));
+  for (size_t i = 0; i < names.size(); ++i) {
+    const auto it = std::find(truth_names.begin(), truth_names.end(), names[i]);
+    if (it != truth_names.end()) weights[it - truth_names.begin()] = state.expression_weights[i];
+  }
+  const int size = frames.engine().actor().views.at(0).image.cols;
+  Eigen::MatrixX2d points = synthetic::HeadViewPoints(state.pose, weights, size);
+  points *= request.scale;
+  points.rowwise() += request.offset.transpose();
+  return points;
+}
+
+void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_truth, bool csv,
+                 std::ostream& out) {
+  const VideoSettings& video = frames.timeline().video;
+  const std::vector<std::string>& names = frames.sampler().expressions();
+  const int count = frames.engine().geometry().point_count();
+  if (csv) {
+    out << "# format: " << kFrameDataFormat << ", " << video.width << "x" << video.height
+        << " at " << Number(video.fps) << " fps\n";
+    out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,speech,phoneme,"
+           "box_x0,box_y0,box_x1,box_y1";
+    for (const std::string& name : names) out << ",w_" << name;
+    for (int i = 0; i < count; ++i) out << ",p" << i << "_x,p" << i << "_y,p" << i << "_shown";
+    for (int i = 0; with_truth && i < count; ++i) out << ",t" << i << "_x,t" << i << "_y";
+    out << "\n";
+    return;
+  }
+  out << "{\"format\": " << JsonString(kFrameDataFormat) << ", \"width\": " << video.width
+      << ", \"height\": " << video.height << ", \"fps\": " << Number(video.fps)
+      << ", \"first_frame\": " << first << ", \"frames\": " << end - first
+      << ", \"point_count\": " << count << ", \"expressions\": [";
+  for (size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << JsonString(names[i]);
+  out << "], \"truth\": " << (with_truth ? "true" : "false") << "}\n";
+}
+
+// The box around the points the frame shows: x0, y0, x1, y1; empty when none is shown.
+std::vector<double> ShownBox(const FrameData& d) {
+  std::vector<double> box;
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    if (!d.shown[i]) continue;
+    if (box.empty()) box = {d.points(i, 0), d.points(i, 1), d.points(i, 0), d.points(i, 1)};
+    box[0] = std::min(box[0], d.points(i, 0));
+    box[1] = std::min(box[1], d.points(i, 1));
+    box[2] = std::max(box[2], d.points(i, 0));
+    box[3] = std::max(box[3], d.points(i, 1));
+  }
+  return box;
+}
+
+void WriteCsvRow(const FrameData& d, std::ostream& out) {
+  const Pose& p = d.state.pose;
+  out << d.frame << "," << Number(d.time) << "," << Number(p.yaw) << "," << Number(p.pitch) << ","
+      << Number(p.roll) << "," << Number(d.state.scale) << "," << Number(d.state.offset.x())
+      << "," << Number(d.state.offset.y()) << "," << CsvString(d.speech) << ","
+      << CsvString(d.phoneme);
+  const std::vector<double> box = ShownBox(d);
+  for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
+  for (Eigen::Index e = 0; e < d.state.expression_weights.size(); ++e) {
+    out << "," << Number(d.state.expression_weights[e]);
+  }
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    out << "," << Number(d.points(i, 0)) << "," << Number(d.points(i, 1)) << ","
+        << (d.shown[i] ? 1 : 0);
+  }
+  for (Eigen::Index i = 0; i < d.true_points.rows(); ++i) {
+    out << "," << Number(d.true_points(i, 0)) << "," << Number(d.true_points(i, 1));
+  }
+  out << "\n";
+}
+
+void WritePoints(const Eigen::MatrixX2d& points, std::ostream& out) {
+  out << "[";
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    out << (i ? ", [" : "[") << Number(points(i, 0)) << ", " << Number(points(i, 1)) << "]";
+  }
+  out << "]";
+}
+
+void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std::ostream& out) {
+  const Pose& p = d.state.pose;
+  out << "{\"frame\": " << d.frame << ", \"time\": " << Number(d.time)
+      << ", \"yaw\": " << Number(p.yaw) << ", \"pitch\": " << Number(p.pitch)
+      << ", \"roll\": " << Number(p.roll) << ", \"expression\": {";
+  for (size_t e = 0; e < names.size(); ++e) {
+    out << (e ? ", " : "") << JsonString(names[e]) << ": "
+        << Number(d.state.expression_weights[static_cast<Eigen::Index>(e)]);
+  }
+  out << "}, \"scale\": " << Number(d.state.scale) << ", \"offset\": [" << Number(d.state.offset.x())
+      << ", " << Number(d.state.offset.y()) << "], \"speech\": " << JsonString(d.speech)
+      << ", \"phoneme\": " << JsonString(d.phoneme) << ", \"box\": ";
+  const std::vector<double> box = ShownBox(d);
+  if (box.empty()) {
+    out << "null";
+  } else {
+    out << "[" << Number(box[0]) << ", " << Number(box[1]) << ", " << Number(box[2]) << ", "
+        << Number(box[3]) << "]";
+  }
+  out << ", \"points\": ";
+  WritePoints(d.points, out);
+  out << ", \"shown\": [";
+  for (size_t i = 0; i < d.shown.size(); ++i) out << (i ? ", " : "") << (d.shown[i] ? 1 : 0);
+  out << "]";
+  if (d.true_points.rows() > 0) {
+    out << ", \"true_points\": ";
+    WritePoints(d.true_points, out);
+  }
+  out << "}\n";
+}
+
+}  // namespace
+
+bool IsFrameDataFileName(const std::string& path) {
+  const std::string lower = Lower(path);
+  return EndsWith(lower, ".jsonl") || EndsWith(lower, ".csv");
+}
+
+FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth) {
+  if (with_truth && frames.timeline().actor != "builtin:synthetic") {
+    throw InputError(frames.timeline().actor_loc,
+                     "true points exist only for the built-in synthetic actor "
+                     "(actor: builtin:synthetic); leave out --truth");
+  }
+  FrameData d;
+  d.frame = frame;
+  d.time = frames.timeline().FrameTime(frame);
+  d.state = frames.StateAt(frame);
+  const FaceRequest request = frames.RequestAt(frame, 1);
+  d.points = frames.engine().Points(request);
+  d.shown = frames.engine().PointsShown(request, d.points);
+  SpeechAt(frames, d.time, &d);
+  if (with_truth) d.true_points = TruePoints(frames, request, d.state);
+  return d;
+}
+
+void WriteFrameData(const FrameRenderer& frames, int first, int end, const std::string& path,
+                    bool with_truth) {
+  if (!IsFrameDataFileName(path)) {
+    throw InputError("--data " + path + ": give a name ending in .jsonl (JSON Lines) or .csv");
+  }
+  CheckNotAnInput(path);
+  const bool csv = IsCsv(path);
+  const bool special = IsSpecialFile(path);
+  const std::string target = RenameTarget(path);
+  const std::filesystem::path destination(target);
+  const std::string dir =
+      destination.has_parent_path() ? destination.parent_path().string() : std::string(".");
+  const std::string written = special ? path : CreateTempFile(dir, destination.filename().string());
+  try {
+    std::ofstream out(written, std::ios::binary | std::ios::trunc);
+    WriteHeader(frames, first, end, with_truth, csv, out);
+    for (int frame = first; frame < end; ++frame) {
+      const FrameData d = FrameDataAt(frames, frame, with_truth);
+      if (csv) {
+        WriteCsvRow(d, out);
+      } else {
+        WriteJsonRow(d, frames.sampler().expressions(), out);
+      }
+    }
+    out.flush();
+    if (!out) throw Failure("cannot write " + path + " (disk full?)");
+  } catch (...) {
+    if (!special) RemoveTempFile(written);
+    throw;
+  }
+  if (special) return;
+  std::error_code ec;
+  std::filesystem::rename(written, target, ec);
+  if (ec) {
+    RemoveTempFile(written);
+    throw Failure("cannot write " + path + ": " + ec.message());
+  }
+  ForgetTempFile(written);
+}
+
+}  // namespace omokage
