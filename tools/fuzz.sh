@@ -38,6 +38,7 @@ fuzz_one() {
   # New inputs go to the scratch corpus (the first folder); the seeds are only read.
   if TMPDIR="$scratch/tmp-$h" \
     ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$PWD/tests/fuzz/lsan.supp" \
     "build-fuzz/tests/fuzz/fuzz_$h" "$corpus" "tests/fuzz/corpus/$h" \
     -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=16384 \
     -artifact_prefix="$findings/$h-" -print_final_stats=1 >"$log" 2>&1; then
