@@ -1,5 +1,5 @@
 // omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
-//                [--preset P] [--data FILE [--truth]] [--quiet]
+//                [--preset P] [--data FILE [--truth]] [--subtitles FILE] [--quiet]
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,9 +14,11 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "actor/file_io.h"
 #include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
+#include "render/subtitles.h"
 #include "render/turned_away.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
@@ -29,7 +31,8 @@ namespace {
 
 const char kUsage[] =
     "usage: omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N]\n"
-    "                      [--crf N] [--preset P] [--data FILE [--truth]] [--quiet]\n\n"
+    "                      [--crf N] [--preset P] [--data FILE [--truth]]\n"
+    "                      [--subtitles FILE] [--quiet]\n\n"
     "Renders a timeline to an MP4 (H.264, yuv420p, faststart).\n"
     "  -o OUT.mp4     output file (default: the timeline's `output:`, else TIMELINE.mp4)\n"
     "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
@@ -44,6 +47,8 @@ const char kUsage[] =
     "                 weights, speech and phoneme, every feature point in output pixels\n"
     "                 and whether the frame shows it (FILE.jsonl: JSON Lines, FILE.csv)\n"
     "  --truth        with --data on builtin:synthetic: the true projections of its points\n"
+    "  --subtitles FILE  the speech lines as subtitles, in the video's time (FILE.srt: SubRip,\n"
+    "                 FILE.vtt: WebVTT)\n"
     "  --quiet        no progress on stderr\n"
     "Ctrl-C stops the render and leaves no output file (exit status 130).\n";
 
@@ -128,27 +133,27 @@ void CheckMemoryFits(const RenderJob& job, const std::string& timeline_file) {
   throw InputError(FileLoc{timeline_file}, text);
 }
 
-// --data names its file by kind; --truth only adds to it. Checked before any frame is
-// made, so a bad name costs no render.
-void CheckDataOutput(const std::optional<std::string>& data, bool truth,
-                     const std::string& video, const Timeline& timeline) {
-  if (!data) {
-    if (truth) throw InputError("--truth adds true points to --data FILE; give --data too");
-    return;
+// A file written beside the video (--data, --subtitles): its kind by its name, never the
+// video itself. Checked before any frame is made, so a bad name costs no render.
+void CheckSideOutput(const std::string& path, const std::string& option, bool name_fits,
+                     const std::string& kinds, const std::string& video) {
+  if (!name_fits && !IsSpecialFile(path)) {
+    throw InputError(FileLoc{path}, option + " writes " + kinds);
   }
+  CheckOutputPath(path);
+  std::error_code ec;
+  if (RenameTarget(path) == RenameTarget(video) || std::filesystem::equivalent(path, video, ec)) {
+    throw InputError(FileLoc{path}, option + " and the video are the same file; give two names");
+  }
+}
+
+// --truth only adds to --data, and only the synthetic actor has a truth.
+void CheckTruth(const std::optional<std::string>& data, bool truth, const Timeline& timeline) {
+  if (truth && !data) throw InputError("--truth adds true points to --data FILE; give --data too");
   if (truth && timeline.actor != "builtin:synthetic") {
     throw InputError(timeline.actor_loc,
                      "--truth: true points exist only for the built-in synthetic actor "
                      "(actor: builtin:synthetic); leave out --truth");
-  }
-  if (!IsFrameDataFileName(*data) && !IsSpecialFile(*data)) {
-    throw InputError(FileLoc{*data},
-                     "--data writes JSON Lines or CSV; give a name ending in .jsonl or .csv");
-  }
-  CheckOutputPath(*data);
-  std::error_code ec;
-  if (RenameTarget(*data) == RenameTarget(video) || std::filesystem::equivalent(*data, video, ec)) {
-    throw InputError(FileLoc{*data}, "--data and the video are the same file; give two names");
   }
 }
 
@@ -187,7 +192,7 @@ EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
 
 int RunRender(const Args& argv) {
   const ParsedArgs args =
-      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset", "data"},
+      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset", "data", "subtitles"},
                 {"quiet", "help", "truth"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
@@ -211,8 +216,16 @@ int RunRender(const Args& argv) {
     job.threads = *threads;
   }
   job.quiet = args.Has("quiet");
-  const std::optional<std::string> data = args.Get("data");
-  CheckDataOutput(data, args.Has("truth"), job.output, timeline);
+  const std::optional<std::string> data = args.Get("data"), subtitles = args.Get("subtitles");
+  if (data) {
+    CheckSideOutput(*data, "--data", IsFrameDataFileName(*data),
+                    "JSON Lines or CSV; give a name ending in .jsonl or .csv", job.output);
+  }
+  if (subtitles) {
+    CheckSideOutput(*subtitles, "--subtitles", IsSubtitleFileName(*subtitles),
+                    "SubRip or WebVTT; give a name ending in .srt or .vtt", job.output);
+  }
+  CheckTruth(data, args.Has("truth"), timeline);
   CheckMemoryFits(job, args.positional[0]);
   // The speech is spoken here, and the video's length depends on where it ends.
   const FrameRenderer frames(timeline);
@@ -224,6 +237,11 @@ int RunRender(const Args& argv) {
   const int status = RenderVideo(frames, job);
   if (status == 0 && data) {
     WriteFrameData(frames, job.first_frame, job.end_frame, *data, args.Has("truth"));
+  }
+  if (status == 0 && subtitles) {
+    WriteFileAtomically(*subtitles, FormatSubtitles(SubtitleCues(frames, job.first_frame,
+                                                                 job.end_frame),
+                                                    *subtitles));
   }
   return status;
 }

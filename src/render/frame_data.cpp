@@ -7,25 +7,18 @@
 #include <fstream>
 #include <system_error>
 
+#include "render/subtitles.h"
 #include "synthetic/head_render.h"
 #include "synthetic/synthetic_actor.h"
 #include "util/error.h"
+#include "util/file_name.h"
 #include "util/output_guard.h"
 #include "util/temp_file.h"
 
 namespace omokage {
 namespace {
 
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-bool EndsWith(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
-bool IsCsv(const std::string& path) { return EndsWith(Lower(path), ".csv"); }
+bool IsCsv(const std::string& path) { return LowerExtension(path) == ".csv"; }
 
 // Ten significant digits: within 1e-6 px of the engine's double for any frame up to
 // 8192 pixels, and short enough for files of many frames.
@@ -58,22 +51,12 @@ std::string CsvString(const std::string& text) {
   return out + "\"";
 }
 
-// The line spoken at `t` and its phoneme. The voice track holds one span per line, in
-// time order, so a line is being spoken while its span plays.
+// The line heard at `t` and its phoneme.
 void SpeechAt(const FrameRenderer& frames, double t, FrameData* data) {
   const SpeechTrack* track = frames.speech();
   if (track == nullptr) return;
-  std::vector<const SpeechLine*> lines;
-  for (const SpeechLine& line : frames.timeline().speech) lines.push_back(&line);
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const SpeechLine* a, const SpeechLine* b) { return a->time < b->time; });
-  const Sound& sound = track->sound;
-  if (lines.size() == sound.spans.size()) {
-    for (size_t i = 0; i < lines.size(); ++i) {
-      const double start = double(sound.spans[i].first) / sound.sample_rate;
-      const double end = start + double(sound.spans[i].samples.size()) / sound.sample_rate;
-      if (t >= start && t < end) data->speech = lines[i]->text;
-    }
+  for (const SubtitleCue& line : SpokenLines(frames)) {
+    if (t >= line.start && t < line.end) data->speech = line.text;
   }
   const auto& phonemes = track->phonemes;
   const auto after = std::upper_bound(phonemes.begin(), phonemes.end(), t,
@@ -201,8 +184,8 @@ void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std
 }  // namespace
 
 bool IsFrameDataFileName(const std::string& path) {
-  const std::string lower = Lower(path);
-  return EndsWith(lower, ".jsonl") || EndsWith(lower, ".csv");
+  const std::string ext = LowerExtension(path);
+  return ext == ".jsonl" || ext == ".csv";
 }
 
 FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth) {

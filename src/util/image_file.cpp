@@ -15,21 +15,13 @@
 #include <vector>
 
 #include "util/error.h"
+#include "util/file_name.h"
 #include "util/input_file.h"
 #include "util/output_guard.h"
 
 namespace omokage {
 namespace {
 
-// The extension of a file name, or the name itself when it is only one (".png").
-std::string LowerExtension(const std::string& path) {
-  const std::filesystem::path name = std::filesystem::path(path).filename();
-  std::string ext = name.extension().empty() ? name.string() : name.extension().string();
-  if (ext.empty() || ext[0] != '.') return "";
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 // Larger pictures are refused before their pixels are allocated (a damaged or hostile
 // header can claim 65535 x 65535): 2^28 is 268 megapixels, beyond any camera's photo.

@@ -178,5 +178,41 @@ TEST_F(FrameDataCli, BadRequestsExitWith2BeforeRendering) {
   }
 }
 
+const char kTwoLines[] = R"(format: omokage-timeline/1
+actor: builtin:synthetic
+video: {width: 128, height: 128, fps: 10, preset: veryfast}
+keyframes:
+  - {time: 0, yaw: 0}
+speech:
+  - {time: 0.3, text: "First line.", voice: en}
+  - {time: 2.5, text: "Second <line>\n & more.", voice: en}
+)";
+
+TEST_F(FrameDataCli, SubtitlesAreTheSpokenLinesInTheVideosTime) {
+  const std::string timeline = Write("t.yaml", kTwoLines);
+  ASSERT_EQ(Run("render " + timeline + " -o " + Path("a.mp4") + " --subtitles " + Path("a.srt") +
+                " --quiet").status, 0);
+  ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --frames 20: --subtitles " +
+                Path("b.vtt") + " --quiet").status, 0);
+  const std::vector<std::string> srt = Lines(Path("a.srt"));
+  ASSERT_EQ(srt.size(), 8u);
+  EXPECT_EQ(srt[0], "1");
+  EXPECT_EQ(srt[1].substr(0, 17), "00:00:00,300 --> ");
+  EXPECT_EQ(srt[2], "First line.");
+  EXPECT_EQ(srt[4], "2");
+  EXPECT_EQ(srt[5].substr(0, 17), "00:00:02,500 --> ");
+  EXPECT_EQ(srt[6], "Second <line> & more.");
+  EXPECT_LT(srt[1].substr(17), srt[5].substr(0, 12));  // the first ends before the second
+  // The piece from frame 20 (2 s) holds only the second line, 0.5 s into it.
+  const std::vector<std::string> vtt = Lines(Path("b.vtt"));
+  ASSERT_EQ(vtt.size(), 5u);
+  EXPECT_EQ(vtt[0], "WEBVTT");
+  EXPECT_EQ(vtt[2].substr(0, 17), "00:00:00.500 --> ");
+  EXPECT_EQ(vtt[3], "Second &lt;line&gt; &amp; more.");
+  EXPECT_EQ(Run("render " + timeline + " -o " + Path("c.mp4") + " --subtitles " + Path("c.txt"))
+                .status, 2);
+  EXPECT_FALSE(std::filesystem::exists(Path("c.mp4")));
+}
+
 }  // namespace
 }  // namespace omokage
