@@ -1,4 +1,4 @@
-// omokage frame ACTOR.yaml POSE [EXPR] -o OUT.png [--size WxH] [--background COLOR|IMAGE]
+// omokage frame ACTOR.yaml POSE [EXPR] -o OUT.png [--size WxH] [--background COLOR|IMAGE|none]
 //                [--texture blend|nearest|EXPRESSION] [--threads N]
 #include <algorithm>
 #include <cctype>
@@ -35,8 +35,9 @@ constexpr char kUsage[] =
     "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
     "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
     "  --size WxH              canvas size (default: the actor's first photo's size)\n"
-    "  --background COLOR|IMAGE  black (default), white, grey, #RRGGBB, R,G,B, or an image\n"
-    "                          file (resized to the canvas), e.g. the sample photo\n"
+    "  --background COLOR|IMAGE|none  black (default), white, grey, #RRGGBB, R,G,B, an\n"
+    "                          image file (resized to the canvas), e.g. the sample photo, or\n"
+    "                          none: an RGBA PNG whose alpha is the person's matte\n"
     "  --texture MODE          blend (default): every photo by weight; nearest: the single\n"
     "                          closest photo; EXPRESSION: that expression's photos only\n"
     "  --threads N             rendering threads (default: the machine's cores, at most 8)\n";
@@ -142,7 +143,14 @@ int RunFrame(const Args& args) {
     const auto [w, h] = ParseSize("size", *size);
     request.canvas = cv::Size(w, h);
   }
-  if (const auto bg = parsed.Get("background")) request.background = ParseBackground(*bg);
+  const bool matte = parsed.Get("background") == "none";
+  if (matte && OutputImageFormat(*output) != ".png") {
+    throw InputError("-o " + *output + ": --background none makes an RGBA picture, and JPEG "
+                     "has no alpha; give a .png name");
+  }
+  if (const auto bg = parsed.Get("background"); bg && !matte) {
+    request.background = ParseBackground(*bg);
+  }
   request.threads = Threads(parsed);
 
   const Actor actor = LoadActor(ActorManifestPath(parsed.positional[0]));
@@ -155,9 +163,15 @@ int RunFrame(const Args& args) {
          " degrees from the camera, so the face looks away: the image shows at most its edge; "
          "give angles within 90 degrees of the camera");
   }
-  const cv::Mat image = engine.Render(request);
-
-  WriteImageAtomically(*output, image);
+  if (!matte) {
+    WriteImageAtomically(*output, engine.Render(request));
+    return 0;
+  }
+  const MattedFace face = engine.RenderMatted(request);  // over black: nothing behind
+  cv::Mat bgra;
+  const cv::Mat planes[] = {face.colour, face.matte};
+  cv::merge(planes, 2, bgra);
+  WriteImageAtomically(*output, bgra);
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N] [--crf N]
+// omokage render TIMELINE.yaml [-o OUT] [--frames A:B] [--threads N] [--crf N]
 //                [--preset P] [--quiet]
 #include <unistd.h>
 
@@ -20,26 +20,37 @@
 #include "util/error.h"
 #include "util/interrupt.h"
 #include "util/output_guard.h"
+#include "timeline/output_name.h"
 #include "video/output_file.h"
+#include "video/output_folder.h"
 
 namespace omokage {
 namespace {
 
 const char kUsage[] =
-    "usage: omokage render TIMELINE.yaml [-o OUT.mp4] [--frames A:B] [--threads N]\n"
+    "usage: omokage render TIMELINE.yaml [-o OUT] [--frames A:B] [--threads N]\n"
     "                      [--crf N] [--preset P] [--quiet]\n\n"
-    "Renders a timeline to an MP4 (H.264, yuv420p, faststart).\n"
-    "  -o OUT.mp4     output file (default: the timeline's `output:`, else TIMELINE.mp4)\n"
+    "Renders a timeline to a video, or to one picture per frame. The output's name says what:\n"
+    "  OUT.mp4        H.264, yuv420p, faststart; the voice as AAC\n"
+    "  OUT.mov        ProRes 4444 with alpha (the person's matte); the voice as AAC\n"
+    "  OUT.webm       VP9 with alpha (yuva420p); the voice as Opus\n"
+    "  DIR/%05d.png   one RGBA PNG per frame, numbered by the timeline's frames (%d, %0Nd);\n"
+    "                 DIR may be new (its parent must exist); no sound\n"
+    "The alpha is the person's matte; where it is 0 the colour is the timeline's background\n"
+    "(black with `background: none`). An MP4 has no alpha: `background: none` shows black.\n"
+    "  -o OUT         output (default: the timeline's `output:`, else TIMELINE.mp4)\n"
     "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
     "                 the piece's timestamps start at 0 and its voice is cut to the same\n"
     "                 frames, so pieces join without re-encoding:\n"
     "                 printf \"file '%%s'\\n\" part*.mp4 > list.txt\n"
     "                 ffmpeg -f concat -safe 0 -i list.txt -c copy whole.mp4\n"
     "  --threads N    synthesis threads (default: one per core)\n"
-    "  --crf N        libx264 quality 0..51, lower is better (default: the timeline's, else 18)\n"
-    "  --preset P     libx264 preset, ultrafast..placebo (default: the timeline's, else medium)\n"
+    "  --crf N        quality 0..51, lower is better (default: the timeline's, else 18):\n"
+    "                 libx264's for .mp4, VP9's for .webm; ProRes has none\n"
+    "  --preset P     libx264 preset for .mp4, ultrafast..placebo (default: the timeline's,\n"
+    "                 else medium)\n"
     "  --quiet        no progress on stderr\n"
-    "Ctrl-C stops the render and leaves no output file (exit status 130).\n";
+    "Ctrl-C stops the render and leaves no output (exit status 130).\n";
 
 int ParseFrameNumber(const std::string& text, const std::string& spec) {
   char* end = nullptr;
@@ -81,13 +92,35 @@ std::pair<int, int> FrameRange(const FrameSpec& spec, int count) {
   return {a, b};
 }
 
-// The kind of video comes from the output's name (.mp4 is the one render writes now); a
-// device or pipe gets MP4, and a link goes by its target's name.
-void CheckVideoOutputName(const std::string& path) {
-  if (IsVideoFileName(path) || IsSpecialFile(path) || IsVideoFileName(RenameTarget(path))) return;
+// The kind of output comes from its name; a device or pipe gets MP4, and a link goes by
+// its target's name.
+OutputKind KindOfOutput(const std::string& path) {
+  if (const auto kind = OutputKindOfName(path)) return *kind;
+  if (IsSpecialFile(path)) return OutputKind::kMp4;
+  if (const auto kind = OutputKindOfName(RenameTarget(path))) {
+    if (*kind != OutputKind::kPngFrames) return *kind;
+  }
   throw InputError(FileLoc{path},
-                   "render writes H.264 video in MP4; give an output name "
-                   "ending in .mp4");
+                   std::string("render cannot write this kind of output; give a name for ") +
+                       kOutputNames);
+}
+
+// Nothing is written when the output could not be: refused before the work.
+void CheckOutput(const std::string& path, OutputKind kind) {
+  if (kind != OutputKind::kPngFrames) return CheckOutputPath(path);
+  CheckOutputFolder(ParseFramePattern(path)->folder);
+}
+
+// What an output leaves out of a timeline, said before the work.
+void WarnAboutOutput(const Timeline& t, OutputKind kind) {
+  if (kind == OutputKind::kPngFrames && !t.speech.empty()) {
+    Warn(t.file + ": a PNG sequence has no sound, so the speech is not heard (the mouth "
+                  "still moves); render a .mp4, .mov or .webm for the voice");
+  }
+  if (kind == OutputKind::kMp4 && t.background_none) {
+    Warn(t.file + ": an MP4 has no alpha, so `background: none` shows black; render a .mov, "
+                  ".webm or frames/%05d.png for a transparent background");
+  }
 }
 
 // A rough upper estimate of a render's memory, in bytes: libx264 keeps some 50 frames
@@ -169,8 +202,8 @@ int RunRender(const Args& argv) {
   const Timeline timeline = LoadTimeline(args.positional[0]);
   RenderJob job;
   job.output = args.Get("output").value_or(DefaultOutput(timeline));
-  CheckOutputPath(job.output);
-  CheckVideoOutputName(job.output);
+  job.kind = KindOfOutput(job.output);
+  CheckOutput(job.output, job.kind);
   job.encoder = EncoderFor(timeline, args);
   const FrameSpec frame_spec = ParseFrameSpec(args.Get("frames").value_or(":"));
   if (auto threads = args.GetInt("threads")) {
@@ -188,6 +221,7 @@ int RunRender(const Args& argv) {
   for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
     Warn(args.positional[0] + ": " + warning);
   }
+  WarnAboutOutput(timeline, job.kind);
   return RenderVideo(frames, job);
 }
 

@@ -104,8 +104,21 @@ Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   return request.texture == TextureMode::kNearest ? NearestWeights(blend) : blend;
 }
 
-cv::Rect FaceEngine::RenderInto(const FaceRequest& request, const cv::Rect& stale,
-                                cv::Mat& canvas) const {
+const FaceLayer& FaceEngine::DrawLayer(const FaceRequest& request, cv::Size size) const {
+  WarpRequest warp;
+  warp.points = Points(request);
+  warp.weights = TextureWeights(request);
+  warp.depth = geometry_.RoughDepth(request.target);
+  warp.canvas = size;
+  warp.threads = request.threads;
+  warp.match_colours = request.match_colours;
+  thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
+  WarpFace(texture_, warp, layer);
+  return layer;
+}
+
+cv::Rect FaceEngine::Draw(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas,
+                          cv::Mat* matte) const {
   const cv::Size size = CanvasOf(actor_, request);
   cv::Rect redraw = stale;
   if (canvas.size() != size || canvas.type() != CV_8UC3) {
@@ -116,17 +129,38 @@ cv::Rect FaceEngine::RenderInto(const FaceRequest& request, const cv::Rect& stal
   if (!request.background.image.empty()) {
     backdrop.image = BackgroundImage(request.background, size);
   }
-  WarpRequest warp;
-  warp.points = Points(request);
-  warp.weights = TextureWeights(request);
-  warp.depth = geometry_.RoughDepth(request.target);
-  warp.canvas = size;
-  warp.threads = request.threads;
-  warp.match_colours = request.match_colours;
-  thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
-  WarpFace(texture_, warp, layer);
-  CompositeFrame(layer, backdrop, request.feather, redraw, canvas, request.threads);
+  const FaceLayer& layer = DrawLayer(request, size);
+  if (!matte) {
+    CompositeFrame(layer, backdrop, request.feather, redraw, canvas, request.threads);
+    return layer.roi;
+  }
+  // Straight alpha: the face's own colours wherever it is drawn (no seam: feather 0 is
+  // the hard edge of the coverage), its opacity in the matte.
+  CompositeFrame(layer, backdrop, 0, redraw, canvas, request.threads);
+  matte->create(size, CV_8U);
+  matte->setTo(0);
+  if (layer.roi.area() > 0) {
+    thread_local cv::Mat alpha;
+    FaceAlpha(layer, request.feather, alpha);
+    alpha.convertTo((*matte)(layer.roi), CV_8U, 255);  // rounded to the nearest
+  }
   return layer.roi;
+}
+
+cv::Rect FaceEngine::RenderInto(const FaceRequest& request, const cv::Rect& stale,
+                                cv::Mat& canvas) const {
+  return Draw(request, stale, canvas, nullptr);
+}
+
+cv::Rect FaceEngine::RenderMattedInto(const FaceRequest& request, const cv::Rect& stale,
+                                      cv::Mat& canvas, cv::Mat& matte) const {
+  return Draw(request, stale, canvas, &matte);
+}
+
+MattedFace FaceEngine::RenderMatted(const FaceRequest& request) const {
+  MattedFace face;
+  RenderMattedInto(request, cv::Rect(), face.colour, face.matte);
+  return face;
 }
 
 cv::Mat FaceEngine::Render(const FaceRequest& request) const {

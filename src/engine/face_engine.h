@@ -11,6 +11,8 @@
 
 namespace omokage {
 
+struct FaceLayer;
+
 /// Where the output's texture comes from (the paper's Fig. 5 compares them).
 enum class TextureMode {
   kBlend,             ///< weighted average of every photo (method §3.2)
@@ -42,6 +44,12 @@ struct FaceRequest {
   bool match_colours = true;
 };
 
+/// A face for an output with alpha, as straight (not premultiplied) alpha.
+struct MattedFace {
+  cv::Mat colour;  ///< CV_8UC3 BGR
+  cv::Mat matte;   ///< CV_8U, the person's opacity 0..255
+};
+
 class FaceEngine {
  public:
   /// Builds the actor's FaceGeometry. Geometry errors are InputErrors located at the
@@ -64,6 +72,16 @@ class FaceEngine {
   /// anything else. Returns the rectangle of the canvas the face may cover.
   cv::Rect RenderInto(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas) const;
 
+  /// RenderInto for an output with an alpha channel: `canvas` gets the face's own colours
+  /// wherever a triangle is drawn (unblended at the seam) and the background elsewhere;
+  /// `matte` is made canvas-sized CV_8U and gets the person's opacity, round(255 ×
+  /// FaceAlpha): the feathered seam RenderInto blends with, 0 where no face is drawn.
+  /// So canvas blended over a background by matte / 255 is what RenderInto draws over
+  /// it, to within 1. Only this computes the matte: RenderInto stays as fast as ever.
+  cv::Rect RenderMattedInto(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas,
+                            cv::Mat& matte) const;
+  MattedFace RenderMatted(const FaceRequest& request) const;
+
   /// The synthesized feature points in the output frame: #P by 2, pixels.
   Eigen::MatrixX2d Points(const FaceRequest& request) const;
 
@@ -72,6 +90,13 @@ class FaceEngine {
   Eigen::VectorXd TextureWeights(const FaceRequest& request) const;
 
  private:
+  /// The face layer of `request` on a `size` canvas (a per-thread buffer, valid until
+  /// this thread draws again).
+  const FaceLayer& DrawLayer(const FaceRequest& request, cv::Size size) const;
+  /// RenderInto, and with `matte` RenderMattedInto.
+  cv::Rect Draw(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas,
+                cv::Mat* matte) const;
+
   Actor actor_;
   FaceGeometry geometry_;
   TextureSource texture_;

@@ -96,7 +96,10 @@ FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   r.scale = fit * s.scale;
   r.offset = Eigen::Vector2d(w / 2.0, h / 2.0) + s.offset -
              r.scale * Eigen::Vector2d(photo.width / 2.0, photo.height / 2.0);
-  r.background.colour = cv::Scalar(s.background[2], s.background[1], s.background[0]);
+  // Nothing behind the person: black, which an output with alpha makes transparent.
+  r.background.colour = timeline_.background_none
+                            ? cv::Scalar(0, 0, 0)
+                            : cv::Scalar(s.background[2], s.background[1], s.background[0]);
   r.background.image = background_image_;
   r.threads = std::max(1, threads);
   return r;
@@ -124,6 +127,14 @@ FrameRenderer::PooledFrame* FrameRenderer::TakeFrame(cv::Size size, cv::Mat& hel
 }
 
 cv::Mat FrameRenderer::Render(int index, int threads) const {
+  return Draw(index, threads, nullptr);
+}
+
+cv::Mat FrameRenderer::RenderMatted(int index, int threads, cv::Mat& matte) const {
+  return Draw(index, threads, &matte);
+}
+
+cv::Mat FrameRenderer::Draw(int index, int threads, cv::Mat* matte) const {
   const FaceRequest request = RequestAt(index, threads);
   cv::Mat held;
   PooledFrame* frame = TakeFrame(request.canvas, held);
@@ -134,7 +145,8 @@ cv::Mat FrameRenderer::Render(int index, int threads) const {
       (request.background.image.data || frame->colour == request.background.colour);
   const cv::Rect stale = shows_background ? frame->face : cv::Rect(cv::Point(0, 0), held.size());
   if (frame) frame->shows_background = false;  // until drawn: an error may stop it half way
-  const cv::Rect face = engine_->RenderInto(request, stale, held);
+  const cv::Rect face = matte ? engine_->RenderMattedInto(request, stale, held, *matte)
+                              : engine_->RenderInto(request, stale, held);
   if (frame) {
     frame->shows_background = true;
     frame->face = face;

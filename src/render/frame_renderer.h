@@ -36,6 +36,10 @@ class FrameRenderer {
   /// buffer is reused for a later frame (only the face's rectangle is redrawn), which
   /// saves a frame's worth of fresh memory and background fill per frame.
   cv::Mat Render(int index, int threads) const;
+  /// Frame `index` for an output with alpha (FaceEngine::RenderMattedInto): the colour,
+  /// a pooled buffer as Render's, and the person's matte in `matte` (video sized CV_8U).
+  /// With `background: none` the colour is black where the matte is 0.
+  cv::Mat RenderMatted(int index, int threads, cv::Mat& matte) const;
 
   /// The voice of the timeline's speech lines, or null when it has none.
   const AudioTrack* audio() const { return speech_ ? &speech_->sound : nullptr; }
@@ -61,6 +65,8 @@ class FrameRenderer {
   /// caller, or a new one (pooled while the pool has room: then the result is not
   /// null). `held` marks it taken until the caller lets it go.
   PooledFrame* TakeFrame(cv::Size size, cv::Mat& held) const;
+  /// Render, and with `matte` RenderMatted.
+  cv::Mat Draw(int index, int threads, cv::Mat* matte) const;
   mutable std::mutex pool_mutex_;
   mutable std::list<PooledFrame> pool_;  // stable addresses while it grows
 };

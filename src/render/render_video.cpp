@@ -6,18 +6,30 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
 #include "render/progress.h"
+#include "util/error.h"
+#include "util/image_file.h"
 #include "util/interrupt.h"
+#include "video/alpha_video_writer.h"
 #include "video/output_file.h"
+#include "video/output_folder.h"
 
 namespace omokage {
 namespace {
+
+/// A frame as the output wants it: the colour, and the matte for an output with alpha.
+struct RenderedFrame {
+  cv::Mat colour;  ///< empty: none (a signal came)
+  cv::Mat matte;   ///< empty without alpha
+};
 
 /// Frames rendered out of order, handed to the encoder in order. A worker may claim a
 /// frame only while it is fewer than `capacity` frames ahead of the encoder.
@@ -34,7 +46,7 @@ class ReorderQueue {
     return next_claim_++;
   }
 
-  void Put(int index, cv::Mat frame) {
+  void Put(int index, RenderedFrame frame) {
     std::lock_guard lock(mutex_);
     ready_[index] = std::move(frame);
     arrived_.notify_all();
@@ -48,16 +60,16 @@ class ReorderQueue {
     room_.notify_all();
   }
 
-  /// Frame `index` (the next in order) once rendered; an empty Mat when a signal came.
+  /// Frame `index` (the next in order) once rendered; an empty one when a signal came.
   /// Rethrows a worker's error.
-  cv::Mat Take(int index) {
+  RenderedFrame Take(int index) {
     std::unique_lock lock(mutex_);
     while (true) {
       if (error_) std::rethrow_exception(error_);
       if (InterruptSignal() != 0) return {};
       auto it = ready_.find(index);
       if (it != ready_.end()) {
-        cv::Mat frame = std::move(it->second);
+        RenderedFrame frame = std::move(it->second);
         ready_.erase(it);
         next_take_ = index + 1;
         room_.notify_all();
@@ -77,7 +89,7 @@ class ReorderQueue {
  private:
   std::mutex mutex_;
   std::condition_variable room_, arrived_;
-  std::map<int, cv::Mat> ready_;
+  std::map<int, RenderedFrame> ready_;
   int next_claim_, next_take_, end_, capacity_;
   bool stopped_ = false;
   std::exception_ptr error_;
@@ -86,12 +98,16 @@ class ReorderQueue {
 /// The synthesis threads; stopped and joined on destruction, whatever happened.
 class Workers {
  public:
-  Workers(const FrameRenderer& frames, ReorderQueue& queue, int count) : queue_(queue) {
+  Workers(const FrameRenderer& frames, ReorderQueue& queue, int count, bool matte)
+      : queue_(queue) {
     for (int i = 0; i < count; ++i) {
-      threads_.emplace_back([&frames, &queue] {
+      threads_.emplace_back([&frames, &queue, matte] {
         try {
           for (int index = queue.Claim(); index >= 0; index = queue.Claim()) {
-            queue.Put(index, frames.Render(index, 1));
+            RenderedFrame frame;
+            frame.colour = matte ? frames.RenderMatted(index, 1, frame.matte)
+                                 : frames.Render(index, 1);
+            queue.Put(index, std::move(frame));
           }
         } catch (...) {
           queue.Fail(std::current_exception());
@@ -126,6 +142,91 @@ std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, i
   return full->Cut(sample_at(first), sample_at(end));
 }
 
+/// Where the frames go, in order; nothing shows at the destination until Commit.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void Write(int index, const RenderedFrame& frame) = 0;
+  /// Flushes what is encoded and closes it (but does not move it into place).
+  virtual void Finish() = 0;
+  virtual void Commit() = 0;
+};
+
+class Mp4Sink : public FrameSink {
+ public:
+  Mp4Sink(const std::string& output, const EncoderSettings& settings, const AudioTrack* audio)
+      : out_(output), writer_(out_.temp_path(), settings, audio) {}
+  void Write(int, const RenderedFrame& frame) override {
+    writer_.WriteBgr(frame.colour.data, static_cast<int>(frame.colour.step));
+  }
+  void Finish() override { writer_.Finish(); }
+  void Commit() override { out_.Commit(); }
+
+ private:
+  OutputFile out_;
+  Mp4Writer writer_;
+};
+
+class AlphaVideoSink : public FrameSink {
+ public:
+  AlphaVideoSink(const std::string& output, AlphaCodec codec, const EncoderSettings& settings,
+                 const AudioTrack* audio)
+      : out_(output), writer_(out_.temp_path(), codec, settings, audio) {}
+  void Write(int, const RenderedFrame& frame) override {
+    writer_.Write(frame.colour.data, static_cast<int>(frame.colour.step), frame.matte.data,
+                  static_cast<int>(frame.matte.step));
+  }
+  void Finish() override { writer_.Finish(); }
+  void Commit() override { out_.Commit(); }
+
+ private:
+  OutputFile out_;
+  AlphaVideoWriter writer_;
+};
+
+/// One RGBA PNG per frame, named by the timeline's frame number.
+class PngFramesSink : public FrameSink {
+ public:
+  explicit PngFramesSink(const FramePattern& pattern)
+      : pattern_(pattern), folder_(pattern.folder) {}
+  void Write(int index, const RenderedFrame& frame) override {
+    cv::Mat bgra;
+    const cv::Mat planes[] = {frame.colour, frame.matte};
+    cv::merge(planes, 2, bgra);
+    const std::string bytes = EncodeImage(bgra, ".png");
+    names_.push_back(pattern_.FileName(index));
+    const std::string path = folder_.TempPath(names_.back());
+    std::ofstream file(path, std::ios::binary);
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.close();
+    if (!file) throw Failure("cannot write " + path + " (disk full?)");
+  }
+  void Finish() override {}
+  void Commit() override { folder_.Commit(names_); }
+
+ private:
+  FramePattern pattern_;
+  OutputFolder folder_;
+  std::vector<std::string> names_;
+};
+
+std::unique_ptr<FrameSink> SinkFor(const RenderJob& job, const AudioTrack* audio) {
+  switch (job.kind) {
+    case OutputKind::kMp4:
+      return std::make_unique<Mp4Sink>(job.output, job.encoder, audio);
+    case OutputKind::kMov:
+      return std::make_unique<AlphaVideoSink>(job.output, AlphaCodec::kProRes4444, job.encoder,
+                                              audio);
+    case OutputKind::kWebm:
+      return std::make_unique<AlphaVideoSink>(job.output, AlphaCodec::kVp9, job.encoder, audio);
+    case OutputKind::kPngFrames:
+      break;
+  }
+  const std::optional<FramePattern> pattern = ParseFramePattern(job.output);
+  if (!pattern) throw Failure("render: " + job.output + " is not a PNG sequence's name");
+  return std::make_unique<PngFramesSink>(*pattern);
+}
+
 }  // namespace
 
 VideoLength VideoLengthOf(const FrameRenderer& frames) {
@@ -137,30 +238,31 @@ VideoLength VideoLengthOf(const FrameRenderer& frames) {
 int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
   const int threads = SynthesisThreads(job.threads);
   const int total = job.end_frame - job.first_frame;
-  // From here on the work notices a signal between frames and removes its file itself.
+  // From here on the work notices a signal between frames and removes its output itself.
   const InterruptPolling polling;
-  OutputFile out(job.output);
-  const std::optional<AudioTrack> audio = AudioOfRange(frames, job.first_frame, job.end_frame);
-  Mp4Writer writer(out.temp_path(), job.encoder, audio ? &*audio : nullptr);
+  const bool sound = job.kind != OutputKind::kPngFrames;
+  const std::optional<AudioTrack> audio =
+      sound ? AudioOfRange(frames, job.first_frame, job.end_frame) : std::nullopt;
+  const std::unique_ptr<FrameSink> sink = SinkFor(job, audio ? &*audio : nullptr);
   ReorderQueue queue(job.first_frame, job.end_frame, threads * kFramesInFlightPerThread);
   Progress progress(Progress::StyleForStderr(job.quiet), total);
   {
-    Workers workers(frames, queue, threads);
+    Workers workers(frames, queue, threads, HasAlpha(job.kind));
     for (int index = job.first_frame; index < job.end_frame; ++index) {
-      const cv::Mat frame = queue.Take(index);
-      if (frame.empty()) break;  // interrupted
-      writer.WriteBgr(frame.data, static_cast<int>(frame.step));
+      const RenderedFrame frame = queue.Take(index);
+      if (frame.colour.empty()) break;  // interrupted
+      sink->Write(index, frame);
       progress.Update(index + 1 - job.first_frame);
     }
   }
   if (const int signal = InterruptSignal(); signal != 0) {
     if (!job.quiet) std::fprintf(stderr, "\nomokage: interrupted; %s not written\n",
                                  job.output.c_str());
-    return 128 + signal;  // `out` deletes the temporary file
+    return 128 + signal;  // the sink deletes its temporary file or folder
   }
-  writer.Finish();
+  sink->Finish();
   if (const int signal = InterruptSignal(); signal != 0) return 128 + signal;
-  out.Commit();
+  sink->Commit();
   progress.Finish(total);
   return 0;
 }

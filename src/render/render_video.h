@@ -6,13 +6,15 @@
 #include <string>
 
 #include "render/frame_renderer.h"
+#include "timeline/output_name.h"
 #include "timeline/video_length.h"
 #include "video/mp4_writer.h"
 
 namespace omokage {
 
 struct RenderJob {
-  std::string output;    ///< the destination MP4
+  std::string output;    ///< the destination: a video file, or a PNG sequence's pattern
+  OutputKind kind = OutputKind::kMp4;  ///< what to write there
   int first_frame = 0;   ///< range of timeline frames [first_frame, end_frame)
   int end_frame = 0;
   int threads = 0;       ///< synthesis threads, 0 = one per core
@@ -29,7 +31,8 @@ inline constexpr int kFramesInFlightPerThread = 2;
 
 /// Renders `job`'s frames of `frames` to job.output; timestamps start at 0 at
 /// job.first_frame and the voice is cut to the same frames, so ranges rendered apart can
-/// be concatenated. The file appears only when complete. Returns 0, or 128 + the signal
+/// be concatenated. A PNG sequence has no sound, and its files are numbered by the
+/// timeline's frames, so pieces fill one folder. The output appears only when complete. Returns 0, or 128 + the signal
 /// when SIGINT/SIGTERM arrived (after InstallInterruptHandlers), with nothing written at
 /// the destination.
 int RenderVideo(const FrameRenderer& frames, const RenderJob& job);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "actor/file_io.h"
+#include "timeline/output_name.h"
 #include "timeline/yaml_read.h"
 #include "util/did_you_mean.h"
 #include "util/yaml_keys.h"
@@ -163,6 +164,11 @@ void ReadKeyframes(const YamlReader& r, const YAML::Node& node, const Easing& de
 
 void ReadBackground(const YamlReader& r, const YAML::Node& node, Timeline& t,
                     std::optional<Eigen::Vector3d>& colour) {
+  if (node.IsScalar() && node.Scalar() == "none") {
+    t.background_none = true;
+    t.background_none_loc = r.Loc(node);
+    return;
+  }
   if (!node.IsMap()) {
     colour = r.Colour(node, "background");
     return;
@@ -176,6 +182,19 @@ void ReadBackground(const YamlReader& r, const YAML::Node& node, Timeline& t,
   if (node["color"]) colour = r.Colour(node["color"], "background color");
 }
 
+// With `background: none` there is no colour channel for keyframes to move.
+void CheckNoKeyframeBackground(const YamlReader& r, const YAML::Node& keyframes,
+                               const Timeline& t) {
+  for (const auto& item : keyframes) {
+    if (!item["background"]) continue;
+    std::ostringstream os;
+    os << "the timeline's background is none (" << t.background_none_loc
+       << "), so a keyframe cannot set a colour; remove this one, or give the timeline a "
+          "background colour";
+    r.Fail(item["background"], os.str());
+  }
+}
+
 // `output:` is a video file in the timeline's folder or below it: a timeline from
 // elsewhere must not write anywhere else (-o can), and the name says the format.
 std::string ReadOutput(const YamlReader& r, const YAML::Node& node) {
@@ -187,9 +206,8 @@ std::string ReadOutput(const YamlReader& r, const YAML::Node& node) {
                      "inside it (relative to the timeline), or write elsewhere with -o OUT.mp4");
   }
   if (!IsVideoFileName(written)) {
-    r.Fail(node, "output '" + written +
-                     "' does not end in .mp4, the kind of video render "
-                     "writes; name it NAME.mp4");
+    r.Fail(node, "output '" + written + "' is not a kind of output render writes; name it " +
+                     kOutputNames);
   }
   return Resolve(r.file(), written);
 }
@@ -223,11 +241,7 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
 
 }  // namespace
 
-bool IsVideoFileName(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".mp4";
-}
+bool IsVideoFileName(const std::string& path) { return OutputKindOfName(path).has_value(); }
 
 const std::vector<std::string>& X264Presets() {
   static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast",
@@ -278,6 +292,7 @@ Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
                  "`- {time: SECONDS, yaw: DEG, ...}`");
   }
   ReadKeyframes(r, root["keyframes"], default_ease, t);
+  if (t.background_none) CheckNoKeyframeBackground(r, root["keyframes"], t);
   // A top-level colour is the background channel's value before its first keyframe.
   if (background && !t.keyframes.front().background) t.keyframes.front().background = background;
   if (root["duration"]) {

@@ -55,6 +55,10 @@ struct Timeline {
   bool smooth = false;     ///< angles and framing through a smooth curve (see Track)
   std::string background_image;  ///< resolved path, empty for a plain colour
   FileLoc background_image_loc;
+  /// `background: none`: nothing behind the person, transparent where an output has
+  /// alpha and black where it has none (keyframes then set no background).
+  bool background_none = false;
+  FileLoc background_none_loc;
   std::vector<Keyframe> keyframes;  ///< at least one, strictly increasing times
   std::vector<SpeechLine> speech;
 
@@ -64,7 +68,7 @@ struct Timeline {
 };
 std::ostream& operator<<(std::ostream& os, const VideoSettings& video);
 
-/// Whether `path` names a kind of video render writes: .mp4 (any case).
+/// Whether `path` names a kind of output render writes (timeline/output_name.h).
 bool IsVideoFileName(const std::string& path);
 
 /// The libx264 presets, fastest first.

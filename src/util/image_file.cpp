@@ -170,7 +170,9 @@ std::string EncodePng(const cv::Mat& image) {
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.cols);
   png.height = static_cast<png_uint_32>(image.rows);
-  png.format = image.channels() == 1 ? PNG_FORMAT_GRAY : PNG_FORMAT_BGR;
+  png.format = image.channels() == 1   ? PNG_FORMAT_GRAY
+               : image.channels() == 4 ? PNG_FORMAT_BGRA
+                                       : PNG_FORMAT_BGR;
   png_alloc_size_t size = 0;
   const auto stride = static_cast<png_int_32>(image.step / image.elemSize1());
   if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.data, stride, nullptr)) {
@@ -243,11 +245,12 @@ std::string OutputImageFormat(const std::string& path) {
 }
 
 std::string EncodeImage(const cv::Mat& image, const std::string& path) {
-  if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1)) {
+  if (image.empty() || image.depth() != CV_8U || image.channels() == 2) {
     throw Failure("cannot encode " + path + ": only 8-bit colour or grey pictures are written");
   }
   const std::string ext = LowerExtension(path);
   if (ext == ".png") return EncodePng(image);
+  if (image.channels() == 4) throw Failure("cannot write " + path + ": JPEG has no alpha");
   if (ext == ".jpg" || ext == ".jpeg") return EncodeJpeg(image);
   throw Failure("cannot write " + path + ": give a .png or .jpg name");
 }

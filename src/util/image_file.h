@@ -26,8 +26,8 @@ bool IsImageFileName(const std::string& path);
 std::string OutputImageFormat(const std::string& path);
 
 /// The bytes of 8-bit BGR or grey `image` in the format `path`'s extension names (or
-/// `path` itself, such as ".png"); JPEG at quality 95, 4:4:4. Failure for other images
-/// or extensions.
+/// `path` itself, such as ".png"); JPEG at quality 95, 4:4:4. BGRA (straight alpha) is
+/// written as PNG only. Failure for other images or extensions.
 std::string EncodeImage(const cv::Mat& image, const std::string& path);
 
 }  // namespace omokage

@@ -1,6 +1,7 @@
-// AAC audio beside the video, following doc/examples/mux.c and transcode_aac.c: the track's
-// mono float samples go through libswresample into the encoder's planar float format and
-// rate, collect in a FIFO, and leave it one encoder frame (1024 samples) at a time.
+// Audio beside the video, following doc/examples/mux.c and transcode_aac.c: the track's
+// mono float samples go through libswresample into the encoder's float format and rate,
+// collect in a FIFO, and leave it one encoder frame (1024 samples for AAC, 960 for Opus)
+// at a time.
 #include "video/audio_stream.h"
 
 extern "C" {
@@ -45,7 +46,7 @@ void Check(int code, const std::string& what) {
 
 // Input samples fed to the resampler per call: bounds the memory a WriteUntil needs.
 constexpr int kChunk = 4096;
-constexpr int64_t kBitRate = 96000;  // bits per second: clear speech in mono AAC-LC
+constexpr int64_t kBitRate = 96000;  // bits per second: clear speech in mono AAC-LC or Opus
 
 // The track's own rate when the encoder takes it (no resampling), else 48 kHz.
 int OutputRate(const AVCodec* codec, int track_rate) {
@@ -79,24 +80,31 @@ struct AudioStream::State {
   void Send(const AVFrame* f);
 };
 
-AudioStream::AudioStream(AVFormatContext* format, const AudioTrack& track)
+AudioStream::AudioStream(AVFormatContext* format, const AudioTrack& track, AudioCodec kind)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.format = format;
   s.track = &track;
   if (track.sample_rate <= 0) throw Failure("audio: the track has no sample rate");
-  const AVCodec* codec = avcodec_find_encoder_by_name("aac");
-  if (codec == nullptr) throw Failure("audio: this FFmpeg has no native AAC encoder");
+  const bool aac = kind == AudioCodec::kAac;
+  const AVCodec* codec = avcodec_find_encoder_by_name(aac ? "aac" : "libopus");
+  if (codec == nullptr) {
+    throw Failure(aac ? "audio: this FFmpeg has no native AAC encoder"
+                      : "audio: this FFmpeg has no libopus encoder; install libavcodec with "
+                        "libopus");
+  }
   s.codec.reset(avcodec_alloc_context3(codec));
-  if (!s.codec) throw Failure("audio: out of memory allocating the AAC encoder");
+  if (!s.codec) throw Failure("audio: out of memory allocating the audio encoder");
   AVCodecContext* c = s.codec.get();
-  c->sample_fmt = AV_SAMPLE_FMT_FLTP;  // what the native encoder takes
+  // Planar and packed float are the same thing in mono: the native AAC encoder takes the
+  // one, libopus the other.
+  c->sample_fmt = aac ? AV_SAMPLE_FMT_FLTP : AV_SAMPLE_FMT_FLT;
   c->sample_rate = OutputRate(codec, track.sample_rate);
   av_channel_layout_default(&c->ch_layout, 1);
   c->bit_rate = kBitRate;
   c->time_base = AVRational{1, c->sample_rate};  // one tick per sample
   if (format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  Check(avcodec_open2(c, codec, nullptr), "cannot open the AAC encoder");
+  Check(avcodec_open2(c, codec, nullptr), "cannot open the audio encoder");
 
   s.stream = avformat_new_stream(format, nullptr);
   if (s.stream == nullptr) throw Failure("audio: out of memory adding the audio stream");
@@ -167,15 +175,15 @@ void AudioStream::State::EncodeFrames(bool all) {
 
 // Sends a frame (null: flush) and writes every packet the encoder returns.
 void AudioStream::State::Send(const AVFrame* f) {
-  Check(avcodec_send_frame(codec.get(), f), "AAC encoding failed");
+  Check(avcodec_send_frame(codec.get(), f), "encoding failed");
   while (true) {
     const int got = avcodec_receive_packet(codec.get(), packet.get());
     if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
-    Check(got, "AAC encoding failed");
+    Check(got, "encoding failed");
     av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
     packet->stream_index = stream->index;
     // The muxer takes the packet's data and leaves `packet` blank for the next one.
-    Check(av_interleaved_write_frame(format, packet.get()), "cannot write audio to the MP4");
+    Check(av_interleaved_write_frame(format, packet.get()), "cannot write the audio (disk full?)");
   }
 }
 

@@ -1,5 +1,6 @@
-// The AAC audio stream of an MP4 being written: resampled with libswresample, encoded
-// with libavcodec's AAC encoder, interleaved with the video as it goes.
+// The audio stream of a video being written: resampled with libswresample, encoded
+// with libavcodec's AAC encoder (MP4, MOV) or libopus (WebM), interleaved with the video
+// as it goes.
 #pragma once
 
 #include <memory>
@@ -10,10 +11,16 @@ struct AVFormatContext;
 
 namespace omokage {
 
+enum class AudioCodec {
+  kAac,   ///< libavcodec's own AAC-LC, 96 kbit/s
+  kOpus,  ///< libopus at 48 kHz, 96 kbit/s: what WebM carries (it takes no AAC)
+};
+
 class AudioStream {
  public:
   /// Adds the stream to `format` (before avformat_write_header). `track` must outlive this.
-  AudioStream(AVFormatContext* format, const AudioTrack& track);
+  AudioStream(AVFormatContext* format, const AudioTrack& track,
+              AudioCodec codec = AudioCodec::kAac);
   ~AudioStream();
   AudioStream(const AudioStream&) = delete;
   AudioStream& operator=(const AudioStream&) = delete;

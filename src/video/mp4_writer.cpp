@@ -12,48 +12,18 @@ extern "C" {
 
 #include "util/error.h"
 #include "video/audio_stream.h"
+#include "video/libav_handles.h"
 
 namespace omokage {
-namespace {
 
-// Every libav object is held with its free function as deleter.
-struct FormatDeleter {
-  void operator()(AVFormatContext* f) const {
-    if (f->pb) avio_closep(&f->pb);
-    avformat_free_context(f);
-  }
-};
-struct CodecDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct SwsDeleter {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
-
-std::string AvError(int code) {
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof(text));
-  return text;
-}
-
-void Check(int code, const std::string& what) {
-  if (code < 0) throw Failure(what + ": " + AvError(code));
-}
-
-}  // namespace
+using libav::Check;
 
 struct Mp4Writer::Impl {
-  std::unique_ptr<AVFormatContext, FormatDeleter> format;
-  std::unique_ptr<AVCodecContext, CodecDeleter> codec;
-  std::unique_ptr<AVFrame, FrameDeleter> frame;
-  std::unique_ptr<AVPacket, PacketDeleter> packet;
-  std::unique_ptr<SwsContext, SwsDeleter> sws;
+  libav::Format format;
+  libav::Codec codec;
+  libav::Frame frame;
+  libav::Packet packet;
+  libav::Sws sws;
   AVStream* stream = nullptr;  // owned by format
   std::string path;
   bool header_written = false;
@@ -67,11 +37,11 @@ std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
 
 namespace {
 
-std::unique_ptr<AVCodecContext, CodecDeleter> OpenEncoder(const EncoderSettings& s,
+libav::Codec OpenEncoder(const EncoderSettings& s,
                                                           bool global_header) {
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
   if (!codec) throw Failure("this FFmpeg has no libx264 encoder; install libavcodec with x264");
-  std::unique_ptr<AVCodecContext, CodecDeleter> c(avcodec_alloc_context3(codec));
+  libav::Codec c(avcodec_alloc_context3(codec));
   if (!c) throw Failure("out of memory allocating the H.264 encoder");
   const AVRational rate = av_d2q(s.fps, 1000000);
   c->width = s.width;
@@ -94,7 +64,7 @@ std::unique_ptr<AVCodecContext, CodecDeleter> OpenEncoder(const EncoderSettings&
   if (opened < 0) {
     throw InputError("libx264 cannot encode " + std::to_string(s.width) + "x" +
                      std::to_string(s.height) + " with preset " + s.preset + " (" +
-                     AvError(opened) + "); check the video settings");
+                     libav::ErrorText(opened) + "); check the video settings");
   }
   return c;
 }

@@ -174,5 +174,84 @@ TEST(FaceEngine, RejectsRequestsItCannotUse) {
   EXPECT_THROW(Engine().Render(r), InputError);
 }
 
+// The face's colour blended over `background` by `matte` / 255.
+cv::Mat BlendByMatte(const cv::Mat& colour, const cv::Mat& matte, const cv::Mat& background) {
+  cv::Mat out(colour.size(), CV_8UC3);
+  for (int y = 0; y < colour.rows; ++y) {
+    for (int x = 0; x < colour.cols; ++x) {
+      const float a = matte.at<uchar>(y, x) / 255.0f;
+      for (int c = 0; c < 3; ++c) {
+        const float f = colour.at<cv::Vec3b>(y, x)[c], b = background.at<cv::Vec3b>(y, x)[c];
+        out.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(b + a * (f - b));
+      }
+    }
+  }
+  return out;
+}
+
+TEST(FaceEngine, TheMatteIsTheOpacityRenderBlendsWith) {
+  FaceRequest r;
+  r.target = Engine().geometry().TargetFromPose(Pose{8, -4, 3});
+  r.expression_weights = Eigen::Vector2d(0.6, 0.4);
+  r.threads = 2;
+  const cv::Mat photo = Engine().actor().views[2].image;
+  for (const bool over_image : {false, true}) {
+    r.background.colour = cv::Scalar(40, 200, 90);
+    r.background.image = over_image ? photo : cv::Mat();
+    const cv::Mat background =
+        over_image ? photo : cv::Mat(kPhoto, CV_8UC3, r.background.colour);
+    const MattedFace face = Engine().RenderMatted(r);
+    const cv::Mat plain = Engine().Render(r);
+    ASSERT_EQ(face.matte.type(), CV_8U);
+    ASSERT_EQ(face.matte.size(), kPhoto);
+    ASSERT_EQ(face.colour.size(), kPhoto);
+    // A feathered seam between an opaque face and a clear background.
+    EXPECT_GT(cv::countNonZero(face.matte == 255), 20000);
+    EXPECT_GT(cv::countNonZero(face.matte == 0), 20000);
+    EXPECT_GT(cv::countNonZero((face.matte > 0) & (face.matte < 255)), 300);
+    // Blending by the matte gives Render's picture, to within the matte's 8 bits.
+    EXPECT_LE(cv::norm(BlendByMatte(face.colour, face.matte, background), plain, cv::NORM_INF), 1)
+        << "over an image: " << over_image;
+    // Where the face is opaque, its colour is Render's.
+    cv::Mat diff;
+    cv::absdiff(face.colour, plain, diff);
+    diff.setTo(0, face.matte < 255);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "over an image: " << over_image;
+  }
+  // The matte is the person's alone, whatever the background.
+  r.background.image = cv::Mat();
+  r.background.colour = cv::Scalar(0, 0, 0);
+  const cv::Mat black = Engine().RenderMatted(r).matte;
+  r.background.image = photo;
+  EXPECT_EQ(cv::norm(Engine().RenderMatted(r).matte, black, cv::NORM_INF), 0);
+}
+
+TEST(FaceEngine, WithoutAFeatherTheMatteIsTheMeshsCoverage) {
+  FaceRequest r = OwnView(1);
+  r.feather = 0;
+  r.background.colour = cv::Scalar(255, 0, 255);
+  const MattedFace face = Engine().RenderMatted(r);
+  EXPECT_EQ(cv::countNonZero((face.matte > 0) & (face.matte < 255)), 0);
+  cv::Mat background;
+  cv::inRange(Engine().Render(r), r.background.colour, r.background.colour, background);
+  EXPECT_EQ(cv::countNonZero(background != (face.matte == 0)), 0);
+  EXPECT_EQ(cv::norm(face.colour, Engine().Render(r), cv::NORM_INF), 0);
+}
+
+TEST(FaceEngine, AReusedCanvasGetsTheSameMattedFrame) {
+  FaceRequest r;
+  r.expression_weights = Eigen::Vector2d(1, 0);
+  r.background.colour = cv::Scalar(10, 20, 30);
+  cv::Mat canvas, matte;
+  cv::Rect face;
+  for (const double yaw : {-15.0, 10.0}) {
+    r.target = Engine().geometry().TargetFromPose(Pose{yaw, 0, 0});
+    face = Engine().RenderMattedInto(r, face, canvas, matte);
+    const MattedFace fresh = Engine().RenderMatted(r);
+    EXPECT_EQ(cv::norm(canvas, fresh.colour, cv::NORM_INF), 0) << yaw;
+    EXPECT_EQ(cv::norm(matte, fresh.matte, cv::NORM_INF), 0) << yaw;
+  }
+}
+
 }  // namespace
 }  // namespace omokage

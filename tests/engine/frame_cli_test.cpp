@@ -9,6 +9,11 @@
 #include <random>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "actor/actor_file.h"
+#include "engine/face_engine.h"
+#include "geometry/pose.h"
 #include "util/image_file.h"
 
 namespace {
@@ -154,6 +159,7 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
       "--yaw 10 --expression grumpy=1 -o " + Out("x.png"),
       "--yaw 10 --threads 0 -o " + Out("x.png"),
       "--yaw 10 -o " + Out("x.gif"),
+      "--yaw 10 --background none -o " + Out("x.jpg"),  // JPEG has no alpha
       "--yaw 10",
   };
   for (const std::string& args : bad) {
@@ -162,12 +168,48 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
     EXPECT_EQ(r.err.rfind("omokage: error: ", 0), 0u) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(Out("x.png"))) << args;
+    EXPECT_FALSE(fs::exists(Out("x.jpg"))) << args;
   }
   EXPECT_NE(RunOmokage("frame " + Actor() + " --yaw 10 --texture smilng -o " + Out("x.png"))
                 .err.find("did you mean 'smiling'"),
             std::string::npos);
   const Result missing = RunOmokage("frame " + Out("none.yaml") + " --yaw 1 -o " + Out("x.png"));
   EXPECT_EQ(missing.status, 2) << missing.err;
+}
+
+// An RGBA PNG: the engine's matte as alpha, the face's own colours where it is opaque.
+TEST_F(FrameCli, BackgroundNoneIsAnRgbaPngOfThePersonsMatte) {
+  const Result r = RunOmokage("frame " + Actor() +
+                              " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 "
+                              "--background none -o " + Out("none.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat png = cv::imread(Out("none.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(png.type(), CV_8UC4);
+  const omokage::Actor actor = omokage::LoadActor(Actor());
+  const omokage::FaceEngine engine(actor);
+  omokage::FaceRequest request;
+  request.target = engine.geometry().TargetFromPose(omokage::Pose{12, 4, 0});
+  request.expression_weights = Eigen::VectorXd::Zero(Eigen::Index(actor.expressions.size()));
+  request.expression_weights[actor.ExpressionIndex("neutral")] = 0.5;
+  request.expression_weights[actor.ExpressionIndex("smiling")] = 0.5;
+  const omokage::MattedFace face = engine.RenderMatted(request);
+  cv::Mat planes[4];
+  cv::split(png, planes);
+  EXPECT_EQ(cv::norm(planes[3], face.matte, cv::NORM_INF), 0);
+  EXPECT_GT(cv::countNonZero(face.matte == 255), 1000);
+  cv::Mat bgr;
+  cv::merge(planes, 3, bgr);
+  EXPECT_EQ(cv::norm(bgr, face.colour, cv::NORM_INF), 0);
+  // Over black, the default background, it is the ordinary frame where opaque.
+  ASSERT_EQ(RunOmokage("frame " + Actor() +
+                       " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 -o " +
+                       Out("black.png"))
+                .status,
+            0);
+  cv::Mat diff;
+  cv::absdiff(ReadImageFile(Out("black.png")), bgr, diff);
+  diff.setTo(0, face.matte < 255);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
 }
 
 TEST_F(FrameCli, Help) { EXPECT_EQ(RunOmokage("frame --help >/dev/null").status, 0); }

@@ -101,7 +101,8 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
     // render refuses a .png by its name before it reads the actor.
     const bool refused =
         r.err.find("one of the inputs") != std::string::npos ||
-        (command == std::string("render") && r.err.find("ending in .mp4") != std::string::npos);
+        (command == std::string("render") &&
+         r.err.find("cannot write this kind of output") != std::string::npos);
     EXPECT_TRUE(refused) << r.err;
   }
   EXPECT_EQ(Bytes(photo), photo_before);

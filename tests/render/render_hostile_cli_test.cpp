@@ -57,7 +57,7 @@ TEST_F(RenderHostileTest, CheckAndRenderRefuseTheSameTimelines) {
       {"actor: builtin:synthetic\n" + kf, "t.yaml:1:1: missing the 'format:' key"},
       {std::string(kHead) + "output: ../x.mp4\n" + kf, "t.yaml:3:9: output '../x.mp4' is outside"},
       {std::string(kHead) + "output: out.png\n" + kf,
-       "t.yaml:3:9: output 'out.png' does not end in .mp4"},
+       "t.yaml:3:9: output 'out.png' is not a kind of output render writes"},
       {std::string(kHead) + "video: {width: 8192, height: 8192}\n" + kf,
        "t.yaml:3:8: video 8192x8192"},
       {std::string(kHead) + "keyframes:\n  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.3, 1e308, "
@@ -94,12 +94,17 @@ TEST_F(RenderHostileTest, AnOvershootingEasingIsRenderedWhereCheckSaysOk) {
   EXPECT_EQ(check.err, render.err);
 }
 
-TEST_F(RenderHostileTest, OutputsMustBeMp4ByName) {
+TEST_F(RenderHostileTest, OutputsMustBeAKindRenderWritesByName) {
   const std::string timeline = Write("t.yaml", std::string(kHead) + kTiny);
-  for (const char* out : {"out.png", "out", "out.mov"}) {
-    const Result r = Run("render " + timeline + " -o " + Path(out));
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find("give an output name ending in .mp4"), std::string::npos) << r.err;
+  // A picture alone, a frame number in a name that is not a PNG's, other videos.
+  for (const char* out : {"out.png", "out", "out.avi", "f%05d.jpg", "out%d.mp4", "f%d/%d.png"}) {
+    const Result r = Run("render " + timeline + " -o '" + Path(out) + "'");
+    EXPECT_EQ(r.status, 2) << out << ": " << r.err;
+    EXPECT_NE(r.err.find("render cannot write this kind of output; give a name for .mp4 "
+                         "(H.264), .mov (ProRes 4444 with alpha), .webm (VP9 with alpha), or a "
+                         "numbered PNG name such as frames/%05d.png (RGBA)"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(OneLineCount(r.err), 1) << r.err;
   }
   EXPECT_TRUE(Files().empty());

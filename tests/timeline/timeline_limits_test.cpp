@@ -6,6 +6,7 @@
 #include <string>
 
 #include "timeline/easing.h"
+#include "timeline/output_name.h"
 #include "timeline/timeline.h"
 
 namespace omokage {
@@ -41,12 +42,47 @@ TEST(TimelineLimits, OutputStaysInTheTimelinesFolder) {
   }
 }
 
-TEST(TimelineLimits, OutputIsAnMp4ByName) {
-  for (const std::string out : {"out.png", "out", "out.mp4.txt", "out.mov"}) {
-    ExpectError(kHead + "output: " + out + "\n" + kKeyframes, 3, 9, "does not end in .mp4");
+TEST(TimelineLimits, OutputIsAKindRenderWritesByName) {
+  for (const std::string out : {"out.png", "out", "out.mp4.txt", "out.avi", "out%d.mp4",
+                                "frames/%d", "f%d/%d.png", "%d%d.png"}) {
+    ExpectError(kHead + "output: '" + out + "'\n" + kKeyframes, 3, 9,
+                "is not a kind of output render writes; name it .mp4 (H.264), .mov");
   }
   EXPECT_TRUE(IsVideoFileName("a/b.mp4"));
   EXPECT_FALSE(IsVideoFileName("a.mp4/b"));
+  EXPECT_EQ(ParseTimeline(kHead + "output: out/%05d.png\n" + kKeyframes, "dir/t.yaml").output,
+            "dir/out/%05d.png");
+  EXPECT_EQ(ParseTimeline(kHead + "output: a.MOV\n" + kKeyframes, "t.yaml").output, "a.MOV");
+}
+
+TEST(TimelineLimits, OutputKindsByName) {
+  EXPECT_EQ(OutputKindOfName("a/b.mp4"), OutputKind::kMp4);
+  EXPECT_EQ(OutputKindOfName("b.Mov"), OutputKind::kMov);
+  EXPECT_EQ(OutputKindOfName("b.webm"), OutputKind::kWebm);
+  EXPECT_EQ(OutputKindOfName("frames/%05d.png"), OutputKind::kPngFrames);
+  EXPECT_EQ(OutputKindOfName("100%.mp4"), OutputKind::kMp4);  // a '%' alone is a character
+  for (const std::string name : {"a.avi", "a.png", "%d", "a%d.jpg", "a%d.mp4", "%x.png",
+                                 "%-5d.png", "%10d.png", "a%d/b.png", "a.mp4/"}) {
+    EXPECT_EQ(OutputKindOfName(name), std::nullopt) << name;
+  }
+  const auto pattern = ParseFramePattern("out/take%%1-%04d.PNG");
+  ASSERT_TRUE(pattern);
+  EXPECT_EQ(pattern->folder, "out");
+  EXPECT_EQ(pattern->FileName(7), "take%1-0007.PNG");
+  EXPECT_EQ(pattern->FileName(123456), "take%1-123456.PNG");
+  EXPECT_EQ(ParseFramePattern("%d.png")->Path(42), "./42.png");
+  EXPECT_EQ(ParseFramePattern("f/%5d.png")->FileName(3), "00003.png");
+  EXPECT_TRUE(HasAlpha(OutputKind::kMov) && HasAlpha(OutputKind::kWebm) &&
+              HasAlpha(OutputKind::kPngFrames));
+  EXPECT_FALSE(HasAlpha(OutputKind::kMp4));
+}
+
+TEST(TimelineLimits, BackgroundNoneSetsNoColours) {
+  const Timeline t = ParseTimeline(kHead + "background: none\n" + kKeyframes, "t.yaml");
+  EXPECT_TRUE(t.background_none);
+  EXPECT_FALSE(ParseTimeline(kHead + kKeyframes, "t.yaml").background_none);
+  ExpectError(kHead + "background: none\nkeyframes:\n  - {time: 0, background: '#102030'}\n", 5,
+              27, "the timeline's background is none (dir/t.yaml:3:13), so a keyframe cannot set");
 }
 
 TEST(TimelineLimits, FramesBeyondH264sLargestLevelAreRefused) {

@@ -1,0 +1,54 @@
+// libav objects held by unique_ptr with their free functions, and libav's error codes as
+// exceptions: shared by the video writers.
+#pragma once
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include <memory>
+#include <string>
+
+#include "util/error.h"
+
+namespace omokage::libav {
+
+struct FormatDeleter {
+  void operator()(AVFormatContext* f) const {
+    if (f->pb) avio_closep(&f->pb);
+    avformat_free_context(f);
+  }
+};
+struct CodecDeleter {
+  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct FrameDeleter {
+  void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+struct PacketDeleter {
+  void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
+struct SwsDeleter {
+  void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
+
+using Format = std::unique_ptr<AVFormatContext, FormatDeleter>;
+using Codec = std::unique_ptr<AVCodecContext, CodecDeleter>;
+using Frame = std::unique_ptr<AVFrame, FrameDeleter>;
+using Packet = std::unique_ptr<AVPacket, PacketDeleter>;
+using Sws = std::unique_ptr<SwsContext, SwsDeleter>;
+
+inline std::string ErrorText(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof(text));
+  return text;
+}
+
+/// Failure "what: libav's reason" when `code` is an error.
+inline void Check(int code, const std::string& what) {
+  if (code < 0) throw Failure(what + ": " + ErrorText(code));
+}
+
+}  // namespace omokage::libav
