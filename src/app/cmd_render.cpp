@@ -202,6 +202,7 @@ int RunRender(const Args& argv) {
   const Timeline timeline = LoadTimeline(args.positional[0]);
   RenderJob job;
   job.output = args.Get("output").value_or(DefaultOutput(timeline));
+  CheckNotAnInput(job.output);  // first: overwriting the timeline is the worse slip
   job.kind = KindOfOutput(job.output);
   CheckOutput(job.output, job.kind);
   job.encoder = EncoderFor(timeline, args);

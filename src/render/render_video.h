@@ -32,9 +32,9 @@ inline constexpr int kFramesInFlightPerThread = 2;
 /// Renders `job`'s frames of `frames` to job.output; timestamps start at 0 at
 /// job.first_frame and the voice is cut to the same frames, so ranges rendered apart can
 /// be concatenated. A PNG sequence has no sound, and its files are numbered by the
-/// timeline's frames, so pieces fill one folder. The output appears only when complete. Returns 0, or 128 + the signal
-/// when SIGINT/SIGTERM arrived (after InstallInterruptHandlers), with nothing written at
-/// the destination.
+/// timeline's frames, so pieces fill one folder. The output appears only when complete.
+/// Returns 0, or 128 + the signal when SIGINT/SIGTERM arrived (after
+/// InstallInterruptHandlers), with nothing written at the destination.
 int RenderVideo(const FrameRenderer& frames, const RenderJob& job);
 
 }  // namespace omokage

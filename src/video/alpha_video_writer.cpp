@@ -141,10 +141,12 @@ void AlphaVideoWriter::FillAlpha(const std::uint8_t* alpha, int stride) {
   for (int y = 0; y < settings_.height; ++y) {
     const std::uint8_t* in = alpha + static_cast<std::ptrdiff_t>(y) * stride;
     if (codec_ == AlphaCodec::kVp9) {
-      std::copy(in, in + settings_.width, f->data[3] + static_cast<std::ptrdiff_t>(y) * f->linesize[3]);
+      std::copy(in, in + settings_.width,
+                f->data[3] + static_cast<std::ptrdiff_t>(y) * f->linesize[3]);
       continue;
     }
-    auto* out = reinterpret_cast<std::uint16_t*>(f->data[3] + static_cast<std::ptrdiff_t>(y) * f->linesize[3]);
+    auto* out = reinterpret_cast<std::uint16_t*>(f->data[3] +
+                                                 static_cast<std::ptrdiff_t>(y) * f->linesize[3]);
     for (int x = 0; x < settings_.width; ++x) {
       out[x] = static_cast<std::uint16_t>((in[x] * 1023 + 127) / 255);
     }

@@ -36,8 +36,7 @@ class AlphaVideoWriter {
   /// Encodes the next frame: `bgr` height rows of width 8-bit BGR pixels `bgr_stride`
   /// bytes apart, and its opacity `alpha`, height rows of width bytes (0 transparent,
   /// 255 opaque) `alpha_stride` apart.
-  void Write(const std::uint8_t* bgr, int bgr_stride, const std::uint8_t* alpha,
-             int alpha_stride);
+  void Write(const std::uint8_t* bgr, int bgr_stride, const std::uint8_t* alpha, int alpha_stride);
   /// Flushes the encoder, finishes the audio, writes the trailer and closes the file.
   void Finish();
 

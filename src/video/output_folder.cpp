@@ -67,9 +67,10 @@ void CheckOutputFolder(const std::string& folder) {
   std::error_code ec;
   if (fs::is_directory(p, ec)) return;
   if (fs::exists(fs::symlink_status(p, ec))) {
-    throw InputError(FileLoc{folder}, "is not a folder, so it cannot hold the frames; give "
-                                      "a folder (new or existing) in the name, e.g. " +
-                                          (ParentOf(p) / "frames/%05d.png").string());
+    throw InputError(FileLoc{folder},
+                     "is not a folder, so it cannot hold the frames; give "
+                     "a folder (new or existing) in the name, e.g. " +
+                         (ParentOf(p) / "frames/%05d.png").string());
   }
   if (!fs::is_directory(ParentOf(p), ec)) {
     throw InputError(FileLoc{folder}, "the folder " + ParentOf(p).string() +
@@ -79,8 +80,7 @@ void CheckOutputFolder(const std::string& folder) {
 
 OutputFolder::OutputFolder(std::string folder)
     : destination_(std::move(folder)), destination_existed_(fs::is_directory(destination_)) {
-  temp_ = MakeTempFolder(destination_existed_ ? fs::path(destination_)
-                                              : ParentOf(destination_));
+  temp_ = MakeTempFolder(destination_existed_ ? fs::path(destination_) : ParentOf(destination_));
 }
 
 OutputFolder::~OutputFolder() {

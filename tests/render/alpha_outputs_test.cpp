@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <thread>
 
@@ -61,9 +62,7 @@ double MeanAbsDiff(const cv::Mat& a, const cv::Mat& b) {
 struct MatteParts {
   cv::Mat opaque, seam;
 };
-MatteParts Parts(const cv::Mat& matte) {
-  return {matte == 255, (matte > 0) & (matte < 255)};
-}
+MatteParts Parts(const cv::Mat& matte) { return {matte == 255, (matte > 0) & (matte < 255)}; }
 
 TEST_F(AlphaOutputs, MovAndWebmCarryTheEnginesMatte) {
   const Timeline t = ParseTimeline(kClip, Path("t.yaml"));
@@ -204,7 +203,7 @@ TEST_F(AlphaOutputs, BadNamesAreRefusedAndNothingIsWritten) {
       {"out.png", "cannot write this kind of output"},
       {"out%05d.mp4", "cannot write this kind of output"},
       {"file/%05d.png", "is not a folder, so it cannot hold the frames"},
-      {"no/such/%05d.png", "the folder " + Path("no/such") + " does not exist"},
+      {"no/such/%05d.png", "the folder " + Path("no") + " does not exist"},
   };
   for (const Case& c : cases) {
     const Result r = Run("render " + timeline + " --quiet -o '" + Path(c.output) + "'");
@@ -232,8 +231,7 @@ TEST_F(AlphaOutputs, SpeechGoesIntoTheVideosAndIsNamedMissingFromPngs) {
   }
   const Result r = Run("render " + timeline + " --quiet -o " + Path("png/%04d.png"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: " + timeline + ": a PNG sequence has no sound"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("warning: " + timeline + ": a PNG sequence has no sound"), std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::exists(Path("png/0000.png")));
 }

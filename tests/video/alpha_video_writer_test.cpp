@@ -121,9 +121,8 @@ TEST_F(AlphaVideoWriterTest, Vp9CarriesTheAlphaInWebm) {
 
 TEST_F(AlphaVideoWriterTest, TheVoiceIsAacInMovAndOpusInWebm) {
   const AudioTrack voice = Tone(2.0);
-  for (const auto& [name, codec, audio] :
-       {std::tuple{"talk.mov", AlphaCodec::kProRes4444, "aac"},
-        std::tuple{"talk.webm", AlphaCodec::kVp9, "opus"}}) {
+  for (const auto& [name, codec, audio] : {std::tuple{"talk.mov", AlphaCodec::kProRes4444, "aac"},
+                                           std::tuple{"talk.webm", AlphaCodec::kVp9, "opus"}}) {
     const std::string path = (dir_ / name).string();
     WriteClip(path, codec, &voice);
     const testing::ProbedAlphaVideo v = testing::ProbeAlphaVideo(path);
