@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -25,10 +26,28 @@
 namespace omokage {
 namespace {
 
-/// A frame as the output wants it: the colour, and the matte for an output with alpha.
+/// A frame as the output wants it: the colour, and the matte for an output with alpha,
+/// or the frame's file as a PNG sequence stores it (made by the synthesis threads).
 struct RenderedFrame {
-  cv::Mat colour;  ///< empty: none (a signal came)
-  cv::Mat matte;   ///< empty without alpha
+  cv::Mat colour;
+  cv::Mat matte;    ///< empty without alpha
+  std::string png;  ///< the encoded file, when the output takes one (then colour is empty)
+
+  bool empty() const { return colour.empty() && png.empty(); }  ///< a signal came instead
+};
+
+/// Where the frames go, in order; nothing shows at the destination until Commit.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  /// Whether the frames need the person's matte.
+  virtual bool wants_matte() const { return true; }
+  /// Work on a frame that may be done on the synthesis threads, out of order.
+  virtual void Prepare(RenderedFrame&) const {}
+  virtual void Write(int index, const RenderedFrame& frame) = 0;
+  /// Flushes what is encoded and closes it (but does not move it into place).
+  virtual void Finish() = 0;
+  virtual void Commit() = 0;
 };
 
 /// Frames rendered out of order, handed to the encoder in order. A worker may claim a
@@ -98,15 +117,16 @@ class ReorderQueue {
 /// The synthesis threads; stopped and joined on destruction, whatever happened.
 class Workers {
  public:
-  Workers(const FrameRenderer& frames, ReorderQueue& queue, int count, bool matte)
+  Workers(const FrameRenderer& frames, const FrameSink& sink, ReorderQueue& queue, int count)
       : queue_(queue) {
     for (int i = 0; i < count; ++i) {
-      threads_.emplace_back([&frames, &queue, matte] {
+      threads_.emplace_back([&frames, &sink, &queue] {
         try {
           for (int index = queue.Claim(); index >= 0; index = queue.Claim()) {
             RenderedFrame frame;
-            frame.colour = matte ? frames.RenderMatted(index, 1, frame.matte)
-                                 : frames.Render(index, 1);
+            frame.colour = sink.wants_matte() ? frames.RenderMatted(index, 1, frame.matte)
+                                              : frames.Render(index, 1);
+            sink.Prepare(frame);
             queue.Put(index, std::move(frame));
           }
         } catch (...) {
@@ -142,20 +162,11 @@ std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, i
   return full->Cut(sample_at(first), sample_at(end));
 }
 
-/// Where the frames go, in order; nothing shows at the destination until Commit.
-class FrameSink {
- public:
-  virtual ~FrameSink() = default;
-  virtual void Write(int index, const RenderedFrame& frame) = 0;
-  /// Flushes what is encoded and closes it (but does not move it into place).
-  virtual void Finish() = 0;
-  virtual void Commit() = 0;
-};
-
 class Mp4Sink : public FrameSink {
  public:
   Mp4Sink(const std::string& output, const EncoderSettings& settings, const AudioTrack* audio)
       : out_(output), writer_(out_.temp_path(), settings, audio) {}
+  bool wants_matte() const override { return false; }
   void Write(int, const RenderedFrame& frame) override {
     writer_.WriteBgr(frame.colour.data, static_cast<int>(frame.colour.step));
   }
@@ -189,15 +200,20 @@ class PngFramesSink : public FrameSink {
  public:
   explicit PngFramesSink(const FramePattern& pattern)
       : pattern_(pattern), folder_(pattern.folder) {}
-  void Write(int index, const RenderedFrame& frame) override {
+  // PNG encoding takes longer than synthesis: the synthesis threads share it.
+  void Prepare(RenderedFrame& frame) const override {
     cv::Mat bgra;
     const cv::Mat planes[] = {frame.colour, frame.matte};
     cv::merge(planes, 2, bgra);
-    const std::string bytes = EncodeImage(bgra, ".png");
+    frame.png = EncodeImage(bgra, ".png");
+    frame.colour.release();  // back to the frame pool
+    frame.matte.release();
+  }
+  void Write(int index, const RenderedFrame& frame) override {
     names_.push_back(pattern_.FileName(index));
     const std::string path = folder_.TempPath(names_.back());
     std::ofstream file(path, std::ios::binary);
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.write(frame.png.data(), static_cast<std::streamsize>(frame.png.size()));
     file.close();
     if (!file) throw Failure("cannot write " + path + " (disk full?)");
   }
@@ -247,10 +263,10 @@ int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
   ReorderQueue queue(job.first_frame, job.end_frame, threads * kFramesInFlightPerThread);
   Progress progress(Progress::StyleForStderr(job.quiet), total);
   {
-    Workers workers(frames, queue, threads, HasAlpha(job.kind));
+    Workers workers(frames, *sink, queue, threads);
     for (int index = job.first_frame; index < job.end_frame; ++index) {
       const RenderedFrame frame = queue.Take(index);
-      if (frame.colour.empty()) break;  // interrupted
+      if (frame.empty()) break;  // interrupted
       sink->Write(index, frame);
       progress.Update(index + 1 - job.first_frame);
     }

@@ -173,11 +173,10 @@ std::string EncodePng(const cv::Mat& image) {
   png.format = image.channels() == 1   ? PNG_FORMAT_GRAY
                : image.channels() == 4 ? PNG_FORMAT_BGRA
                                        : PNG_FORMAT_BGR;
-  png_alloc_size_t size = 0;
   const auto stride = static_cast<png_int_32>(image.step / image.elemSize1());
-  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.data, stride, nullptr)) {
-    throw Failure(std::string("cannot encode a PNG: ") + png.message);
-  }
+  // Room for the largest PNG these pixels can give: one compression pass, not two (one
+  // to measure, one to write), which halves the time of a PNG sequence's frames.
+  png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
   std::string bytes(size, '\0');
   if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.data, stride, nullptr)) {
     throw Failure(std::string("cannot encode a PNG: ") + png.message);

@@ -91,6 +91,21 @@ TEST(ImageFile, AlphaIsDroppedNotBlended) {
   EXPECT_EQ(cv::norm(back, bgr, cv::NORM_INF), 0);
 }
 
+// An RGBA picture (straight alpha) is written as PNG with its alpha; JPEG has none.
+TEST(ImageFile, BgraIsWrittenAsAnRgbaPngOnly) {
+  cv::Mat bgra(7, 9, CV_8UC4);
+  cv::randu(bgra, 0, 256);
+  const std::string png = EncodeImage(bgra, "a.png");
+  // The colour type in the IHDR chunk: 6 is RGB with alpha.
+  ASSERT_GT(png.size(), 26u);
+  EXPECT_EQ(png[25], 6);
+  cv::Mat bgr(bgra.size(), CV_8UC3);
+  const int drop_alpha[] = {0, 0, 1, 1, 2, 2};
+  cv::mixChannels(&bgra, 1, &bgr, 1, drop_alpha, 3);
+  EXPECT_EQ(cv::norm(DecodeImage(png), bgr, cv::NORM_INF), 0);
+  EXPECT_THROW(EncodeImage(bgra, "a.jpg"), Failure);
+}
+
 TEST(ImageFile, PaletteWithTransparencyGivesThePaletteColours) {
   png_image png;
   std::memset(&png, 0, sizeof png);
