@@ -42,7 +42,7 @@ const char kUsage[] =
     "  --frames A:B   only frames A..B-1 (frame i is at i/fps s; A or B may be left out);\n"
     "                 the piece's timestamps start at 0 and its voice is cut to the same\n"
     "                 frames, so pieces join without re-encoding:\n"
-    "                 printf \"file '%%s'\\n\" part*.mp4 > list.txt\n"
+    "                 printf \"file '%s'\\n\" part*.mp4 > list.txt\n"
     "                 ffmpeg -f concat -safe 0 -i list.txt -c copy whole.mp4\n"
     "  --threads N    synthesis threads (default: one per core)\n"
     "  --crf N        quality 0..51, lower is better (default: the timeline's, else 18):\n"

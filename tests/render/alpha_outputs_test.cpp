@@ -89,13 +89,42 @@ TEST_F(AlphaOutputs, MovAndWebmCarryTheEnginesMatte) {
         EXPECT_LT(MeanAbsDiff(v.frames[i].bgr, colour), 1.5) << "frame " << i;
       } else {
         // Lossy: close on average, the person opaque and the background clear.
-        EXPECT_LT(MeanAbsDiff(alpha, matte), 3.0) << "frame " << i;
+        EXPECT_LT(MeanAbsDiff(alpha, matte), 1.0) << "frame " << i;
+        EXPECT_LE(cv::norm(alpha, matte, cv::NORM_INF), 32) << "frame " << i;
         EXPECT_GT(cv::mean(alpha, parts.opaque)[0], 250) << "frame " << i;
         EXPECT_LT(cv::mean(alpha, matte == 0)[0], 5) << "frame " << i;
         EXPECT_LT(MeanAbsDiff(v.frames[i].bgr, colour), 4.0) << "frame " << i;
       }
     }
   }
+}
+
+TEST_F(AlphaOutputs, APieceStartsAtZeroWithItsOwnFrames) {
+  const Timeline t = ParseTimeline(kClip, Path("t.yaml"));
+  const FrameRenderer frames(t);
+  ASSERT_EQ(RenderVideo(frames, JobFor(t, Path("piece.mov"), 2, 5)), 0);
+  const testing::ProbedAlphaVideo v = testing::ProbeAlphaVideo(Path("piece.mov"));
+  ASSERT_EQ(v.frames.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(v.frames[k].time, k / 10.0, 1e-3);
+    cv::Mat matte;
+    frames.RenderMatted(2 + k, 1, matte);
+    EXPECT_EQ(cv::norm(v.frames[k].alpha, matte, cv::NORM_INF), 0) << "frame " << 2 + k;
+  }
+}
+
+TEST_F(AlphaOutputs, AnMp4OfBackgroundNoneShowsBlackAndSaysSo) {
+  std::string clear = kClip;
+  clear.replace(clear.find("\"#203040\""), 9, "none");
+  const std::string timeline = Write("none.yaml", clear);
+  const Result r = Run("render " + timeline + " --quiet -o " + Path("none.mp4"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + timeline + ": an MP4 has no alpha"), std::string::npos)
+      << r.err;
+  const testing::ProbedVideo v = testing::ProbeVideo(Path("none.mp4"));
+  ASSERT_EQ(v.frames.size(), size_t(kClipFrames));
+  const std::uint8_t* corner = v.frames[0].bgr.data();
+  for (int c = 0; c < 3; ++c) EXPECT_LE(corner[c], 3) << "channel " << c;
 }
 
 TEST_F(AlphaOutputs, APngSequenceIsTheMatteExactlyAndNumberedByTheTimelinesFrames) {
@@ -156,7 +185,7 @@ TEST_F(AlphaOutputs, BackgroundNoneIsBlackWhereThePersonIsNot) {
   EXPECT_EQ(cv::countNonZero(away & ~is_black), 0);
 }
 
-TEST_F(AlphaOutputs, FrameAndStillWithBackgroundNoneAreRgbaPngsOfTheMatte) {
+TEST_F(AlphaOutputs, StillWithBackgroundNoneIsAnRgbaPngOfTheMatte) {
   const std::string timeline = Write("t.yaml", kClip);
   Result r = Run("still " + timeline + " --time 0.3 --background none -o " + Path("s.png"));
   ASSERT_EQ(r.status, 0) << r.err;
