@@ -1,9 +1,13 @@
 #include "video/alpha_video_writer.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -80,6 +84,14 @@ void WriteClip(const std::string& path, AlphaCodec codec, const AudioTrack* audi
 double MaxAbsDiff(const cv::Mat& a, const cv::Mat& b) { return cv::norm(a, b, cv::NORM_INF); }
 double MeanAbsDiff(const cv::Mat& a, const cv::Mat& b) {
   return cv::norm(a, b, cv::NORM_L1) / double(a.total() * a.channels());
+}
+
+// Debian 12's libavcodec59 has them all; another FFmpeg may lack one.
+TEST(AlphaCodecs, TheEncodersAndTheDecoderAreThere) {
+  for (const char* name : {"prores_ks", "libvpx-vp9", "libopus", "aac"}) {
+    EXPECT_NE(avcodec_find_encoder_by_name(name), nullptr) << name;
+  }
+  EXPECT_NE(avcodec_find_decoder_by_name("libvpx-vp9"), nullptr);
 }
 
 TEST_F(AlphaVideoWriterTest, ProResKeepsTheAlphaExactly) {
@@ -163,6 +175,25 @@ TEST_F(AlphaVideoWriterTest, AFolderOfFramesAppearsOnlyOnCommit) {
   for (const auto& e : fs::directory_iterator(dest)) names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"00001.png", "00002.png", "notes.txt"}));
+}
+
+// What a render killed by SIGKILL left is removed by the next one that writes there;
+// a living run's folder and other hidden folders are not.
+TEST_F(AlphaVideoWriterTest, TemporaryFoldersOfDeadRunsAreRemoved) {
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string stale = ".omokage-frames.partial-" + std::to_string(dead) + "-a1B2c3";
+  const std::string alive = ".omokage-frames.partial-" + std::to_string(getppid()) + "-a1B2c3";
+  const std::string other = ".omokage-frames.partial-" + std::to_string(dead) + "-a1B2c3x";
+  for (const std::string& name : {stale, alive, other}) {
+    fs::create_directories(dir_ / name);
+    std::ofstream(dir_ / name / "00001.png") << "x";
+  }
+  { OutputFolder folder((dir_ / "frames").string()); }
+  EXPECT_FALSE(fs::exists(dir_ / stale));
+  EXPECT_TRUE(fs::exists(dir_ / alive / "00001.png"));
+  EXPECT_TRUE(fs::exists(dir_ / other / "00001.png"));
 }
 
 }  // namespace
