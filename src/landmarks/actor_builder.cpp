@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <set>
 
@@ -13,6 +14,7 @@
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
+#include "landmarks/person_outline.h"
 #include "landmarks/person_reference.h"
 #include "landmarks/plausibility.h"
 #include "landmarks/shape_mesh.h"
@@ -27,8 +29,15 @@ namespace {
 
 struct FoundPhoto {
   cv::Mat image;
-  PhotoShape shape;
+  PhotoShape shape;         ///< the face's points: the extended scheme, or the .pts's scheme
+  Eigen::MatrixX2d points;  ///< every point: the face's, then (iBUG) the person's outline
 };
+
+// 68 points (dlib's scheme), 83 (with the forehead arc, as 'omokage actor points' writes
+// them) or 107 (with the person's outline too, as actor folders hold them).
+bool IsIbugCount(Eigen::Index rows) {
+  return rows == kIbugPointCount || rows == kExtendedPointCount || rows == kPersonPointCount;
+}
 
 FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
                       std::unique_ptr<LandmarkDetector>* detector, BuildLog* log) {
@@ -41,29 +50,31 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
   }
   std::error_code ec;
   const std::string pts = fs::path(photo.path).replace_extension(".pts").string();
+  std::string how;
   if (fs::is_regular_file(pts, ec)) {
-    found.shape.points = LoadPts(pts);
-    // 68 points (dlib's scheme), or 83: those with the forehead arc, as actor folders
-    // and 'omokage actor points' write them.
-    found.shape.ibug = found.shape.points.rows() == kIbugPointCount ||
-                       found.shape.points.rows() == kExtendedPointCount;
-    log->lines.push_back(photo.path + ": " + std::to_string(found.shape.points.rows()) +
-                         " points read from " + pts);
+    found.points = LoadPts(pts);
+    found.shape.ibug = IsIbugCount(found.points.rows());
+    how = std::to_string(found.points.rows()) + " points read from " + pts;
   } else {
     if (!*detector) *detector = std::make_unique<LandmarkDetector>(options.model_path);
     const FaceDetection face = (*detector)->Detect(found.image, photo.path);
-    found.shape.points = face.points;
+    found.points = face.points;
     found.shape.box = face.box;
     found.shape.ibug = true;
-    log->lines.push_back(photo.path + ": face found, 68 points placed");
+    how = "face found, 68 points placed";
     if (face.faces_found > 1) {
       log->warnings.push_back(photo.path + ": " + std::to_string(face.faces_found) +
                               " faces found; the largest is used");
     }
   }
-  if (found.shape.points.rows() == kIbugPointCount) {
-    found.shape.points = ExtendIbugPoints(found.shape.points);
+  if (found.points.rows() == kIbugPointCount) found.points = ExtendIbugPoints(found.points);
+  if (found.shape.ibug && found.points.rows() == kExtendedPointCount) {
+    found.points = AddPersonOutline(found.image, found.points);
+    how += ", the person's outline traced";
   }
+  found.shape.points = found.shape.ibug ? Eigen::MatrixX2d(found.points.topRows(kExtendedPointCount))
+                                        : found.points;
+  log->lines.push_back(photo.path + ": " + how);
   found.shape.image = found.image;
   return found;
 }
@@ -95,11 +106,11 @@ std::vector<int> SpreadOutPoints(const Eigen::MatrixX2d& shape) {
 
 void CheckPointCounts(const std::vector<FoundPhoto>& found) {
   for (const FoundPhoto& f : found) {
-    if (f.shape.points.rows() != found.front().shape.points.rows()) {
+    if (f.points.rows() != found.front().points.rows()) {
       throw InputError(FileLoc{f.shape.name},
-                       "has " + std::to_string(f.shape.points.rows()) + " points but " +
+                       "has " + std::to_string(f.points.rows()) + " points but " +
                            found.front().shape.name + " has " +
-                           std::to_string(found.front().shape.points.rows()) +
+                           std::to_string(found.front().points.rows()) +
                            "; give every photo a .pts in the same scheme, or none");
     }
   }
@@ -111,7 +122,7 @@ void CheckPointCounts(const std::vector<FoundPhoto>& found) {
 void DropFlatEverywhere(const std::vector<FoundPhoto>& found, TriangleMesh* mesh) {
   std::erase_if(*mesh, [&](const Triangle& t) {
     for (const FoundPhoto& f : found) {
-      const Eigen::MatrixX2d& p = f.shape.points;
+      const Eigen::MatrixX2d& p = f.points;
       const double edge2 = std::max({(p.row(t[1]) - p.row(t[0])).squaredNorm(),
                                      (p.row(t[2]) - p.row(t[0])).squaredNorm(), 1e-300});
       const double area2 = std::abs(ShapeTriangleArea2(p, t));
@@ -121,15 +132,33 @@ void DropFlatEverywhere(const std::vector<FoundPhoto>& found, TriangleMesh* mesh
   });
 }
 
-TriangleMesh ChooseMesh(const std::vector<FoundPhoto>& found, const BuildOptions& options) {
-  const int points = static_cast<int>(found.front().shape.points.rows());
-  if (!options.mesh_file) {
-    std::vector<Eigen::MatrixX2d> shapes;
-    for (const FoundPhoto& f : found) shapes.push_back(f.shape.points);
-    TriangleMesh mesh = DelaunayMesh(MeanShape(shapes));
-    DropFlatEverywhere(found, &mesh);
-    return mesh;
+// The face: Delaunay on the mean face; then, with the person's outline, a strip from the
+// face's border out to the outline (Delaunay would fill the outline's hull, bridging the
+// background between the hair and the shoulders).
+TriangleMesh PersonMesh(const std::vector<FoundPhoto>& found, BuildLog* log) {
+  std::vector<Eigen::MatrixX2d> faces, people;
+  for (const FoundPhoto& f : found) faces.push_back(f.shape.points), people.push_back(f.points);
+  TriangleMesh mesh = DelaunayMesh(MeanShape(faces));
+  DropFlatEverywhere(found, &mesh);
+  if (!found.front().shape.ibug || found.front().points.rows() != kPersonPointCount) return mesh;
+  std::vector<int> ring(kOutlinePointCount);
+  std::iota(ring.begin(), ring.end(), kExtendedPointCount);
+  const TriangleMesh strip = RingStrip(mesh, ring, people);
+  if (strip.empty()) {
+    log->warnings.push_back(
+        "the face's mesh has no single border, so the person's outline is not joined to it: "
+        "frames show the face only; check the points on 'omokage actor sheet'");
   }
+  mesh.insert(mesh.end(), strip.begin(), strip.end());
+  DropFlatEverywhere(found, &mesh);
+  std::sort(mesh.begin(), mesh.end());
+  return mesh;
+}
+
+TriangleMesh ChooseMesh(const std::vector<FoundPhoto>& found, const BuildOptions& options,
+                        BuildLog* log) {
+  const int points = static_cast<int>(found.front().points.rows());
+  if (!options.mesh_file) return PersonMesh(found, log);
   std::vector<FileLoc> locs;
   TriangleMesh mesh = ParseMesh(ReadWholeFile(*options.mesh_file), *options.mesh_file, &locs);
   for (size_t t = 0; t < mesh.size(); ++t) {
@@ -149,7 +178,7 @@ TriangleMesh ChooseMesh(const std::vector<FoundPhoto>& found, const BuildOptions
 std::optional<PersonReference> FitPerson(const std::vector<FoundPhoto>& found, const Actor& actor) {
   if (!found.front().shape.ibug || !AllRigid(actor.stable)) return std::nullopt;
   std::vector<Eigen::MatrixX2d> points;
-  for (const FoundPhoto& f : found) points.push_back(f.shape.points);
+  for (const FoundPhoto& f : found) points.push_back(f.points);
   return FitPersonReference(points, actor.stable);
 }
 
@@ -157,8 +186,8 @@ std::vector<int> ChosenStable(const std::vector<FoundPhoto>& found, const BuildO
   const bool ibug = found.front().shape.ibug;
   const std::vector<int> stable = options.stable ? *options.stable
                                   : ibug         ? DefaultStablePoints()
-                                                 : SpreadOutPoints(found.front().shape.points);
-  const Eigen::Index points = found.front().shape.points.rows();
+                                                 : SpreadOutPoints(found.front().points);
+  const Eigen::Index points = found.front().points.rows();
   for (int s : stable) {
     if (s < 0 || s >= points) {
       throw InputError("--stable: point " + std::to_string(s) + " is not in 0.." +
@@ -241,16 +270,16 @@ Actor BuildActorFromPhotos(const std::vector<PhotoInput>& photos, const BuildOpt
   CheckPointCounts(found);
   Actor actor;
   actor.name = options.name;
-  actor.point_count = static_cast<int>(found.front().shape.points.rows());
+  actor.point_count = static_cast<int>(found.front().points.rows());
   for (const FoundPhoto& f : found) {
     ActorView view;
     view.image = f.image;
-    view.points = f.shape.points;
+    view.points = f.points;
     actor.views.push_back(std::move(view));
   }
   SetExpressions(photos, &actor);
   NameViewFiles(photos, &actor);
-  actor.triangles = ChooseMesh(found, options);
+  actor.triangles = ChooseMesh(found, options, log);
   actor.stable = ChosenStable(found, options);
   if (draft) *draft = actor;  // from here on a refusal can still show what was found
 

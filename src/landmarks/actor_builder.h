@@ -36,10 +36,12 @@ struct BuildLog {
 ///  - a photo with a .pts of the same stem beside it uses those points; others are
 ///    detected (the largest face; a warning when there are several);
 ///  - points in the iBUG 68 scheme (detected, or a .pts of 68 points) get the forehead
-///    arc after them (head_outline.h); any other count is used as it is, and then every
-///    photo needs such a .pts;
-///  - mesh: --mesh as given, else Delaunay on the mean shape, without triangles that are
-///    flat in every photo (closed lips); stable: as given, else the nose and eye corners
+///    arc after them (head_outline.h), and then (83 points) the person's outline traced
+///    on the photo's matte (person_outline.h); a .pts of 107 points is used as it is, and
+///    so is any other count, and then every photo needs such a .pts;
+///  - mesh: --mesh as given, else Delaunay on the mean face and a strip from its border
+///    to the person's outline (RingStrip), without triangles that are flat in every
+///    photo (closed lips); stable: as given, else the nose and eye corners
 ///    for the iBUG scheme, with the person's own 3D reference fitted to the photos
 ///    (person_reference.h), or six spread-out points (no reference, and a warning) for
 ///    another scheme;

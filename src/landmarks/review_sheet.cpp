@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "landmarks/person_outline.h"
 #include "landmarks/shape_mesh.h"
 #include "util/error.h"
 
@@ -15,6 +16,7 @@ namespace {
 constexpr int kHeader = 26;  // pixels above each photo for its caption
 const cv::Scalar kMesh(90, 200, 60), kBackFacing(40, 40, 230), kPoint(0, 230, 255);
 const cv::Scalar kStable(40, 40, 255), kWhite(255, 255, 255), kDark(20, 20, 20);
+const cv::Scalar kOutline(255, 80, 255), kMatteEdge(255, 220, 0);
 
 void Outlined(cv::Mat* image, const std::string& text, cv::Point at, double scale,
               const cv::Scalar& color) {
@@ -49,6 +51,25 @@ void DrawMesh(cv::Mat* tile, const Eigen::MatrixX2d& p, const TriangleMesh& mesh
   }
 }
 
+// An actor built from photos with the person's outline (person_outline.h).
+bool PersonOutlineScheme(const Actor& actor) { return actor.point_count == kPersonPointCount; }
+
+// The edge of the person's matte, found again from the photo and its face points as the
+// builder found it: the outline points should lie on it.
+void DrawMatteEdge(cv::Mat* tile, const ActorView& view, const cv::Rect& region, double scale) {
+  const cv::Mat matte = PersonMatte(view.image, view.points.topRows(kExtendedPointCount));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(matte, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  constexpr int kShift = 4;
+  for (std::vector<cv::Point>& contour : contours) {
+    for (cv::Point& p : contour) {
+      p = cv::Point(static_cast<int>(std::lround(((p.x - region.x + 0.5) * scale - 0.5) * (1 << kShift))),
+                    static_cast<int>(std::lround(((p.y - region.y + 0.5) * scale - 0.5) * (1 << kShift))));
+    }
+  }
+  cv::polylines(*tile, contours, true, kMatteEdge, 1, cv::LINE_AA, kShift);
+}
+
 void DrawPoints(cv::Mat* tile, const Actor& actor, const Eigen::MatrixX2d& p, double scale) {
   const std::set<int> stable(actor.stable.begin(), actor.stable.end());
   // Small text for dense schemes, larger when there is room.
@@ -59,9 +80,10 @@ void DrawPoints(cv::Mat* tile, const Actor& actor, const Eigen::MatrixX2d& p, do
     if (!std::isfinite(p(i, 0)) || !std::isfinite(p(i, 1))) continue;
     const cv::Point2d q = At(p, static_cast<int>(i), scale);
     const cv::Point c(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    const bool outline = PersonOutlineScheme(actor) && i >= kExtendedPointCount;
     if (stable.count(static_cast<int>(i))) cv::circle(*tile, c, 5, kStable, 2, cv::LINE_AA);
-    cv::circle(*tile, c, 2, kDark, -1, cv::LINE_AA);
-    cv::circle(*tile, c, 1, kPoint, -1, cv::LINE_AA);
+    cv::circle(*tile, c, outline ? 3 : 2, kDark, -1, cv::LINE_AA);
+    cv::circle(*tile, c, outline ? 2 : 1, outline ? kOutline : kPoint, -1, cv::LINE_AA);
     Outlined(tile, std::to_string(i), c + cv::Point(3, -3), font, kWhite);
   }
 }
@@ -100,6 +122,7 @@ cv::Mat DrawTile(const Actor& actor, const ActorView& view, int tile_size) {
   const Eigen::MatrixX2d points =
       view.points.rowwise() - Eigen::RowVector2d(region.x, region.y);
   DrawMesh(&photo, points, actor.triangles, scale);
+  if (PersonOutlineScheme(actor)) DrawMatteEdge(&photo, view, region, scale);
   DrawPoints(&photo, actor, points, scale);
   photo.copyTo(tile(cv::Rect(0, kHeader, photo.cols, photo.rows)));
   const std::string expression =

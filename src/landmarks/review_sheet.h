@@ -16,7 +16,9 @@ struct SheetOptions {
 /// The sheet, CV_8UC3 BGR: tiles in a near-square grid, each with the photo's file name
 /// and expression above it. Mesh in thin green, points in yellow with their index in a
 /// small font on a dark outline, stable points ringed in red; back-facing triangles
-/// (opposite order to most) in red.
+/// (opposite order to most) in red. For an actor with the person's outline
+/// (person_outline.h), the outline points in magenta and the edge of the person's matte,
+/// found again from each photo, in cyan: the outline points should sit on it.
 cv::Mat DrawReviewSheet(const Actor& actor, const SheetOptions& options = {});
 
 }  // namespace omokage

@@ -156,6 +156,118 @@ TriangleMesh DelaunayMesh(const Eigen::MatrixX2d& shape) {
   return mesh;
 }
 
+namespace {
+
+// The closed loops of `mesh`'s border edges (those no other triangle shares), each in the
+// direction its triangle lists it; a vertex where the border touches itself starts no
+// loop of its own (its loops are left out).
+std::vector<std::vector<int>> BorderLoops(const TriangleMesh& mesh) {
+  std::set<std::pair<int, int>> edges;
+  for (const Triangle& t : mesh) {
+    for (int k = 0; k < 3; ++k) edges.emplace(t[k], t[(k + 1) % 3]);
+  }
+  std::map<int, int> next;
+  std::set<int> pinched;
+  for (const auto& [a, b] : edges) {
+    if (edges.count({b, a})) continue;
+    if (!next.emplace(a, b).second) pinched.insert(a);
+  }
+  std::vector<std::vector<int>> loops;
+  std::set<int> used;
+  for (const auto& [start, unused] : next) {
+    if (used.count(start)) continue;
+    std::vector<int> loop;
+    bool closed = false;
+    for (int v = start; !closed && !used.count(v) && !pinched.count(v) && next.count(v);) {
+      used.insert(v);
+      loop.push_back(v);
+      v = next.at(v);
+      closed = v == start;
+    }
+    if (closed) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+double LoopArea2(const std::vector<int>& loop, const Eigen::MatrixX2d& p) {
+  double sum = 0;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    const Eigen::RowVector2d a = p.row(loop[k]), b = p.row(loop[(k + 1) % loop.size()]);
+    sum += a[0] * b[1] - a[1] * b[0];
+  }
+  return sum;
+}
+
+// What a triangle costs in one shape: nothing when equilateral, growing as it thins,
+// and more than any thin one when flat or reversed.
+double ShapeCost(const Eigen::MatrixX2d& p, const Triangle& t) {
+  const double edges = (p.row(t[1]) - p.row(t[0])).squaredNorm() +
+                       (p.row(t[2]) - p.row(t[1])).squaredNorm() +
+                       (p.row(t[0]) - p.row(t[2])).squaredNorm();
+  const double quality = ShapeTriangleArea2(p, t) / std::max(edges, 1e-300) / 0.2887;
+  constexpr double kThin = 1e-3;
+  return quality > kThin ? -std::log(quality) : 100.0 - std::log(kThin) + 1000.0 * (kThin - quality);
+}
+
+}  // namespace
+
+TriangleMesh RingStrip(const TriangleMesh& inner, const std::vector<int>& ring,
+                       const std::vector<Eigen::MatrixX2d>& shapes) {
+  if (shapes.empty() || ring.size() < 3) return {};
+  const Eigen::MatrixX2d mean = MeanShape(shapes);
+  std::vector<std::vector<int>> loops = BorderLoops(inner);
+  if (loops.empty()) return {};
+  // The outer border is the loop around the most area (a hole's loop turns the other way).
+  const std::vector<int> border = *std::max_element(
+      loops.begin(), loops.end(),
+      [&](const auto& a, const auto& b) { return LoopArea2(a, mean) < LoopArea2(b, mean); });
+  const int n = static_cast<int>(border.size()), m = static_cast<int>(ring.size());
+  auto cost = [&](const Triangle& t) {
+    double sum = 0;
+    for (const Eigen::MatrixX2d& p : shapes) sum += ShapeCost(p, t);
+    return sum;
+  };
+  // From the border's `start` and the ring's first point, a path that steps along either
+  // loop at each triangle, chosen by dynamic programming; the best start wins.
+  double best_total = 1e300;
+  TriangleMesh best;
+  for (int start = 0; start < n; ++start) {
+    auto b = [&](int i) { return border[(start + i) % n]; };
+    auto o = [&](int j) { return ring[j % m]; };
+    std::vector<double> total((n + 1) * (m + 1), 1e300);
+    std::vector<char> came_along_border((n + 1) * (m + 1), 0);
+    auto at = [&](int i, int j) { return i * (m + 1) + j; };
+    total[at(0, 0)] = 0;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= m; ++j) {
+        if (i > 0) {
+          const double c = total[at(i - 1, j)] + cost({b(i - 1), o(j), b(i)});
+          if (c < total[at(i, j)]) total[at(i, j)] = c, came_along_border[at(i, j)] = 1;
+        }
+        if (j > 0) {
+          const double c = total[at(i, j - 1)] + cost({b(i), o(j - 1), o(j)});
+          if (c < total[at(i, j)]) total[at(i, j)] = c, came_along_border[at(i, j)] = 0;
+        }
+      }
+    }
+    if (!(total[at(n, m)] < best_total)) continue;
+    best_total = total[at(n, m)];
+    best.clear();
+    for (int i = n, j = m; i > 0 || j > 0;) {
+      if (came_along_border[at(i, j)]) {
+        best.push_back({b(i - 1), o(j), b(i)});
+        --i;
+      } else {
+        best.push_back({b(i), o(j - 1), o(j)});
+        --j;
+      }
+    }
+  }
+  for (Triangle& t : best) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(best.begin(), best.end());
+  return best;
+}
+
 std::vector<int> TrianglesWithin(const TriangleMesh& mesh, const std::vector<int>& points) {
   const std::set<int> in(points.begin(), points.end());
   std::vector<int> found;

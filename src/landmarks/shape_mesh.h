@@ -37,6 +37,17 @@ double ShapeTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t);
 /// out. Sorted, so that the same shape gives the same mesh.
 TriangleMesh DelaunayMesh(const Eigen::MatrixX2d& shape);
 
+/// Triangles that join `inner`'s outer border to `ring`, a loop of points around it
+/// (indices, clockwise on screen like the border): each border edge and each ring edge
+/// in one triangle, every triangle oriented like `inner`'s. Of all such strips, the one
+/// whose triangles are best shaped in all `shapes` together: a triangle flat or
+/// reversed in any shape costs more than any shape of a good one, so the strip has
+/// positive area in every shape where one can. Empty when `inner` has no border loop.
+///   inner   a mesh of positive triangles (DelaunayMesh), over points not in `ring`
+///   shapes  each #P by 2, pixels: every photo's points
+TriangleMesh RingStrip(const TriangleMesh& inner, const std::vector<int>& ring,
+                       const std::vector<Eigen::MatrixX2d>& shapes);
+
 /// Triangles of `mesh` whose three corners all lie in `points` (e.g. the inner lips,
 /// whose triangles close to nothing when the mouth closes).
 std::vector<int> TrianglesWithin(const TriangleMesh& mesh, const std::vector<int>& points);

@@ -13,6 +13,7 @@
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
+#include "landmarks/person_outline.h"
 #include "landmarks/person_reference.h"
 #include "test_photos.h"
 #include "util/image_file.h"
@@ -55,7 +56,7 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
             0)
       << err;
   const Actor actor = LoadActor(dir / "actor/actor.yaml");
-  EXPECT_EQ(actor.point_count, kExtendedPointCount);
+  EXPECT_EQ(actor.point_count, kPersonPointCount);
   ASSERT_EQ(actor.views.size(), 5u);
   EXPECT_EQ(actor.expressions, (std::vector<std::string>{"neutral", "smiling"}));
   EXPECT_EQ(actor.stable, DefaultStablePoints());

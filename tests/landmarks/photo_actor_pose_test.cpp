@@ -16,6 +16,7 @@
 #include "landmarks/actor_builder.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
+#include "landmarks/person_outline.h"
 #include "test_photos.h"
 #include "util/image_file.h"
 
@@ -28,14 +29,16 @@ struct Fit {
 };
 
 // The (yaw, pitch) on a 0.5 degree grid whose synthesized points are nearest `points`
-// (RMS over all points, after the best shift: where the face sits is not the pose).
+// (RMS over the face's points, after the best shift: where the face sits is not the
+// pose; the person's outline after them is a silhouette, not a point to fit).
 Fit BestPose(const FaceGeometry& geometry, const Eigen::MatrixX2d& points) {
   Fit best{{}, 1e300};
   const Eigen::VectorXd weights = Eigen::VectorXd::Unit(geometry.expression_count(), 0);
   for (double yaw = -40; yaw <= 40; yaw += 0.5) {
     for (double pitch = -30; pitch <= 30; pitch += 0.5) {
       const Pose pose{yaw, pitch, 0};
-      Eigen::MatrixX2d made = geometry.Synthesize(geometry.TargetFromPose(pose), weights);
+      Eigen::MatrixX2d made =
+          geometry.Synthesize(geometry.TargetFromPose(pose), weights).topRows(points.rows());
       made.rowwise() += points.colwise().mean() - made.colwise().mean();
       const double rms = std::sqrt((made - points).squaredNorm() / points.rows());
       if (rms < best.rms) best = {pose, rms};
@@ -120,7 +123,7 @@ TEST(PhotoActorPoseTest, FrontalViewFromTheSidesLooksLikeTheFrontalPhoto) {
       BuildActorFromPhotos({{left, "neutral"}, {front, "neutral"}, {right, "neutral"}}, {}, &log),
       dir / "three");
   const Eigen::MatrixX2d points = FoundPoints(front);
-  SavePts(dir / "front.pts", points);
+  SavePts(dir / "front.pts", AddPersonOutline(ReadImageFile(front), points));
   std::string err;
   ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "sides/actor.yaml") +
                                   " --sample " + (dir / "front.pts") + " -o " + (dir / "made.png"),
