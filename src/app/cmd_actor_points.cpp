@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
+#include "landmarks/person_outline.h"
 #include "util/error.h"
 #include "util/image_file.h"
 #include "util/input_file.h"
@@ -23,8 +24,9 @@ constexpr const char* kUsage =
     "usage: omokage actor points PHOTO -o PHOTO.pts [--ibug68] [--model FILE]\n"
     "\n"
     "Finds the face in a photo (PNG or JPEG) and writes its feature points as an iBUG .pts\n"
-    "file, in the photo's pixels: dlib's 68 points and the 15-point forehead arc after them,\n"
-    "the 83 points of an actor made by 'omokage actor build'. Give the file to 'frame' or\n"
+    "file, in the photo's pixels: dlib's 68 points, the 15-point forehead arc and the 32\n"
+    "points of the person's outline (traced on the photo's matte) after them, the 115\n"
+    "points of an actor made by 'omokage actor build'. Give the file to 'frame' or\n"
     "'points' as --sample to show that actor at the photo's direction. With several faces\n"
     "in the photo the largest is used (with a warning). With --ibug68, written beside the\n"
     "photo under its name (photo.png -> photo.pts), it is what 'actor build' reads instead\n"
@@ -82,10 +84,11 @@ int RunActorPoints(const Args& args) {
     Warn(photo + ": " + std::to_string(face.faces_found) + " faces found; the largest is used");
   }
   const bool ibug68 = parsed.Has("ibug68");
-  const Eigen::MatrixX2d points = ibug68 ? face.points : ExtendIbugPoints(face.points);
+  const Eigen::MatrixX2d points =
+      ibug68 ? face.points : AddPersonOutline(image, ExtendIbugPoints(face.points));
   WriteOutputFile(*output, FormatPts(points));
   std::cerr << "omokage: wrote " << *output << ": " << points.rows() << " points"
-            << (ibug68 ? " (iBUG 68)" : " (iBUG 68 and the forehead arc)") << " of " << photo
+            << (ibug68 ? " (iBUG 68)" : " (iBUG 68, the forehead arc and the person's outline)") << " of " << photo
             << "\n";
   return 0;
 }

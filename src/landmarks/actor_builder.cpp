@@ -194,6 +194,14 @@ std::vector<int> ChosenStable(const std::vector<FoundPhoto>& found, const BuildO
                        std::to_string(points - 1));
     }
   }
+  for (int s : stable) {
+    if (ibug && points == kPersonPointCount && s >= kExtendedPointCount) {
+      throw InputError("--stable: point " + std::to_string(s) +
+                       " is on the person's outline, a silhouette that slides over the person "
+                       "as the head turns, not a fixed spot; choose among 0.." +
+                       std::to_string(kExtendedPointCount - 1));
+    }
+  }
   if (stable.size() < 4) throw InputError("--stable needs at least 4 points");
   return stable;
 }

@@ -9,6 +9,7 @@
 #include "actor/pts_file.h"
 #include "cli_run.h"
 #include "landmarks/head_outline.h"
+#include "landmarks/person_outline.h"
 
 namespace omokage {
 namespace {
@@ -35,9 +36,9 @@ TEST(CliActorPoints, AstronautGivesTheExtendedPointsAndThePlain68) {
   const auto run = RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
-  EXPECT_NE(run.err.find("wrote " + (dir / "a.pts") + ": 83 points"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("wrote " + (dir / "a.pts") + ": 115 points"), std::string::npos) << run.err;
   const Eigen::MatrixX2d extended = LoadPts(dir / "a.pts");
-  ASSERT_EQ(extended.rows(), kExtendedPointCount);
+  ASSERT_EQ(extended.rows(), kPersonPointCount);
 
   const auto plain =
       RunOmokage({"actor", "points", kAstronautPhoto, "--ibug68", "-o", dir / "a68.pts"}, dir);
@@ -47,8 +48,9 @@ TEST(CliActorPoints, AstronautGivesTheExtendedPointsAndThePlain68) {
   EXPECT_TRUE(extended.topRows(68) == ibug);
   // The forehead arc is above the brows; the face lies inside the 512 by 512 photo.
   const double brows = ibug.middleRows(17, 10).col(1).minCoeff();
-  EXPECT_LT(extended.bottomRows(kForeheadPointCount).col(1).maxCoeff(), brows);
-  EXPECT_GT(extended.minCoeff(), 0);
+  EXPECT_LT(extended.middleRows(68, kForeheadPointCount).col(1).maxCoeff(), brows);
+  EXPECT_GT(extended.topRows(kExtendedPointCount).minCoeff(), 0);
+  EXPECT_GE(extended.minCoeff(), 0);  // the outline may reach the photo's edge
   EXPECT_LT(extended.maxCoeff(), 512);
   EXPECT_GT(EyeDistance(ibug), 40);                              // a face, not a dot
   EXPECT_LT(ibug.middleRows(36, 6).col(0).mean(), ibug(30, 0));  // right eye on the left
@@ -71,7 +73,7 @@ std::string BuildSyntheticPhotoActor(const TempDir& dir) {
 }
 
 // The points of one of the actor's photos, and of a view from a new direction, given as
-// the sample, bring back all 83 of those points to within a few pixels (the sample fixes
+// the sample, bring back the 83 face points to within a few pixels (the sample fixes
 // the pose by its stable points; the other points, forehead arc included, come from the
 // actor's photos, which dlib placed as it placed the sample's; not exactly, as the three
 // photos' detected points are not exactly one rigid shape).
@@ -86,8 +88,11 @@ TEST(CliActorPoints, PointsOfAPhotoAreASampleForAnActorFromPhotos) {
     const auto points = RunOmokage({"points", actor, "--sample", dir / "sample.pts"}, dir);
     ASSERT_EQ(points.status, 0) << points.err;
     const Eigen::MatrixX2d synthesized = PointsFromJson(points.out);
-    ASSERT_EQ(synthesized.rows(), kExtendedPointCount) << points.out;
-    const double error = MeanDistance(synthesized, sample);
+    ASSERT_EQ(synthesized.rows(), kPersonPointCount) << points.out;
+    // (The outline after them is the person's silhouette in each photo, not points of
+    // the face: method.md, "The whole person".)
+    const double error = MeanDistance(synthesized.topRows(kExtendedPointCount),
+                                      sample.topRows(kExtendedPointCount));
     std::printf(
         "  %s: synthesized points %.3f px from the sample on average (eye distance "
         "%.1f px)\n",
@@ -96,8 +101,8 @@ TEST(CliActorPoints, PointsOfAPhotoAreASampleForAnActorFromPhotos) {
   }
 }
 
-// The astronaut's 83 points are a sample for any actor of the extended scheme; her 68
-// are not.
+// The astronaut's 115 points are a sample for any actor built from photos; her 68 are
+// not.
 TEST(CliActorPoints, AstronautPointsAreASampleForAnActorFromPhotos) {
   TempDir dir("cli-actor-points");
   ASSERT_FALSE(testing::AstronautPhoto().empty());
@@ -105,7 +110,7 @@ TEST(CliActorPoints, AstronautPointsAreASampleForAnActorFromPhotos) {
   ASSERT_EQ(RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"}, dir).status, 0);
   const auto points = RunOmokage({"points", actor, "--sample", dir / "a.pts"}, dir);
   ASSERT_EQ(points.status, 0) << points.err;
-  EXPECT_EQ(PointsFromJson(points.out).rows(), kExtendedPointCount);
+  EXPECT_EQ(PointsFromJson(points.out).rows(), kPersonPointCount);
   const auto frame =
       RunOmokage({"frame", actor, "--sample", dir / "a.pts", "-o", dir / "frame.png"}, dir);
   ASSERT_EQ(frame.status, 0) << frame.err;
@@ -114,7 +119,7 @@ TEST(CliActorPoints, AstronautPointsAreASampleForAnActorFromPhotos) {
                 .status,
             0);
   ExpectOneLineError(RunOmokage({"points", actor, "--sample", dir / "68.pts"}, dir),
-                     "the sample has 68 points; give all 83");
+                     "the sample has 68 points; give all 115");
 }
 
 TEST(CliActorPoints, SeveralFacesUseTheLargestWithAWarning) {
@@ -139,8 +144,10 @@ TEST(CliActorPoints, SeveralFacesUseTheLargestWithAWarning) {
   Eigen::MatrixX2d expected = (LoadPts(dir / "one.pts").array() + 0.5) * 1.5 - 0.5;
   expected.col(0).array() += photo.cols;
   const Eigen::MatrixX2d found = LoadPts(dir / "two.pts");
-  ASSERT_EQ(found.rows(), kExtendedPointCount);
-  EXPECT_LT(MeanDistance(found, expected), 0.05 * EyeDistance(expected));
+  ASSERT_EQ(found.rows(), kPersonPointCount);
+  // The face's points (the outline follows each picture's own matte).
+  EXPECT_LT(MeanDistance(found.topRows(kExtendedPointCount), expected.topRows(kExtendedPointCount)),
+            0.05 * EyeDistance(expected));
 }
 
 TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {

@@ -317,8 +317,8 @@ TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
     std::printf("  %s: outline points %.2f px from the true silhouette on average, %.1f at most "
                 "(face size %.0f px)\n",
                 inputs[v].path.c_str(), mean, worst, scale);
-    EXPECT_LT(mean, 0.04 * scale);
-    EXPECT_LT(worst, 0.25 * scale);
+    EXPECT_LT(mean, 0.02 * scale);
+    EXPECT_LT(worst, 0.1 * scale);
     const double eyes = (p.row(45) - p.row(36)).norm();
     for (const Triangle& t : actor.triangles) {
       if (*std::max_element(t.begin(), t.end()) < kExtendedPointCount) continue;
