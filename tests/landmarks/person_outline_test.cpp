@@ -286,23 +286,27 @@ cv::Mat TruePerson(const cv::Mat& image, const cv::Mat& mask) {
   return person;
 }
 
+// The synthetic head's true view at `yaw` written to `path`, and its true person.
+cv::Mat TrueView(const TempDir& dir, int yaw, const std::string& path) {
+  const std::string mask = dir / ("mask" + std::to_string(yaw) + ".png");
+  std::string err;
+  EXPECT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
+                                  std::to_string(yaw) + " -o " + path + " --mask " + mask,
+                              &err),
+            0)
+      << err;
+  cv::Mat m = ReadImageFile(mask);
+  if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
+  return TruePerson(ReadImageFile(path), m > 127);
+}
+
 TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
   TempDir dir;
   std::vector<PhotoInput> inputs;
   std::vector<cv::Mat> truths;
   for (int yaw : {-30, 0, 30}) {
-    const std::string image = dir / ("view" + std::to_string(yaw) + ".png");
-    const std::string mask = dir / ("mask" + std::to_string(yaw) + ".png");
-    std::string err;
-    ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
-                                    std::to_string(yaw) + " -o " + image + " --mask " + mask,
-                                &err),
-              0)
-        << err;
-    inputs.push_back({image, "neutral"});
-    cv::Mat m = ReadImageFile(mask);
-    if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
-    truths.push_back(TruePerson(ReadImageFile(image), m > 127));
+    inputs.push_back({dir / ("view" + std::to_string(yaw) + ".png"), "neutral"});
+    truths.push_back(TrueView(dir, yaw, inputs.back().path));
   }
   BuildLog log;
   const Actor actor = BuildActorFromPhotos(inputs, {}, &log);
@@ -325,6 +329,27 @@ TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
       EXPECT_GT(ShapeTriangleArea2(p, t), 1e-4 * eyes * eyes)
           << inputs[v].path << ": triangle " << t[0] << " " << t[1] << " " << t[2];
     }
+  }
+  // Views between the photos cover the true person, not only its face (which alone
+  // would be about 0.65 of it): drawn over pure green, what is not green against the
+  // true person at that direction.
+  SaveActor(actor, dir / "actor");
+  for (int yaw : {-15, 15}) {
+    const cv::Mat truth = TrueView(dir, yaw, dir / "truth.png");
+    std::string err;
+    ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
+                                    " --yaw " + std::to_string(yaw) +
+                                    " --background '#00ff00' -o " + (dir / "made.png"),
+                                &err),
+              0)
+        << err;
+    const cv::Mat made = ReadImageFile(dir / "made.png");
+    cv::Mat green;
+    cv::inRange(made, cv::Scalar(0, 215, 0), cv::Scalar(40, 255, 40), green);
+    const cv::Mat drawn = green == 0;
+    const double iou = cv::countNonZero(drawn & truth) / double(cv::countNonZero(drawn | truth));
+    std::printf("  yaw %d: drawn region against the true person: IoU %.3f\n", yaw, iou);
+    EXPECT_GT(iou, 0.8);
   }
 }
 
