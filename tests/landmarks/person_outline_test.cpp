@@ -18,6 +18,7 @@
 #include "landmarks/person_outline.h"
 #include "landmarks/shape_mesh.h"
 #include "test_photos.h"
+#include "util/error.h"
 #include "util/image_file.h"
 
 namespace omokage {
@@ -169,6 +170,26 @@ TEST(PersonOutlineTest, AstronautMeshHasAreaInEveryPhoto) {
       EXPECT_GT(ShapeTriangleArea2(p, t), 1e-3 * eyes * eyes)
           << images[v].first << ": triangle " << t[0] << " " << t[1] << " " << t[2];
     }
+  }
+}
+
+// An outline point is a silhouette, not a fixed spot: it cannot be a stable point.
+TEST(PersonOutlineTest, OutlinePointsAreNeverStable) {
+  const cv::Mat photo = testing::AstronautPhoto();
+  ASSERT_FALSE(photo.empty());
+  TempDir dir;
+  WriteImageAtomically(dir / "astronaut.png", photo);
+  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  BuildOptions options;
+  options.stable = {27, 30, 33, 36, 39, 42, 45, kExtendedPointCount + 3};
+  BuildLog log;
+  try {
+    BuildActorFromPhotos({{dir / "astronaut.png", "neutral"}, {dir / "mirrored.png", "neutral"}},
+                         options, &log);
+    ADD_FAILURE() << "an outline point was taken as a stable point";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 86 is on the person's outline"), std::string::npos)
+        << e.what();
   }
 }
 
