@@ -67,7 +67,7 @@ void DrawMatteEdge(cv::Mat* tile, const ActorView& view, const cv::Rect& region,
                     static_cast<int>(std::lround(((p.y - region.y + 0.5) * scale - 0.5) * (1 << kShift))));
     }
   }
-  cv::polylines(*tile, contours, true, kMatteEdge, 1, cv::LINE_AA, kShift);
+  cv::polylines(*tile, contours, true, kMatteEdge, 2, cv::LINE_AA, kShift);
 }
 
 void DrawPoints(cv::Mat* tile, const Actor& actor, const Eigen::MatrixX2d& p, double scale) {

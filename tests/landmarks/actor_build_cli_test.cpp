@@ -87,6 +87,19 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
   };
   EXPECT_LT(yellow(ReadImageFile(photos[0])), 50);
   EXPECT_GT(yellow(image), 4 * kExtendedPointCount);
+  // The person's outline points as magenta dots, the matte's edge as a cyan line.
+  auto count = [](const cv::Mat& m, const cv::Scalar& lo, const cv::Scalar& hi) {
+    cv::Mat in;
+    cv::inRange(m, lo, hi, in);
+    return cv::countNonZero(in);
+  };
+  const cv::Scalar magenta_lo(230, 50, 230), magenta_hi(255, 110, 255);
+  const cv::Scalar cyan_lo(230, 190, 0), cyan_hi(255, 245, 40);
+  const cv::Mat photo = ReadImageFile(photos[0]);
+  EXPECT_LT(count(photo, magenta_lo, magenta_hi), 20);
+  EXPECT_LT(count(photo, cyan_lo, cyan_hi), 20);
+  EXPECT_GT(count(image, magenta_lo, magenta_hi), 5 * kOutlinePointCount);
+  EXPECT_GT(count(image, cyan_lo, cyan_hi), 5 * 300);  // an edge round each of 5 people
 }
 
 // Ordinary photo sets build without a single warning, and the build tells each photo's
