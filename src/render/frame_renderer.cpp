@@ -54,7 +54,8 @@ FrameRenderer::FrameRenderer(const Timeline& timeline)
     : timeline_(timeline),
       engine_(std::make_unique<FaceEngine>(ActorOf(timeline, loaded_actor_))),
       sampler_(timeline, engine_->actor().expressions),
-      background_image_(LoadBackground(timeline)) {
+      background_image_(LoadBackground(timeline)),
+      framing_(VideoCallFraming(*engine_, cv::Size(timeline.video.width, timeline.video.height))) {
   if (!timeline.speech.empty()) {
     speech_ = SynthesizeSpeech(timeline.speech);
   }
@@ -79,7 +80,6 @@ FrameState FrameRenderer::StateAt(int index) const {
 
 FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   const FrameState s = StateAt(index);
-  const Actor& actor = engine_->actor();
   FaceRequest r;
   r.target = engine_->geometry().TargetFromPose(s.pose);
   r.expression_weights = s.expression_weights;
@@ -89,13 +89,10 @@ FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   }
   const int w = timeline_.video.width, h = timeline_.video.height;
   r.canvas = cv::Size(w, h);
-  // Framing: scale 1 fits the actor's first photo into the canvas; the scaling is about
-  // the canvas centre, and the offset moves the face by output pixels.
-  const cv::Size photo = actor.views.empty() ? r.canvas : actor.views[0].image.size();
-  const double fit = std::min(double(w) / photo.width, double(h) / photo.height);
-  r.scale = fit * s.scale;
-  r.offset = Eigen::Vector2d(w / 2.0, h / 2.0) + s.offset -
-             r.scale * Eigen::Vector2d(photo.width / 2.0, photo.height / 2.0);
+  // Framing: at scale 1 and offset 0 the actor sits as in a video call (framing.h); the
+  // scale zooms about the eyes' point and the offset moves it by output pixels.
+  r.scale = framing_.scale * s.scale;
+  r.offset = framing_.canvas_anchor + s.offset - r.scale * framing_.actor_anchor;
   // Nothing behind the person: black, which an output with alpha makes transparent.
   r.background.colour = timeline_.background_none
                             ? cv::Scalar(0, 0, 0)

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "engine/face_engine.h"
+#include "render/framing.h"
 #include "speech/speech_track.h"
 #include "timeline/timeline.h"
 #include "timeline/timeline_sampler.h"
@@ -52,6 +53,7 @@ class FrameRenderer {
   std::unique_ptr<FaceEngine> engine_;
   TimelineSampler sampler_;
   cv::Mat background_image_;  // canvas sized, or empty
+  Framing framing_;           // where scale 1, offset 0 puts the actor
   std::optional<SpeechTrack> speech_;
 
   // A buffer handed out before and what it shows: its background and, over it, a face
