@@ -1,10 +1,12 @@
-// The feature-point scheme of the synthetic head (100 points, in the spirit of the
+// The feature-point scheme of the synthetic head's face (100 points, in the spirit of the
 // paper's: eye, brow, nose and mouth outlines, where expressions move the skin, the face
 // outline, ear roots and chin; and points across the eyeballs, which bulge out of the lid
-// outlines so that the lid points alone cannot place them) and the 2D mesh over them.
+// outlines so that the lid points alone cannot place them) and the 2D mesh over all the
+// points (those beyond the face are in person_points.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
@@ -207,14 +209,34 @@ bool CrossesMouth(const std::vector<FeaturePoint>& f, const Triangle& t) {
 
 }  // namespace
 
-TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features) {
+namespace {
+
+using EdgeCounts = std::map<std::pair<int, int>, int>;
+
+std::pair<int, int> EdgeOf(const Triangle& t, int k) {
+  return std::minmax(t[k], t[(k + 1) % 3]);
+}
+
+EdgeCounts CountEdges(const TriangleMesh& mesh) {
+  EdgeCounts count;
+  for (const Triangle& t : mesh) {
+    for (int k = 0; k < 3; ++k) ++count[EdgeOf(t, k)];
+  }
+  return count;
+}
+
+// Delaunay of the first `count` features' design coordinates, each triangle with
+// positive area there.
+TriangleMesh Delaunay(const std::vector<FeaturePoint>& features, size_t count) {
   cv::Subdiv2D subdiv(cv::Rect(-4, -4, 8, 8));
   std::map<std::pair<float, float>, int> index;
-  for (size_t i = 0; i < features.size(); ++i) {
+  for (size_t i = 0; i < count; ++i) {
     const cv::Point2f p(static_cast<float>(features[i].design.x()),
                         static_cast<float>(features[i].design.y()));
+    if (!index.emplace(std::make_pair(p.x, p.y), static_cast<int>(i)).second) {
+      throw Failure("two feature points share their design coordinates: " + features[i].name);
+    }
     subdiv.insert(p);
-    index[{p.x, p.y}] = static_cast<int>(i);
   }
   std::vector<cv::Vec6f> list;
   subdiv.getTriangleList(list);
@@ -227,36 +249,127 @@ TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features) {
       if (it == index.end()) inside = false;
       else t[k] = it->second;
     }
-    if (!inside || CrossesMouth(features, t)) continue;
+    if (!inside) continue;
     const Eigen::Vector2d a = features[t[0]].design, b = features[t[1]].design,
                           c = features[t[2]].design;
     const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (cross < 0) std::swap(t[1], t[2]);
     mesh.push_back(t);
   }
-  // Peel sliver triangles off the border: those with an edge no other triangle shares.
+  return mesh;
+}
+
+// Peels triangles off the border while `unwanted` says so of one: those with an edge no
+// other triangle shares.
+void PeelBorder(TriangleMesh* mesh, const std::function<bool(const Triangle&)>& unwanted) {
   for (bool changed = true; changed;) {
     changed = false;
-    std::map<std::pair<int, int>, int> edge_count;
-    for (const Triangle& t : mesh) {
-      for (int k = 0; k < 3; ++k) {
-        ++edge_count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
-      }
-    }
-    for (size_t i = 0; i < mesh.size(); ++i) {
-      const Triangle& t = mesh[i];
+    const EdgeCounts count = CountEdges(*mesh);
+    for (size_t i = 0; i < mesh->size(); ++i) {
+      const Triangle& t = (*mesh)[i];
       bool border = false;
-      for (int k = 0; k < 3; ++k) {
-        border |= edge_count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] == 1;
-      }
-      if (border && MinAngleDegrees(features[t[0]].design, features[t[1]].design,
-                                    features[t[2]].design) < 8) {
-        mesh.erase(mesh.begin() + static_cast<std::ptrdiff_t>(i));
+      for (int k = 0; k < 3; ++k) border |= count.at(EdgeOf(t, k)) == 1;
+      if (border && unwanted(t)) {
+        mesh->erase(mesh->begin() + static_cast<std::ptrdiff_t>(i));
         changed = true;
         break;
       }
     }
   }
+}
+
+bool IsSliver(const std::vector<FeaturePoint>& f, const Triangle& t) {
+  return MinAngleDegrees(f[t[0]].design, f[t[1]].design, f[t[2]].design) < 8;
+}
+
+int IndexOf(const std::vector<FeaturePoint>& features, const std::string& name, int nth = 0) {
+  for (size_t i = 0; i < features.size(); ++i) {
+    if (features[i].name == name && nth-- == 0) return static_cast<int>(i);
+  }
+  throw Failure("no feature point " + name);
+}
+
+// Fills the hole the lip band left: the inner-lip contour from corner to corner, a strip
+// between the upper and the lower inner-lip points that has no area while the lips are
+// shut, and at each corner the lips between the contour and the outer lip points beside
+// the corner.
+void AddMouthInside(const std::vector<FeaturePoint>& features, TriangleMesh* mesh) {
+  const int left = IndexOf(features, "left_mouth_corner");
+  const int right = IndexOf(features, "right_mouth_corner");
+  int upper[3], lower[3];
+  for (int k = 0; k < 3; ++k) {
+    upper[k] = IndexOf(features, "upper_lip_inner", k);
+    lower[k] = IndexOf(features, "lower_lip_inner", k);
+  }
+  // The outer lip points nearest the corners (the first and last of five).
+  const int upper_left = IndexOf(features, "upper_lip_outer", 0);
+  const int upper_right = IndexOf(features, "upper_lip_outer", 4);
+  const int lower_left = IndexOf(features, "lower_lip_outer", 0);
+  const int lower_right = IndexOf(features, "lower_lip_outer", 4);
+  const TriangleMesh band = {
+      {left, upper[0], lower[0]},        {upper[0], upper[1], lower[1]},
+      {upper[0], lower[1], lower[0]},    {upper[1], upper[2], lower[2]},
+      {upper[1], lower[2], lower[1]},    {upper[2], right, lower[2]},
+      {upper_left, upper[0], left},      {left, lower[0], lower_left},
+      {upper_right, right, upper[2]},    {right, lower_right, lower[2]}};
+  // The band must fill the hole exactly: each of its edges then has two triangles.
+  const size_t before = mesh->size();
+  for (Triangle t : band) {
+    const Eigen::Vector2d a = features[t[0]].design, b = features[t[1]].design,
+                          c = features[t[2]].design;
+    if ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() < 0) std::swap(t[1], t[2]);
+    mesh->push_back(t);
+  }
+  const EdgeCounts count = CountEdges(*mesh);
+  for (size_t i = before; i < mesh->size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (count.at(EdgeOf((*mesh)[i], k)) != 2) {
+        throw Failure("the lip band's triangles do not fit the mesh around the mouth");
+      }
+    }
+  }
+}
+
+TriangleMesh WithoutLipBand(const std::vector<FeaturePoint>& features, TriangleMesh mesh) {
+  mesh.erase(std::remove_if(mesh.begin(), mesh.end(),
+                            [&](const Triangle& t) { return CrossesMouth(features, t); }),
+             mesh.end());
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features,
+                             const Eigen::MatrixX3d& neutral) {
+  TriangleMesh mesh = WithoutLipBand(features, Delaunay(features, features.size()));
+  AddMouthInside(features, &mesh);
+  // Beside the neck the layout's convex hull spans gaps (between the neck, the head's
+  // lower edge and the shoulders) that no surface fills: long edges between parts, or
+  // from the neck's points.
+  constexpr double kLongestJoin = 0.35;      // model units, from one part to another
+  constexpr double kLongestNeckEdge = 0.5;   // on the neck and shoulders
+  const int neck = features.back().part;     // the shoulders' points come last
+  PeelBorder(&mesh, [&](const Triangle& t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double length = (neutral.row(a) - neutral.row(b)).norm();
+      if (features[a].part != features[b].part && length > kLongestJoin) return true;
+      if ((features[a].part == neck || features[b].part == neck) && length > kLongestNeckEdge) {
+        return true;
+      }
+    }
+    // Slivers on the outline of one part; where parts join, thin triangles are what
+    // closes the seam.
+    return features[t[0]].part == features[t[1]].part &&
+           features[t[1]].part == features[t[2]].part && IsSliver(features, t);
+  });
+  std::sort(mesh.begin(), mesh.end());
+  return mesh;
+}
+
+TriangleMesh MakeFaceMesh(const std::vector<FeaturePoint>& features) {
+  TriangleMesh mesh = WithoutLipBand(features, Delaunay(features, kFacePoints));
+  PeelBorder(&mesh, [&](const Triangle& t) { return IsSliver(features, t); });
   std::sort(mesh.begin(), mesh.end());
   return mesh;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <Eigen/Geometry>
 #include <functional>
+#include <set>
 
 #include "synthetic/head_shape.h"
 #include "synthetic/head_texture.h"
@@ -170,7 +171,11 @@ std::vector<MeshPart> MakeOuterParts() {
   MeshPart ears;
   ears.part = Part::kEar;
   for (int side : {-1, 1}) {
-    AddEllipsoid({{side * 0.765, 0.015, 0.08}, {0.03, 0.135, 0.085}, side * 0.45, 24, 24},
+    AddEllipsoid({{side * kEarX, kEarY, kEarZ},
+                  {kEarRadiusX, kEarRadiusY, kEarRadiusZ},
+                  side * kEarTurn,
+                  24,
+                  24},
                  &ears, [side](const Eigen::Vector3d& d) {
                    // The hollow of the ear, on its outer face, is darker.
                    const double hollow = side * d.x() > 0.3
@@ -186,11 +191,11 @@ std::vector<MeshPart> MakeOuterParts() {
   const int base = 0;
   constexpr int kAround = 48, kAlong = 14;
   for (int j = 0; j <= kAlong; ++j) {
-    const double y = 0.3 + 1.7 * j / kAlong;
+    const double y = kNeckTop + 1.7 * j / kAlong;
     for (int i = 0; i <= kAround; ++i) {
       const double a = 2 * kPi * i / kAround;
       const Eigen::Vector3d n(std::sin(a), 0, -std::cos(a));
-      neck.neutral.emplace_back(0.39 * n.x(), y, 0.1 + 0.36 * n.z());
+      neck.neutral.emplace_back(kNeckRadiusX * n.x(), y, kNeckZ + kNeckRadiusZ * n.z());
       neck.uv.emplace_back(0.f, 0.f);
       const double shadow = 1 - 0.45 * (1 - SmoothStep(0.85, 1.25, y)) * std::max(0.0, -n.z());
       const Eigen::Vector3f albedo =
@@ -249,13 +254,6 @@ void AddDisplacements(HeadModel* head) {
       }
     }
   }
-}
-
-int PartIndex(const HeadModel& head, Part which) {
-  for (size_t p = 0; p < head.parts.size(); ++p) {
-    if (head.parts[p].part == which) return static_cast<int>(p);
-  }
-  throw Failure("the head has no such part");
 }
 
 // Feature points on a part other than the skin take its neutral vertices as they are.
@@ -323,9 +321,30 @@ const HeadModel& Head() {
     h.features = MakeFeaturePoints(kSkinColumns, kSkinRows, &h.stable);
     const int eyeballs = PartIndex(h, Part::kEyeball);
     AddEyeballPoints(h.parts[eyeballs], eyeballs, &h.features);
-    h.mesh = MakeFeatureMesh(h.features);
+    if (h.features.size() != kFacePoints) throw Failure("the face must have kFacePoints points");
+    AddPersonPoints(h, &h.features);
+    h.mesh = MakeFeatureMesh(h.features, FeaturePositions(h, h.parts[0].neutral));
+    // Points the mesh left out (where it spans no surface) are dropped, and the mesh made
+    // again over the rest: the face's points are all in it, so their indices stay.
+    std::vector<char> used(h.features.size(), 0);
+    for (const Triangle& t : h.mesh) {
+      for (int i : t) used[i] = 1;
+    }
+    std::vector<FeaturePoint> kept;
+    for (size_t i = 0; i < h.features.size(); ++i) {
+      if (used[i] || i < static_cast<size_t>(kFacePoints)) kept.push_back(h.features[i]);
+    }
+    if (kept.size() != h.features.size()) {
+      h.features = std::move(kept);
+      h.mesh = MakeFeatureMesh(h.features, FeaturePositions(h, h.parts[0].neutral));
+    }
+    h.face_mesh = MakeFaceMesh(h.features);
     AddDisplacements(&h);
-    CheckRigid(h.parts[eyeballs]);
+    std::set<int> rigid;
+    for (const FeaturePoint& f : h.features) {
+      if (f.part != 0) rigid.insert(f.part);
+    }
+    for (int p : rigid) CheckRigid(h.parts[p]);
     const Eigen::MatrixX3d f = FeaturePositions(h, h.parts[0].neutral);
     h.stable_centroid = Eigen::Vector3d::Zero();
     for (int k : h.stable) h.stable_centroid += f.row(k).transpose();

@@ -138,11 +138,24 @@ Eigen::Vector3f ShadeSample(const HeadModel& head, const SampleBuffer& buf, size
   return w0 * part.colour[tri[0]] + w1 * part.colour[tri[1]] + w2 * part.colour[tri[2]];
 }
 
-// White where the centre sample shows the head and lies in a front-facing feature triangle.
-cv::Mat FaceMask(const HeadModel& head, const Eigen::MatrixX2d& points, const SampleBuffer& buf,
-                 int size, int ss) {
+// White where the pixel's centre sample shows the person.
+cv::Mat PersonMatte(const SampleBuffer& buf, int size, int ss) {
+  cv::Mat matte(size, size, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const size_t k = static_cast<size_t>(y * ss + ss / 2) * buf.width + x * ss + ss / 2;
+      if (buf.part[k] >= 0) matte.at<unsigned char>(y, x) = 255;
+    }
+  }
+  return matte;
+}
+
+// White where the centre sample shows the head and lies in a front-facing triangle of
+// `mesh`.
+cv::Mat MeshMask(const TriangleMesh& mesh, const Eigen::MatrixX2d& points,
+                 const SampleBuffer& buf, int size, int ss) {
   cv::Mat mask(size, size, CV_8U, cv::Scalar(0));
-  for (const Triangle& t : head.mesh) {
+  for (const Triangle& t : mesh) {
     const Eigen::Vector2d a = points.row(t[0]), b = points.row(t[1]), c = points.row(t[2]);
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area <= 0) continue;  // back-facing in this view
@@ -168,6 +181,19 @@ cv::Mat FaceMask(const HeadModel& head, const Eigen::MatrixX2d& points, const Sa
 }  // namespace
 
 double PixelsPerUnit(int size) { return 0.335 * size; }
+
+cv::Mat BackgroundImage(int size) {
+  cv::Mat out(size, size, CV_8UC3);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const Eigen::Vector3f bg = Background(x, y, size) * 255.0f;
+      out.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(cv::saturate_cast<uchar>(bg.x()), cv::saturate_cast<uchar>(bg.y()),
+                    cv::saturate_cast<uchar>(bg.z()));
+    }
+  }
+  return out;
+}
 
 Eigen::Vector3d HeadFromModel(const Eigen::Vector3d& model, int size) {
   return PixelsPerUnit(size) * (model - Head().stable_centroid) +
@@ -255,7 +281,8 @@ HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
                     cv::saturate_cast<uchar>(sum.z()));
     }
   }
-  out.mask = FaceMask(head, out.points, buf, size, ss);
+  out.mask = PersonMatte(buf, size, ss);
+  out.face = MeshMask(head.face_mesh, out.points, buf, size, ss);
   if (options.keep_samples) {
     out.part.create(buf.width, buf.width, CV_8U);
     out.param.create(buf.width, buf.width, CV_32FC2);

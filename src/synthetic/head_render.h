@@ -18,7 +18,8 @@ struct RenderOptions {
 
 struct HeadRender {
   cv::Mat image;             ///< CV_8UC3 BGR, size by size
-  cv::Mat mask;              ///< CV_8U 0/255 (synthetic_actor.h, TrueView::mask)
+  cv::Mat mask;              ///< CV_8U 0/255: the person's matte (TrueView::mask)
+  cv::Mat face;              ///< CV_8U 0/255: the face region (TrueView::face)
   Eigen::MatrixX2d points;   ///< #P by 2, pixels
   Eigen::MatrixX3d points3d;  ///< #P by 3, pixels, head frame (before rotation)
   // Per sample (size*supersample square), when keep_samples: sample (i, j) sits at pixel
@@ -29,6 +30,8 @@ struct HeadRender {
 
 /// Pixels per model unit at an image size.
 double PixelsPerUnit(int size);
+/// What a render shows where the person is not, alone: CV_8UC3 BGR, size by size.
+cv::Mat BackgroundImage(int size);
 /// A model-unit point in the head frame, pixels, at an image size.
 Eigen::Vector3d HeadFromModel(const Eigen::Vector3d& model, int size);
 

@@ -26,6 +26,15 @@ constexpr double kMouthHalfWidth = 0.165;
 constexpr double kMouthGap = 0.016;  // half-height of the lip band (the mouth hole)
 constexpr double kNoseTipY = 0.225;
 
+// The ears: flat ellipsoids at (+-kEarX, kEarY, kEarZ), turned kEarTurn (radians) about
+// Y so that their outer faces look a little forward.
+constexpr double kEarX = 0.765, kEarY = 0.015, kEarZ = 0.08;
+constexpr double kEarRadiusX = 0.03, kEarRadiusY = 0.135, kEarRadiusZ = 0.085;
+constexpr double kEarTurn = 0.45;
+// The neck: an elliptic cylinder about the vertical line x = 0, z = kNeckZ, from inside
+// the head (y = kNeckTop) down into the shirt.
+constexpr double kNeckRadiusX = 0.39, kNeckRadiusZ = 0.36, kNeckZ = 0.1, kNeckTop = 0.3;
+
 /// Longitude and latitude (radians) of parameters (s, t).
 double ThetaOfS(double s);
 double PhiOfT(double t);

@@ -205,7 +205,12 @@ TrueView RenderTrueView(const Pose& pose, const ExpressionMix& expression, int s
   CheckSize(size);
   CheckPose(pose);
   synthetic::HeadRender r = synthetic::RenderHead(pose, WeightsOf(expression), {size, 3, false});
-  return TrueView{r.image, r.points, r.mask};
+  return TrueView{r.image, r.points, r.mask, r.face};
+}
+
+cv::Mat TrueBackground(int size) {
+  CheckSize(size);
+  return synthetic::BackgroundImage(size);
 }
 
 Eigen::MatrixX3d SyntheticFeaturePoints3d(const ExpressionMix& expression, int size) {

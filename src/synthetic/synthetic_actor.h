@@ -57,9 +57,20 @@ const Actor& BuiltinSyntheticActor();
 struct TrueView {
   cv::Mat image;             ///< CV_8UC3 BGR, size by size
   Eigen::MatrixX2d points;   ///< #P by 2, pixels: the exact projections of the feature points
-  cv::Mat mask;              ///< CV_8U, 255 where the view shows the surface inside the
-                             ///< front-facing feature-point mesh, 0 elsewhere
+  /// CV_8U, the person's matte: 255 where the view shows the person (skin, hair, eyes,
+  /// mouth, ears, neck, shoulders; whatever is not background), 0 elsewhere. The
+  /// feature-point mesh covers the person, so it is also where `frame` synthesizes.
+  cv::Mat mask;
+  /// CV_8U, the face region: 255 where the view shows the surface inside the front-facing
+  /// triangles of the face's own points (the 100 of the face, without the lip band), 0
+  /// elsewhere; where the face's quality is measured.
+  cv::Mat face;
 };
+
+/// What RenderTrueView draws behind the person, alone, at size by size pixels (CV_8UC3
+/// BGR): a synthesized view drawn over it differs from the true view only where either
+/// shows the person.
+cv::Mat TrueBackground(int size = 512);
 
 /// Renders the head at `pose` with the expression mix (empty: neutral) at size by size
 /// pixels, in the contract's pixel frame and angle convention. Throws InputError on an

@@ -1,5 +1,6 @@
 #include "synthetic/truth_comparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -54,11 +55,28 @@ TruthComparison CompareWithTruth(const Actor& actor, const FaceEngine& engine, c
     if (e < 0) throw InputError("the actor has no expression '" + name + "'");
     r.expression_weights[e] = w;
   }
-  r.background.image = c.truth.image;
   r.threads = 2;
+  // Over black and over white: where the two differ by less than half the range, the
+  // person covers more than half of the pixel.
+  r.background.colour = cv::Scalar(0, 0, 0);
+  const cv::Mat over_black = engine.Render(r);
+  r.background.colour = cv::Scalar(255, 255, 255);
+  const cv::Mat over_white = engine.Render(r);
+  cv::Mat difference;
+  cv::absdiff(over_white, over_black, difference);
+  cv::cvtColor(difference, difference, cv::COLOR_BGR2GRAY);
+  c.coverage = difference < 128;
+  // The face as the paper's Fig. 4 shows it: over the true view itself, so that only
+  // the face's own pixels are scored.
+  r.background.image = c.truth.image;
+  const cv::Mat over_truth = engine.Render(r);
+  c.psnr = PsnrInside(over_truth, c.truth.image, c.truth.face);
+  c.ssim = SsimInside(over_truth, c.truth.image, c.truth.face);
+  r.background.image = TrueBackground(c.truth.image.cols);
   c.synthesized = engine.Render(r);
-  c.psnr = PsnrInside(c.synthesized, c.truth.image, c.truth.mask);
-  c.ssim = SsimInside(c.synthesized, c.truth.image, c.truth.mask);
+  c.person_psnr = PsnrInside(c.synthesized, c.truth.image, c.truth.mask | c.coverage);
+  c.matte_iou = cv::countNonZero(c.coverage & c.truth.mask) /
+                static_cast<double>(std::max(1, cv::countNonZero(c.coverage | c.truth.mask)));
   return c;
 }
 

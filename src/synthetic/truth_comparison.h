@@ -11,13 +11,19 @@ namespace omokage {
 
 struct TruthComparison {
   TrueView truth;
-  cv::Mat synthesized;  ///< the engine's face over the true view (the paper's Fig. 4)
-  double psnr = 0;      ///< dB, colour, inside truth.mask
-  double ssim = 0;      ///< mean SSIM (grey, 11x11 Gaussian window, sigma 1.5) inside the mask
+  cv::Mat synthesized;  ///< the engine's person over the true view's background
+  cv::Mat coverage;     ///< CV_8U 0/255: where the synthesized person covers more than half
+  /// dB, colour, over the face (truth.face), with the person drawn over the true view
+  /// itself (the paper's Fig. 4), so that only the face's own pixels count
+  double psnr = 0;
+  double ssim = 0;  ///< mean SSIM (grey, 11x11 Gaussian window, sigma 1.5) there
+  double person_psnr = 0;  ///< dB, colour, over the true matte and the coverage together
+  double matte_iou = 0;    ///< the coverage against the true matte: intersection / union
 };
 
 /// Synthesizes `actor` (the built-in one, through `engine`) at `pose` and `mix`, at the
-/// size of its photos, and scores it against the true view there.
+/// size of its photos, over the background of the true view, and scores it against the
+/// true view there.
 TruthComparison CompareWithTruth(const Actor& actor, const FaceEngine& engine, const Pose& pose,
                                  const ExpressionMix& mix);
 

@@ -9,12 +9,14 @@
 namespace omokage {
 
 void ChooseContributions(const TextureSource& source, const Eigen::VectorXd& weights, int t,
-                         GroupSums& groups, std::vector<std::pair<int, double>>& chosen) {
+                         double output_area, GroupSums& groups,
+                         std::vector<std::pair<int, double>>& chosen) {
   chosen.clear();
   groups.before.assign(source.group_count(), 0.0);
   groups.after.assign(source.group_count(), 0.0);
   for (int v = 0; v < source.view_count(); ++v) {
     if (!(weights[v] > 0 && source.Visible(v, t))) continue;
+    if (source.NormalisedArea(v, t) < kCollapsedArea * output_area) continue;
     const double w = weights[v] * ForeshorteningWeight(source.Foreshortening(v, t));
     chosen.emplace_back(v, w);
     groups.before[source.group(v)] += weights[v];

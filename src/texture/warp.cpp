@@ -150,10 +150,19 @@ void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
   std::vector<std::pair<int, double>> chosen;
   std::vector<int16_t> shares;
   GroupSums groups;
+  const auto shown = [&](double a2, int t) {
+    return std::abs(a2) > 1e-9 && (a2 > 0) == (source.front_sign(t) > 0);  // else culled
+  };
+  // The output's scale², as a photo's (TextureSource::NormalisedArea).
+  double scale2 = 0;
   for (int t = 0; t < static_cast<int>(mesh.size()); ++t) {
     const double a2 = SignedTriangleArea2(request.points, mesh[t]);
-    if (!(std::abs(a2) > 1e-9) || (a2 > 0) != (source.front_sign(t) > 0)) continue;  // culled
-    ChooseContributions(source, request.weights, t, groups, chosen);
+    if (shown(a2, t)) scale2 += std::abs(a2) / 2;
+  }
+  for (int t = 0; t < static_cast<int>(mesh.size()); ++t) {
+    const double a2 = SignedTriangleArea2(request.points, mesh[t]);
+    if (!shown(a2, t)) continue;
+    ChooseContributions(source, request.weights, t, std::abs(a2) / 2 / scale2, groups, chosen);
     QuantiseShares(chosen, shares);
     if (chosen.empty()) continue;
     Eigen::Vector2d out[3];

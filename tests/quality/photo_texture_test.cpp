@@ -122,7 +122,7 @@ TEST(PhotoTexture, ExtrapolationCoversTheNearCheek) {
     const cv::Mat face = FaceOf(engine.Render(At(engine, {c.yaw, 0, 0})));
     const TrueView truth = RenderTrueView({c.yaw, 0, 0}, {});
     const double covered =
-        cv::countNonZero(face & truth.mask) / static_cast<double>(cv::countNonZero(truth.mask));
+        cv::countNonZero(face & truth.face) / static_cast<double>(cv::countNonZero(truth.face));
     std::printf("%s at yaw %+.0f: %.4f of the true face covered\n", c.views.c_str(), c.yaw,
                 covered);
     // Measured 0.9995 (0.9525 when the front side of a triangle was what most photos show).

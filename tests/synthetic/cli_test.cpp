@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "synthetic/head_model.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -73,7 +75,8 @@ TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   EXPECT_EQ(Read(Path("t1.png")), Read(Path("t2.png")));
   EXPECT_EQ(Read(Path("t1.pts")), Read(Path("t2.pts")));
   EXPECT_EQ(Read(Path("m1.png")), Read(Path("m2.png")));
-  EXPECT_NE(Read(Path("t1.pts")).find("n_points: 100"), std::string::npos);
+  EXPECT_NE(Read(Path("t1.pts")).find("n_points: " + std::to_string(omokage::synthetic::Head().features.size())),
+            std::string::npos);
 }
 
 TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {

@@ -113,9 +113,12 @@ TEST_P(FeatureTruth, VisiblePointsSitOnTheirSurfacePoints) {
     ++visible;
     worst = std::max(worst, (at - p).norm());
     // Points on the rim of an eye hole can sit on an occluding fold of the lid at steep
-    // views, where the sub-sample estimate is coarser.
+    // views, and the points round the rest of the head near the silhouette, where the
+    // surface turns away: the sub-sample estimate is coarser there.
     const bool rim = Head().features[i].name.find("eye_") != std::string::npos;
-    EXPECT_LT((at - p).norm(), rim ? 1.0 : 0.5) << Head().features[i].name << " at " << p.transpose();
+    const bool beyond_face = i >= static_cast<size_t>(synthetic::kFacePoints);
+    EXPECT_LT((at - p).norm(), beyond_face ? 2.5 : rim ? 1.0 : 0.5)
+        << Head().features[i].name << " at " << p.transpose();
   }
   EXPECT_GE(visible, 66);
   std::printf("pose %s, %s: %d visible points, farthest %.3f px from their surface points\n",
@@ -132,8 +135,7 @@ TEST_P(FeatureTruth, EyeballPointsSitOnTheBalls) {
   int checked = 0;
   for (size_t i = 0; i < Head().features.size(); ++i) {
     const FeaturePoint& f = Head().features[i];
-    if (f.part == 0) continue;
-    ASSERT_EQ(Head().parts[f.part].part, Part::kEyeball) << f.name;
+    if (Head().parts[f.part].part != Part::kEyeball) continue;
     const Eigen::Vector3d q = model.row(static_cast<Eigen::Index>(i)).transpose();
     const Eigen::Vector3d ball = EyeballCentre(f.name.rfind("left_", 0) == 0 ? -1 : 1);
     EXPECT_NEAR((q - ball).norm(), kEyeballRadius, 1e-3) << f.name;  // facets sag a little

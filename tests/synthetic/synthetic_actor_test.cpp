@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <opencv2/imgproc.hpp>
 
 #include "geometry/pose.h"
 #include "synthetic/head_model.h"
@@ -100,6 +101,35 @@ double SignedArea(const Eigen::MatrixX2d& p, const Triangle& t) {
   return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
 }
 
+// The middle one of the three points named `name`.
+int MouthPoint(const std::string& name) {
+  std::vector<int> found;
+  for (size_t i = 0; i < Head().features.size(); ++i) {
+    if (Head().features[i].name == name) found.push_back(static_cast<int>(i));
+  }
+  EXPECT_EQ(found.size(), 3u) << name;
+  return found.at(1);
+}
+
+// The middle of the mouth: between the middle inner-lip points.
+Eigen::Vector2d MouthCentre(const Eigen::MatrixX2d& p) {
+  std::vector<int> upper, lower;
+  for (size_t i = 0; i < Head().features.size(); ++i) {
+    if (Head().features[i].name == "upper_lip_inner") upper.push_back(static_cast<int>(i));
+    if (Head().features[i].name == "lower_lip_inner") lower.push_back(static_cast<int>(i));
+  }
+  EXPECT_EQ(upper.size(), 3u);
+  return 0.5 * (p.row(upper[1]) + p.row(lower[1])).transpose();
+}
+
+// Whether triangle t (positive area at p) covers the point q.
+bool Covers(const Eigen::MatrixX2d& p, const Triangle& t, const Eigen::Vector2d& q) {
+  Eigen::MatrixX2d m(4, 2);
+  m << p.row(t[0]), p.row(t[1]), p.row(t[2]), q.transpose();
+  return SignedArea(m, {0, 1, 3}) > 0 && SignedArea(m, {1, 2, 3}) > 0 &&
+         SignedArea(m, {2, 0, 3}) > 0;
+}
+
 double MinAngle(const Eigen::MatrixX2d& p, const Triangle& t) {
   double least = 180;
   for (int k = 0; k < 3; ++k) {
@@ -110,61 +140,126 @@ double MinAngle(const Eigen::MatrixX2d& p, const Triangle& t) {
   return least;
 }
 
-TEST(SyntheticActor, FeatureMeshIsConsistentAndSplitsTheMouth) {
-  const TriangleMesh& mesh = Head().mesh;
-  EXPECT_GE(Head().features.size(), 80u);
-  EXPECT_LE(Head().features.size(), 100u);
+// The face's own mesh, as the whole mesh was before it covered the person: every
+// triangle well shaped in the frontal view, none across the open mouth.
+TEST(SyntheticActor, FaceMeshIsSoundAndSplitsTheMouth) {
+  const TriangleMesh& mesh = Head().face_mesh;
   EXPECT_GE(mesh.size(), 140u);
   EXPECT_LE(mesh.size(), 200u);
   const Eigen::MatrixX2d frontal = RenderTrueView({}, {{"mouth_a", 1}}, 512).points;
-  std::vector<int> uses(Head().features.size(), 0);
+  std::vector<int> uses(synthetic::kFacePoints, 0);
   for (const Triangle& t : mesh) {
     EXPECT_GT(SignedArea(frontal, t), 1.0) << t[0] << " " << t[1] << " " << t[2];
     EXPECT_GT(MinAngle(frontal, t), 4.0) << t[0] << " " << t[1] << " " << t[2];
-    for (int i : t) ++uses[i];
+    for (int i : t) {
+      ASSERT_LT(i, synthetic::kFacePoints);
+      ++uses[i];
+    }
   }
   for (size_t i = 0; i < uses.size(); ++i) EXPECT_GT(uses[i], 0) << Head().features[i].name;
-  // No triangle covers the middle of the open mouth.
-  std::vector<int> inner_upper, inner_lower;
-  for (size_t i = 0; i < Head().features.size(); ++i) {
-    if (Head().features[i].name == "upper_lip_inner") inner_upper.push_back(static_cast<int>(i));
-    if (Head().features[i].name == "lower_lip_inner") inner_lower.push_back(static_cast<int>(i));
-  }
-  ASSERT_EQ(inner_upper.size(), 3u);
-  const int upper = inner_upper[1], lower = inner_lower[1];
-  const Eigen::Vector2d centre = 0.5 * (frontal.row(upper) + frontal.row(lower)).transpose();
-  EXPECT_GT((frontal.row(lower) - frontal.row(upper)).norm(), 12.0);  // the mouth is open
-  for (const Triangle& t : mesh) {
-    Eigen::MatrixX2d p(4, 2);
-    p << frontal.row(t[0]), frontal.row(t[1]), frontal.row(t[2]), centre.transpose();
-    const bool inside = SignedArea(p, {0, 1, 3}) > 0 && SignedArea(p, {1, 2, 3}) > 0 &&
-                        SignedArea(p, {2, 0, 3}) > 0;
-    EXPECT_FALSE(inside) << t[0] << " " << t[1] << " " << t[2];
-  }
+  const Eigen::Vector2d centre = MouthCentre(frontal);
+  EXPECT_GT((frontal.row(MouthPoint("lower_lip_inner")) - frontal.row(MouthPoint("upper_lip_inner")))
+                .norm(),
+            12.0);  // the mouth is open
+  for (const Triangle& t : mesh) EXPECT_FALSE(Covers(frontal, t, centre)) << t[0] << " " << t[1];
 }
 
-TEST(SyntheticActor, MaskCoversTheFaceOnly) {
+// The whole mesh: every point in it, one consistently oriented surface (each edge run
+// once each way by at most two triangles), positive in the layout it was made in and in
+// the frontal view wherever the face's points span it, and across the open mouth.
+TEST(SyntheticActor, WholeMeshIsOneSurfaceOverThePersonAndTheMouth) {
+  const TriangleMesh& mesh = Head().mesh;
+  const std::vector<synthetic::FeaturePoint>& f = Head().features;
+  EXPECT_GT(f.size(), 250u);
+  EXPECT_GT(mesh.size(), 2 * Head().face_mesh.size());
+  const Eigen::MatrixX2d frontal = RenderTrueView({}, {{"mouth_a", 1}}, 512).points;
+  std::vector<int> uses(f.size(), 0);
+  std::map<std::pair<int, int>, int> directed;
+  for (const Triangle& t : mesh) {
+    const Eigen::Vector2d a = f[t[0]].design, b = f[t[1]].design, c = f[t[2]].design;
+    EXPECT_GT((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(), 0) << t[0] << " " << t[1];
+    if (std::max({t[0], t[1], t[2]}) < synthetic::kFacePoints) {
+      EXPECT_GT(SignedArea(frontal, t), 0.0) << t[0] << " " << t[1] << " " << t[2];
+    }
+    for (int k = 0; k < 3; ++k) {
+      ++uses[t[k]];
+      const std::pair<int, int> edge(t[k], t[(k + 1) % 3]);
+      EXPECT_EQ(++directed[edge], 1) << edge.first << " " << edge.second;
+    }
+  }
+  for (size_t i = 0; i < uses.size(); ++i) EXPECT_GT(uses[i], 0) << i << " " << f[i].name;
+  // Points beyond the face on the hair, the ears, the neck and the shoulders.
+  std::map<Part, int> parts;
+  for (const synthetic::FeaturePoint& p : f) ++parts[Head().parts[p.part].part];
+  EXPECT_GE(parts[Part::kEar], 6);
+  EXPECT_GE(parts[Part::kNeck], 20);
+  EXPECT_GE(parts[Part::kSkin], 200);
+  // The open mouth's middle lies in a triangle of the inner-lip contour.
+  const Eigen::Vector2d centre = MouthCentre(frontal);
+  int covering = 0;
+  for (const Triangle& t : mesh) {
+    if (!Covers(frontal, t, centre)) continue;
+    ++covering;
+    for (int i : t) EXPECT_NE(f[i].name.find("lip_inner"), std::string::npos) << f[i].name;
+  }
+  EXPECT_EQ(covering, 1);
+}
+
+TEST(SyntheticActor, MaskIsThePersonsMatteAndFaceItsFace) {
   const TrueView view = RenderTrueView({10, 5, 0}, {{"mouth_a", 1}}, 256);
   ASSERT_EQ(view.mask.type(), CV_8U);
-  const double covered = cv::countNonZero(view.mask) / (256.0 * 256.0);
-  EXPECT_GT(covered, 0.12);
-  EXPECT_LT(covered, 0.45);
+  ASSERT_EQ(view.face.type(), CV_8U);
+  const double person = cv::countNonZero(view.mask) / (256.0 * 256.0);
+  const double face = cv::countNonZero(view.face) / (256.0 * 256.0);
+  EXPECT_GT(person, 0.25);
+  EXPECT_LT(person, 0.7);
+  EXPECT_GT(face, 0.12);
+  EXPECT_LT(face, 0.45);
+  EXPECT_EQ(cv::countNonZero(view.face & ~view.mask), 0);  // the face is in the matte
+  // The matte is what is not background: the true view differs from the background
+  // alone there, and nowhere else.
+  cv::Mat differs;
+  cv::absdiff(view.image, TrueBackground(256), differs);
+  cv::cvtColor(differs, differs, cv::COLOR_BGR2GRAY);
+  // (Pixels the person only partly covers, by the edge, may lie either side.)
+  EXPECT_LT(cv::countNonZero((differs > 0) & ~view.mask), 0.02 * cv::countNonZero(view.mask));
+  EXPECT_LT(cv::countNonZero(view.mask & (differs == 0)), 20);
   EXPECT_EQ(view.mask.at<unsigned char>(2, 2), 0);  // background
   const Eigen::MatrixX2d& p = view.points;
-  auto at = [&](const Eigen::Vector2d& q) {
-    return view.mask.at<unsigned char>(static_cast<int>(std::lround(q.y())),
-                                       static_cast<int>(std::lround(q.x())));
+  auto at = [&](const cv::Mat& m, const Eigen::Vector2d& q) {
+    return m.at<unsigned char>(static_cast<int>(std::lround(q.y())),
+                               static_cast<int>(std::lround(q.x())));
   };
   std::map<std::string, Eigen::Vector2d> named;
   for (size_t i = 0; i < Head().features.size(); ++i) {
     named[Head().features[i].name] = p.row(static_cast<Eigen::Index>(i)).transpose();
   }
-  EXPECT_EQ(at(named["nose_bridge"]), 255);
-  EXPECT_EQ(at(0.5 * (named["nose_tip"] + named["right_cheekbone"])), 255);
+  EXPECT_EQ(at(view.face, named["nose_bridge"]), 255);
+  EXPECT_EQ(at(view.face, 0.5 * (named["nose_tip"] + named["right_cheekbone"])), 255);
+  // The hair point over the middle of the forehead, and the front of the neck.
+  const auto nth = [&](const std::string& name, int n) {
+    for (size_t i = 0; i < Head().features.size(); ++i) {
+      if (Head().features[i].name == name && n-- == 0) {
+        return Eigen::Vector2d(p.row(static_cast<Eigen::Index>(i)).transpose());
+      }
+    }
+    ADD_FAILURE() << "no " << name;
+    return Eigen::Vector2d(0, 0);
+  };
+  EXPECT_EQ(at(view.mask, nth("hair", 3)), 255);
+  EXPECT_EQ(at(view.face, nth("hair", 3)), 0);
+  EXPECT_EQ(at(view.mask, nth("neck", 2)), 255);
+  EXPECT_EQ(at(view.face, nth("neck", 2)), 0);
+  // The open mouth is in the matte, not in the face.
+  const Eigen::Vector2d mouth = MouthCentre(p);
+  EXPECT_EQ(at(view.mask, mouth), 255);
+  EXPECT_EQ(at(view.face, mouth), 0);
   // Only 0 and 255.
-  cv::Mat other;
-  cv::inRange(view.mask, 1, 254, other);
-  EXPECT_EQ(cv::countNonZero(other), 0);
+  for (const cv::Mat& m : {view.mask, view.face}) {
+    cv::Mat other;
+    cv::inRange(m, 1, 254, other);
+    EXPECT_EQ(cv::countNonZero(other), 0);
+  }
 }
 
 TEST(SyntheticActor, RejectsBadRequests) {
