@@ -38,7 +38,7 @@ constexpr const char* kUsage =
     "  --truth        render the true view at POSE and EXPR instead\n"
     "  -o FILE.png    the true view (with --truth)\n"
     "  --points FILE  its true feature points (.pts)\n"
-    "  --mask FILE    white where the view shows the surface inside the feature-point mesh\n"
+    "  --mask FILE    the person's matte: white where the view shows the person\n"
     "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
     "mouth_m, mouth_f, mouth_l.\n";
 
@@ -141,8 +141,8 @@ cv::Mat ErrorPicture(const cv::Mat& synthesized, const cv::Mat& truth, const cv:
 }
 
 // Hidden: docs/performance.md's picture of synthesis quality. Per column, a novel pose or mix:
-// the true view, the engine's synthesis over it (what tests/quality scores), and the
-// error inside the true mask, with its PSNR.
+// the true view, the engine's synthesis over its background (what tests/quality scores),
+// and the error over the true matte and the synthesis, with its PSNR there.
 int RunQualitySheet(const std::string& path) {
   CheckPngPath("--quality-sheet", path);
   constexpr int kThumb = 160;
@@ -163,13 +163,12 @@ int RunQualitySheet(const std::string& path) {
   int col = 0;
   for (const auto& c : kCases) {
     const TruthComparison result = CompareWithTruth(actor, engine, c.pose, c.mix);
-    // The face's square: the frame's middle 70 %, where every case's mask lies.
-    const int side = result.truth.image.cols * 7 / 10;
-    const cv::Rect face((result.truth.image.cols - side) / 2, (result.truth.image.rows - side) / 2,
-                        side, side);
-    cv::Mat error = ErrorPicture(result.synthesized, result.truth.image, result.truth.mask);
+    // The whole frame: the person reaches its bottom.
+    const cv::Rect face(0, 0, result.truth.image.cols, result.truth.image.rows);
+    cv::Mat error = ErrorPicture(result.synthesized, result.truth.image,
+                                 result.truth.mask | result.coverage);
     char psnr[32];
-    std::snprintf(psnr, sizeof psnr, "%.1f dB", result.psnr);
+    std::snprintf(psnr, sizeof psnr, "%.1f dB", result.person_psnr);
     const cv::Mat tiles[3] = {Thumbnail(result.truth.image(face), kThumb, c.label),
                               Thumbnail(result.synthesized(face), kThumb, "omokage"),
                               Thumbnail(error(face), kThumb, psnr)};

@@ -1,6 +1,7 @@
 // Synthesized views against the synthetic actor's true views at novel poses and mixed
-// expressions: PSNR and SSIM inside the true mask. Prints the table; asserts the target
-// mean PSNR of 30 dB and floors for the worst case measured on this code.
+// expressions: PSNR and SSIM over the true face region, the synthesis drawn over the true
+// view (the paper's Fig. 4). Prints the table; asserts the target mean PSNR of 30 dB and
+// floors for the worst case measured on this code.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,12 +13,12 @@ namespace omokage {
 namespace {
 
 constexpr double kMeanPsnrTarget = 30.0;
-// Measured mean: 30.96 dB (30.65 before the weights counted foreshortening); the floor
-// keeps that gain.
+// Measured mean: 30.94 dB with the mesh over the whole person (30.96 over the face alone,
+// 30.65 before the weights counted foreshortening); the floor keeps that gain.
 constexpr double kMeanPsnrFloor = 30.7;
 // Floors a little under what this code measures (see the printed table).
-constexpr double kWorstPsnrFloor = 27.8;  // measured worst: 28.25 dB (27.85 before)
-constexpr double kWorstSsimFloor = 0.90;  // measured worst: 0.906 (0.902 before)
+constexpr double kWorstPsnrFloor = 27.8;  // measured worst: 28.16 dB (28.25 over the face alone)
+constexpr double kWorstSsimFloor = 0.90;  // measured worst: 0.903 (0.906 over the face alone)
 
 struct Case {
   Pose pose;

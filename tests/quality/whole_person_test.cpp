@@ -129,5 +129,34 @@ TEST(WholePerson, OpenMouthShowsNoBackground) {
   }
 }
 
+// A mouth partly open, between the neutral photos (shut) and mouth_a's (open): its inside
+// comes from the open photos alone, not from the shut photos' seam of lips stretched over
+// it. PSNR inside the true opening, synthesized over the true view.
+TEST(WholePerson, PartlyOpenMouthIsTexturedByTheOpenPhotos) {
+  const Actor& actor = BuiltinSyntheticActor();
+  const FaceEngine engine(actor);
+  const ExpressionMix mix = {{"neutral", 0.3}, {"mouth_a", 0.7}};
+  const TrueView truth = RenderTrueView({}, mix, actor.views[0].image.cols);
+  FaceRequest r;
+  r.target = engine.geometry().TargetFromPose({});
+  r.expression_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(actor.expressions.size()));
+  r.expression_weights[actor.ExpressionIndex("neutral")] = 0.3;
+  r.expression_weights[actor.ExpressionIndex("mouth_a")] = 0.7;
+  r.background.image = truth.image;
+  const cv::Mat out = engine.Render(r);
+  const cv::Mat mouth = MouthOpening(truth);
+  cv::Mat diff;
+  cv::absdiff(out, truth.image, diff);
+  diff.convertTo(diff, CV_64F);
+  diff = diff.mul(diff);
+  const cv::Scalar sum = cv::sum(diff.setTo(0, mouth == 0));
+  const double mse = (sum[0] + sum[1] + sum[2]) / (3.0 * cv::countNonZero(mouth));
+  const double psnr = 10 * std::log10(255.0 * 255.0 / mse);
+  std::printf("0.7 mouth_a + 0.3 neutral: %d pixels of open mouth, PSNR %.2f dB\n",
+              cv::countNonZero(mouth), psnr);
+  // Measured 21.0 dB; 19.5 when the shut photos' lip band counted with their weight.
+  EXPECT_GE(psnr, 20.5);
+}
+
 }  // namespace
 }  // namespace omokage

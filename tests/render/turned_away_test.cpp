@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -38,10 +39,17 @@ TEST(TurnedAway, AnOvershootingEasingIsNamedByFramesAndTimes) {
   EXPECT_EQ(lines[0].rfind("frames 2-8 (0.200-0.800 s) turn the head up to 175 degrees", 0), 0u)
       << lines[0];
   EXPECT_NE(lines[1].find("frames 12-18"), std::string::npos) << lines[1];
-  // Each of those frames draws no face: it is the background alone.
+  // Each of those frames draws no face: the background, and at most the part of the back
+  // of the head the mesh covers (it reaches 130 degrees round from the front).
   const cv::Mat frame = frames.Render(5, 1), first = frames.Render(0, 1);
   cv::Mat flat(frame.size(), frame.type(), cv::Scalar(frame.at<cv::Vec3b>(0, 0)));
-  EXPECT_EQ(cv::norm(frame, flat, cv::NORM_INF), 0);
+  const auto drawn = [&](const cv::Mat& m) {
+    cv::Mat differs;
+    cv::absdiff(m, flat, differs);
+    return cv::countNonZero(differs.reshape(1) > 10);
+  };
+  std::printf("turned away: %d channel values drawn, facing: %d\n", drawn(frame), drawn(first));
+  EXPECT_LT(drawn(frame) * 4, drawn(first));
   EXPECT_GT(cv::norm(first, flat, cv::NORM_INF), 50);  // where the face is seen
   // Within a range, only its frames; a gentle easing, none.
   EXPECT_EQ(TurnedAwayFrames(frames, 5, 6).front().rfind("frame 5 (0.500 s) turns", 0), 0u);
