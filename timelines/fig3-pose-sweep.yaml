@@ -6,7 +6,7 @@ video: {width: 512, height: 512, fps: 30}
 output: fig3-pose-sweep.mp4
 ease: ease-in-out
 keyframes:
-  - {time: 0.0, yaw: -30, pitch: 20, expression: {neutral: 1}, scale: 1.4, offset: [0, -50]}
+  - {time: 0.0, yaw: -30, pitch: 20, expression: {neutral: 1}}
   - {time: 0.5, yaw: -30, pitch: 20}
   - {time: 1.5, yaw: 0, pitch: 20}
   - {time: 2.0, yaw: 0, pitch: 20}

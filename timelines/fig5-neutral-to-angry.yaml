@@ -9,8 +9,7 @@ video: {width: 512, height: 512, fps: 30}
 output: fig5-neutral-to-angry.mp4
 duration: 9
 keyframes:
-  - {time: 0.0, yaw: -10, expression: {neutral: 1}, texture: neutral, scale: 1.4,
-     offset: [0, -50]}
+  - {time: 0.0, yaw: -10, expression: {neutral: 1}, texture: neutral, scale: 1.3}
   - {time: 2.5, expression: {angry: 1}, ease: step}
   - {time: 3.0, expression: {neutral: 1}, texture: angry}
   - {time: 5.5, expression: {angry: 1}, ease: step}

@@ -6,7 +6,7 @@ video: {width: 512, height: 512, fps: 30}
 output: fig7-expression-weights.mp4
 ease: ease-in-out
 keyframes:
-  - {time: 0.0, yaw: -25, pitch: 5, expression: {smiling: 1}, scale: 1.4, offset: [0, -50]}
+  - {time: 0.0, yaw: -25, pitch: 5, expression: {smiling: 1}}
   - {time: 1.0, yaw: -25, pitch: 5}
   - {time: 2.0, yaw: -12, pitch: -5, expression: {smiling: 0.5, neutral: 0.5}}
   - {time: 3.0, yaw: -12, pitch: -5}
