@@ -19,7 +19,7 @@ namespace {
 constexpr double kDegree = kPi / 180;
 
 // Beyond this turn from the camera a surface folds behind the silhouette of the frontal
-// view; the layout keeps spreading it outward instead (LayoutOf).
+// view; the layout keeps spreading it outward instead (HeadLayout).
 constexpr double kFoldTurn = 70 * kDegree;
 
 // Along a radius of the layout: sin(turn) up to kFoldTurn, then on with that slope, so
@@ -66,7 +66,6 @@ struct Hit {
   int triangle = -1;
   Eigen::Vector3d bary;
   double distance = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d normal;  // of the hit triangle, toward the ray's origin
 };
 
 // The first triangle of `part` along the ray (Moeller-Trumbore), at its neutral shape.
@@ -90,8 +89,6 @@ Hit FirstHit(const MeshPart& part, const Eigen::Vector3d& origin, const Eigen::V
     best.triangle = static_cast<int>(t);
     best.bary = {1 - u - v, u, v};
     best.distance = distance;
-    best.normal = e1.cross(e2).normalized();
-    if (best.normal.dot(dir) > 0) best.normal = -best.normal;
   }
   return best;
 }
@@ -102,10 +99,9 @@ double SkinRadiusToward(const Eigen::Vector3d& p) {
   return SkinPosition(SOfTheta(angles.x()), TOfPhi(angles.y())).norm();
 }
 
-// How a point hit on a part is laid out, from the point (its triangle and weights), its
-// model position and its surface's normal (toward the side it was seen from).
-using Layout = std::function<Eigen::Vector2d(const FeaturePoint& f, const Eigen::Vector3d& p,
-                                             const Eigen::Vector3d& normal)>;
+// How a point hit on a part is laid out, from the point (its triangle and weights) and
+// its model position.
+using Layout = std::function<Eigen::Vector2d(const FeaturePoint& f, const Eigen::Vector3d& p)>;
 
 // On the skin: as the skin is laid out at the point's parameters.
 Eigen::Vector2d OnTheSkin(const HeadModel& head, const FeaturePoint& f) {
@@ -119,15 +115,14 @@ Eigen::Vector2d OnTheSkin(const HeadModel& head, const FeaturePoint& f) {
 
 // On an ear: its frontal xy, pushed outward as far as the head's surface in the same
 // direction is (HeadLayout), so that it keeps its place among the head's points.
-Eigen::Vector2d OnTheEar(const FeaturePoint&, const Eigen::Vector3d& p, const Eigen::Vector3d&) {
+Eigen::Vector2d OnTheEar(const FeaturePoint&, const Eigen::Vector3d& p) {
   const Eigen::Vector2d angles = AnglesOf(p);
   return p.head<2>() + HeadLayout(angles.x(), angles.y()) - DesignOf(angles.x(), angles.y());
 }
 
 // The shoulders' top as the frontal view shows it, a little lower: the neck's layout
 // runs out below the head's, past the frontal xy of its bottom.
-Eigen::Vector2d OnTheShoulders(const FeaturePoint&, const Eigen::Vector3d& p,
-                               const Eigen::Vector3d&) {
+Eigen::Vector2d OnTheShoulders(const FeaturePoint&, const Eigen::Vector3d& p) {
   constexpr double kShoulderDrop = 0.25;
   return {p.x(), p.y() + kShoulderDrop};
 }
@@ -149,7 +144,7 @@ bool AddPointOf(const HeadModel& head, int part_index, const Eigen::Vector3d& or
   f.part = part_index;
   f.triangle = hit.triangle;
   f.bary = hit.bary;
-  f.design = layout(f, p, hit.normal);
+  f.design = layout(f, p);
   features->push_back(f);
   return true;
 }
@@ -237,15 +232,16 @@ void AddNeckPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
   // outward from the face's middle, turned down as the neck runs, as far as it runs.
   for (double a_deg : {0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0, -120.0, 120.0}) {
     const double a = a_deg * kDegree;
-    double seam = kNeckTop;
-    while (seam < 1.2 && NeckAt(a, seam).norm() < SkinRadiusToward(NeckAt(a, seam))) seam += 0.005;
+    double seam = kNeckTop;  // the height where the neck comes out of the head
+    while (seam < 1.2 && NeckAt(a, seam).norm() < SkinRadiusToward(NeckAt(a, seam))) {
+      seam += 0.005;
+    }
     const Eigen::Vector3d toward(std::sin(a), 0, -std::cos(a));
     const auto ray_from = [&](double y) -> Eigen::Vector3d {
       return Eigen::Vector3d(0, y, kNeckZ) + 2.0 * toward;
     };
     Eigen::Vector2d seam_layout = Eigen::Vector2d::Zero();
-    const Layout on_the_skin = [&](const FeaturePoint& f, const Eigen::Vector3d&,
-                                   const Eigen::Vector3d&) {
+    const Layout on_the_skin = [&](const FeaturePoint& f, const Eigen::Vector3d&) {
       seam_layout = OnTheSkin(head, f);
       return seam_layout;
     };
@@ -254,13 +250,12 @@ void AddNeckPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
     if (!AddPointOf(head, 0, below_seam, {0, -1, 0}, on_the_skin, "neck_seam", features)) {
       continue;
     }
-    const double seam_y = seam;
     // Outward from the face's middle, turned toward straight down (as the neck runs).
     const Eigen::Vector2d down_from_seam =
         (seam_layout.normalized() + Eigen::Vector2d(0, 1)).normalized();
-    const Layout down_the_neck = [&](const FeaturePoint&, const Eigen::Vector3d& p,
-                                     const Eigen::Vector3d&) -> Eigen::Vector2d {
-      return seam_layout + (p.y() - seam_y) * down_from_seam;
+    const Layout down_the_neck = [&](const FeaturePoint&,
+                                     const Eigen::Vector3d& p) -> Eigen::Vector2d {
+      return seam_layout + (p.y() - seam) * down_from_seam;
     };
     AddPointOf(head, neck, ray_from(seam + 0.02), -toward, down_the_neck, "neck", features);
     for (double y : {1.1, 1.3, 1.5, 1.7}) {

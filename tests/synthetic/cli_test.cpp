@@ -75,8 +75,8 @@ TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   EXPECT_EQ(Read(Path("t1.png")), Read(Path("t2.png")));
   EXPECT_EQ(Read(Path("t1.pts")), Read(Path("t2.pts")));
   EXPECT_EQ(Read(Path("m1.png")), Read(Path("m2.png")));
-  EXPECT_NE(Read(Path("t1.pts")).find("n_points: " + std::to_string(omokage::synthetic::Head().features.size())),
-            std::string::npos);
+  const std::string count = std::to_string(omokage::synthetic::Head().features.size());
+  EXPECT_NE(Read(Path("t1.pts")).find("n_points: " + count), std::string::npos);
 }
 
 TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {

@@ -158,9 +158,9 @@ TEST(SyntheticActor, FaceMeshIsSoundAndSplitsTheMouth) {
   }
   for (size_t i = 0; i < uses.size(); ++i) EXPECT_GT(uses[i], 0) << Head().features[i].name;
   const Eigen::Vector2d centre = MouthCentre(frontal);
-  EXPECT_GT((frontal.row(MouthPoint("lower_lip_inner")) - frontal.row(MouthPoint("upper_lip_inner")))
-                .norm(),
-            12.0);  // the mouth is open
+  const Eigen::Vector2d opening = (frontal.row(MouthPoint("lower_lip_inner")) -
+                                   frontal.row(MouthPoint("upper_lip_inner"))).transpose();
+  EXPECT_GT(opening.norm(), 12.0);  // the mouth is open
   for (const Triangle& t : mesh) EXPECT_FALSE(Covers(frontal, t, centre)) << t[0] << " " << t[1];
 }
 

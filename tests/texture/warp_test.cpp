@@ -233,22 +233,25 @@ TEST(WarpFace, ATriangleNearlyEdgeOnInOnePhotoTakesItsTextureFromTheOther) {
   EXPECT_EQ(source.Foreshortening(1, 2), 1.0);
   // Red is wanted nine times as much as blue. Where red sees the surface as squarely as
   // blue (the left column, larger for its scale than in blue), red gives 0.9 / (0.9 +
-  // 0.1 * 0.525) of the colour; where it sees it nearly edge-on, blue gives
-  // 0.1 / (0.1 + 0.9 * 0.0198) (by the angles alone it would be 0.1).
+  // 0.1 * 0.525) of the colour; where it sees it nearly edge-on, at 0.02 of the output's
+  // size for it (under kCollapsedArea), blue gives it all (by the angles alone it would
+  // give 0.1, with foreshortening alone 0.1 / (0.1 + 0.9 * 0.0198)).
   const Eigen::Vector2d weights(0.9, 0.1);
   EXPECT_NEAR(scene.BlueShare(source, weights, {35, 30}), 0.055, 0.005);
-  EXPECT_NEAR(scene.BlueShare(source, weights, {85, 30}), 0.849, 0.005);
+  EXPECT_NEAR(scene.BlueShare(source, weights, {85, 30}), 1.0, 0.005);
 }
 
 TEST(WarpFace, ForeshorteningMovesWeightWithinAGroupNotBetweenGroups) {
   const EdgeOnScene scene;
-  // Red and blue show different expressions: each keeps its expression's share.
+  // Red and blue show different expressions: each keeps its expression's share...
   const TextureSource source({scene.red, scene.blue}, {scene.squeezed, scene.grid.points},
                              scene.grid.mesh, {0, 1});
   EXPECT_EQ(source.Foreshortening(0, 2), 1.0);  // no other photo of its group shows it
   const Eigen::Vector2d weights(0.5, 0.5);
-  EXPECT_NEAR(scene.BlueShare(source, weights, {85, 30}), 0.5, 0.005);
   EXPECT_NEAR(scene.BlueShare(source, weights, {35, 30}), 0.5, 0.005);
+  // ...but where red has collapsed the triangle (it shows it at 0.02 of the output's
+  // size, as a shut mouth shows an open one's inside), blue's expression takes it.
+  EXPECT_NEAR(scene.BlueShare(source, weights, {85, 30}), 1.0, 0.005);
 }
 
 TEST(WarpFace, ASurfaceSeenFromBehindInMostPhotosKeepsItsFront) {
