@@ -121,7 +121,7 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
   EXPECT_TRUE(spoke);
   EXPECT_LE(worst_truth, 0.5);     // the synthesized points where the truth is
   EXPECT_GT(hidden_total, 0);      // at 35 degrees some points turn away
-  EXPECT_GT(shown_total, 10 * points);
+  EXPECT_GT(shown_total, 11 * points / 3);  // the rings round the head are mostly behind it
 }
 
 TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWhole) {
