@@ -36,7 +36,7 @@ const char kUsage[] =
     "                      [--crf N] [--preset P] [--data FILE [--truth]]\n"
     "                      [--subtitles FILE] [--quiet]\n\n"
     "Renders a timeline to a video, or to one picture per frame. The output's name says what:\n"
-    "  OUT.mp4        H.264, yuv420p, faststart; the voice as AAC\n"
+    "  OUT.mp4        H.264, yuv420p, faststart; the voice as AAC, the lines as subtitles\n"
     "  OUT.mov        ProRes 4444 with alpha (the person's matte); the voice as AAC\n"
     "  OUT.webm       VP9 with alpha (yuva420p); the voice as Opus\n"
     "  DIR/%05d.png   one RGBA PNG per frame, numbered by the timeline's frames (%d, %0Nd);\n"

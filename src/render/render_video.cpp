@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "render/progress.h"
+#include "render/subtitles.h"
 #include "util/error.h"
 #include "util/image_file.h"
 #include "util/interrupt.h"
@@ -164,8 +165,9 @@ std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, i
 
 class Mp4Sink : public FrameSink {
  public:
-  Mp4Sink(const std::string& output, const EncoderSettings& settings, const AudioTrack* audio)
-      : out_(output), writer_(out_.temp_path(), settings, audio) {}
+  Mp4Sink(const std::string& output, const EncoderSettings& settings, const AudioTrack* audio,
+          const std::vector<SubtitleCue>& subtitles)
+      : out_(output), writer_(out_.temp_path(), settings, audio, subtitles) {}
   bool wants_matte() const override { return false; }
   void Write(int, const RenderedFrame& frame) override {
     writer_.WriteBgr(frame.colour.data, static_cast<int>(frame.colour.step));
@@ -226,10 +228,12 @@ class PngFramesSink : public FrameSink {
   std::vector<std::string> names_;
 };
 
-std::unique_ptr<FrameSink> SinkFor(const RenderJob& job, const AudioTrack* audio) {
+std::unique_ptr<FrameSink> SinkFor(const FrameRenderer& frames, const RenderJob& job,
+                                   const AudioTrack* audio) {
   switch (job.kind) {
     case OutputKind::kMp4:
-      return std::make_unique<Mp4Sink>(job.output, job.encoder, audio);
+      return std::make_unique<Mp4Sink>(job.output, job.encoder, audio,
+                                       SubtitleCues(frames, job.first_frame, job.end_frame));
     case OutputKind::kMov:
       return std::make_unique<AlphaVideoSink>(job.output, AlphaCodec::kProRes4444, job.encoder,
                                               audio);
@@ -259,7 +263,7 @@ int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
   const bool sound = job.kind != OutputKind::kPngFrames;
   const std::optional<AudioTrack> audio =
       sound ? AudioOfRange(frames, job.first_frame, job.end_frame) : std::nullopt;
-  const std::unique_ptr<FrameSink> sink = SinkFor(job, audio ? &*audio : nullptr);
+  const std::unique_ptr<FrameSink> sink = SinkFor(frames, job, audio ? &*audio : nullptr);
   ReorderQueue queue(job.first_frame, job.end_frame, threads * kFramesInFlightPerThread);
   Progress progress(Progress::StyleForStderr(job.quiet), total);
   {

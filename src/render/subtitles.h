@@ -1,19 +1,15 @@
-// The speech lines as subtitles (`render --subtitles FILE.srt|FILE.vtt`): each line's
-// text from the moment its voice starts to the moment it ends, in the video's time.
+// The speech lines as subtitles: each line's text from the moment its voice starts to the
+// moment it ends, in the video's time; inside an MP4 (a mov_text track) and, with
+// `render --subtitles FILE.srt|FILE.vtt`, as a file.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "render/frame_renderer.h"
+#include "video/subtitle_stream.h"
 
 namespace omokage {
-
-struct SubtitleCue {
-  double start = 0;  ///< seconds, video time (0 at the first frame written)
-  double end = 0;    ///< seconds, > start
-  std::string text;  ///< one line of text
-};
 
 /// When each line with text is heard, in timeline time (its voice's first to last
 /// sample), in time order. The voice track holds one span per line, in time order.

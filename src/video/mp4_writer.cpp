@@ -28,6 +28,7 @@ struct Mp4Writer::Impl {
   std::string path;
   bool header_written = false;
   std::unique_ptr<AudioStream> audio;  // null without an audio track
+  std::unique_ptr<SubtitleStream> subtitles;  // null without cues
 };
 
 std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
@@ -72,7 +73,7 @@ libav::Codec OpenEncoder(const EncoderSettings& s,
 }  // namespace
 
 Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
-                     const AudioTrack* audio)
+                     const AudioTrack* audio, const std::vector<SubtitleCue>& subtitles)
     : settings_(settings), impl_(std::make_unique<Impl>()) {
   // libx264 and the muxer report their settings and statistics at the default level;
   // the program's own progress is enough.
@@ -92,6 +93,7 @@ Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
   Check(avcodec_parameters_from_context(m.stream->codecpar, m.codec.get()),
         "cannot copy the encoder parameters to the stream");
   if (audio) m.audio = std::make_unique<AudioStream>(m.format.get(), *audio);
+  if (!subtitles.empty()) m.subtitles = std::make_unique<SubtitleStream>(m.format.get());
   Check(avio_open(&m.format->pb, path.c_str(), AVIO_FLAG_WRITE), "cannot write " + path);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);  // moov before mdat: plays while loading
@@ -100,6 +102,7 @@ Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
   Check(header, "cannot write the MP4 header to " + path);
   m.header_written = true;
   if (m.audio) m.audio->Open();
+  if (m.subtitles) m.subtitles->Write(subtitles);
 
   m.frame.reset(av_frame_alloc());
   m.packet.reset(av_packet_alloc());

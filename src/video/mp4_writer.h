@@ -6,8 +6,10 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "video/audio_track.h"
+#include "video/subtitle_stream.h"
 
 namespace omokage {
 
@@ -27,10 +29,10 @@ std::ostream& operator<<(std::ostream& os, const EncoderSettings& settings);
 class Mp4Writer {
  public:
   /// Opens `path` for writing and sets the encoder up. `audio` (may be null) becomes an
-  /// AAC track and must outlive the writer. Failure when libav cannot do it; InputError
-  /// on settings libx264 rejects.
+  /// AAC track and must outlive the writer; `subtitles` (may be empty) a mov_text track.
+  /// Failure when libav cannot do it; InputError on settings libx264 rejects.
   Mp4Writer(const std::string& path, const EncoderSettings& settings,
-            const AudioTrack* audio = nullptr);
+            const AudioTrack* audio = nullptr, const std::vector<SubtitleCue>& subtitles = {});
   ~Mp4Writer();
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;

@@ -80,7 +80,15 @@ TEST_F(TalkingCliTest, SpeechPastTheLastKeyframeLengthensVideoAndVoice) {
   ASSERT_EQ(r.status, 0) << r.err;
 
   const testing::ProbedVideo video = testing::ProbeVideo(out);
-  EXPECT_EQ(video.streams, testing::kVideoAndVoice);
+  EXPECT_EQ(video.streams, testing::kVideoVoiceAndSubtitles);
+  // The line is a subtitle cue (mov_text) from its start to its voice's end.
+  std::string subtitle_codec;
+  const auto cues = testing::ProbeSubtitles(out, &subtitle_codec);
+  EXPECT_EQ(subtitle_codec, "mov_text");
+  ASSERT_EQ(cues.size(), 1u);
+  EXPECT_EQ(cues[0].text, "Hello there, how are you today?");
+  EXPECT_NEAR(cues[0].start, 0.3, 0.002);
+  EXPECT_NEAR(cues[0].end, speech_end, 0.002);
   const auto frames = static_cast<int>(video.frames.size());
   const testing::ProbedAudio audio = testing::ProbeAudio(out);
   ASSERT_GT(audio.sample_rate, 0);
@@ -171,8 +179,14 @@ TEST_F(TalkingCliTest, FrameRangesCutTheVoiceToMatch) {
   const testing::Result r = Run("render " + timeline + " -o " + part + " --frames 4:13 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const testing::ProbedVideo video = testing::ProbeVideo(part);
-  EXPECT_EQ(video.streams, testing::kVideoAndVoice);
+  EXPECT_EQ(video.streams, testing::kVideoVoiceAndSubtitles);
   EXPECT_EQ(video.frames.size(), 9u);
+  // The piece's cue starts with it (the line began before frame 4) and ends with it.
+  std::string subtitle_codec;
+  const auto cues = testing::ProbeSubtitles(part, &subtitle_codec);
+  ASSERT_EQ(cues.size(), 1u);
+  EXPECT_NEAR(cues[0].start, 0.0, 0.002);
+  EXPECT_NEAR(cues[0].end, 0.9, 0.002);
   const testing::ProbedAudio audio = testing::ProbeAudio(part);
   ExpectVoiceLasts(audio, (13 - 4) / kFps);
   // The piece's voice is the whole's from frame 4 (0.4 s) on, in sync: their loudness

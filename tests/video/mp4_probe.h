@@ -30,14 +30,18 @@ struct StreamCounts {
   int video = 0;
   int audio = 0;
   int other = 0;
+  int subtitle = 0;
   bool operator==(const StreamCounts&) const = default;
 };
 
-/// A talking video's streams: one video, one voice, nothing else.
+/// A video's streams with a voice: one video, one voice, nothing else.
 constexpr StreamCounts kVideoAndVoice{1, 1, 0};
+/// A talking MP4's: also the spoken lines as a subtitle track.
+constexpr StreamCounts kVideoVoiceAndSubtitles{1, 1, 0, 1};
 
 inline std::ostream& operator<<(std::ostream& out, const StreamCounts& s) {
-  return out << s.video << " video, " << s.audio << " audio, " << s.other << " other";
+  return out << s.video << " video, " << s.audio << " audio, " << s.subtitle << " subtitle, "
+             << s.other << " other";
 }
 
 struct ProbedVideo {
@@ -92,6 +96,8 @@ class OpenedMp4 {
         ++counts.video;
       } else if (type == AVMEDIA_TYPE_AUDIO) {
         ++counts.audio;
+      } else if (type == AVMEDIA_TYPE_SUBTITLE) {
+        ++counts.subtitle;
       } else {
         ++counts.other;
       }
@@ -144,6 +150,57 @@ inline ProbedAudio ProbeAudio(const std::string& path) {
   av_packet_free(&pkt);
   avcodec_free_context(&dec);
   return out;
+}
+
+/// One cue of a subtitle track: its time (seconds) and its text.
+struct ProbedCue {
+  double start = 0, end = 0;
+  std::string text;
+};
+
+/// Decodes the first subtitle stream of `path`: its codec's name and cues (none without
+/// one). Throws std::runtime_error when the file cannot be read.
+inline std::vector<ProbedCue> ProbeSubtitles(const std::string& path, std::string* codec_name) {
+  const OpenedMp4 file(path);
+  AVFormatContext* fmt = file.get();
+  std::vector<ProbedCue> cues;
+  const int si = av_find_best_stream(fmt, AVMEDIA_TYPE_SUBTITLE, -1, -1, nullptr, 0);
+  if (si < 0) return cues;
+  const AVStream* stream = fmt->streams[si];
+  const AVCodec* codec = avcodec_find_decoder(stream->codecpar->codec_id);
+  if (codec == nullptr) throw std::runtime_error("no decoder for the subtitles of " + path);
+  *codec_name = codec->name;
+  AVCodecContext* dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(dec, stream->codecpar);
+  dec->pkt_timebase = stream->time_base;
+  if (avcodec_open2(dec, codec, nullptr) < 0) {
+    avcodec_free_context(&dec);
+    throw std::runtime_error("cannot open the subtitle decoder");
+  }
+  AVPacket* pkt = av_packet_alloc();
+  while (av_read_frame(fmt, pkt) >= 0) {
+    AVSubtitle sub{};
+    int got = 0;
+    if (pkt->stream_index == si && avcodec_decode_subtitle2(dec, &sub, &got, pkt) >= 0 && got) {
+      ProbedCue cue;
+      cue.start = pkt->pts * av_q2d(stream->time_base);
+      cue.end = cue.start + pkt->duration * av_q2d(stream->time_base);
+      // ASS events: the text follows the eighth comma.
+      const std::string ass = sub.num_rects > 0 && sub.rects[0]->ass ? sub.rects[0]->ass : "";
+      size_t at = 0;
+      for (int commas = 0; commas < 8 && at != std::string::npos; ++commas) {
+        at = ass.find(',', at);
+        if (at != std::string::npos) ++at;
+      }
+      cue.text = at == std::string::npos ? ass : ass.substr(at);
+      cues.push_back(cue);
+      avsubtitle_free(&sub);
+    }
+    av_packet_unref(pkt);
+  }
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  return cues;
 }
 
 /// Decodes every video frame of `path` (converted to BGR). Throws std::runtime_error.
