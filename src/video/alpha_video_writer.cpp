@@ -62,19 +62,7 @@ libav::Codec OpenEncoder(AlphaCodec kind, const EncoderSettings& s, bool global_
   }
   libav::Codec c(avcodec_alloc_context3(encoder));
   if (!c) throw Failure("out of memory allocating the video encoder");
-  const AVRational rate = av_d2q(s.fps, 1000000);
-  c->width = s.width;
-  c->height = s.height;
-  c->pix_fmt = codec.with_alpha;
-  c->time_base = av_inv_q(rate);  // one tick per frame: pts = frame number
-  c->framerate = rate;
-  c->thread_count = s.threads;
-  // As the MP4: BT.601 coefficients, limited range, sRGB primaries and transfer.
-  c->colorspace = AVCOL_SPC_SMPTE170M;
-  c->color_range = AVCOL_RANGE_MPEG;
-  c->color_primaries = AVCOL_PRI_BT709;
-  c->color_trc = AVCOL_TRC_IEC61966_2_1;
-  if (global_header) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  SetUpVideoEncoder(c.get(), s, codec.with_alpha, global_header);
   SetEncoderOptions(kind, s, c.get());
   const int opened = avcodec_open2(c.get(), encoder, nullptr);
   if (opened < 0) {

@@ -36,29 +36,30 @@ std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
             << ", preset " << s.preset;
 }
 
-namespace {
-
-libav::Codec OpenEncoder(const EncoderSettings& s,
-                                                          bool global_header) {
-  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
-  if (!codec) throw Failure("this FFmpeg has no libx264 encoder; install libavcodec with x264");
-  libav::Codec c(avcodec_alloc_context3(codec));
-  if (!c) throw Failure("out of memory allocating the H.264 encoder");
+void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_format,
+                       bool global_header) {
   const AVRational rate = av_d2q(s.fps, 1000000);
   c->width = s.width;
   c->height = s.height;
-  c->pix_fmt = AV_PIX_FMT_YUV420P;
-  c->time_base = av_inv_q(rate);  // one tick per frame: pts = frame number
+  c->pix_fmt = static_cast<AVPixelFormat>(pixel_format);
+  c->time_base = av_inv_q(rate);
   c->framerate = rate;
   c->thread_count = s.threads;
-  // BGR is converted with BT.601 coefficients into limited range; say so, so that
-  // players do not guess BT.709 for HD sizes and shift the colours.
   c->colorspace = AVCOL_SPC_SMPTE170M;
   c->color_range = AVCOL_RANGE_MPEG;
   c->color_primaries = AVCOL_PRI_BT709;
   c->color_trc = AVCOL_TRC_IEC61966_2_1;
-  // MP4 keeps SPS/PPS in the stream header (avcC), not in every keyframe.
   if (global_header) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+}
+
+namespace {
+
+libav::Codec OpenEncoder(const EncoderSettings& s, bool global_header) {
+  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+  if (!codec) throw Failure("this FFmpeg has no libx264 encoder; install libavcodec with x264");
+  libav::Codec c(avcodec_alloc_context3(codec));
+  if (!c) throw Failure("out of memory allocating the H.264 encoder");
+  SetUpVideoEncoder(c.get(), s, AV_PIX_FMT_YUV420P, global_header);
   Check(av_opt_set(c->priv_data, "preset", s.preset.c_str(), 0), "libx264 preset " + s.preset);
   Check(av_opt_set_double(c->priv_data, "crf", s.crf, 0), "libx264 crf");
   const int opened = avcodec_open2(c.get(), codec, nullptr);

@@ -23,6 +23,20 @@ struct EncoderSettings {
 };
 std::ostream& operator<<(std::ostream& os, const EncoderSettings& settings);
 
+}  // namespace omokage
+
+struct AVCodecContext;
+
+namespace omokage {
+
+/// Sets what every video encoder of omokage shares on `c`: the size, one tick per frame
+/// (pts = frame number), the threads, and the colour tags of the BGR conversion (BT.601
+/// coefficients in limited range, sRGB primaries and transfer, so that players do not
+/// guess BT.709 for HD sizes and shift the colours). `global_header`: the container keeps
+/// the codec's headers (MP4's avcC), not every keyframe.
+void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_format,
+                       bool global_header);
+
 /// Writes one MP4 file. Frame n is shown at n / fps seconds (timestamps start at 0).
 /// Nothing is valid at `path` until Finish() returns: write to a temporary path
 /// (OutputFile) and rename.
