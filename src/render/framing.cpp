@@ -11,8 +11,8 @@ namespace {
 constexpr double kCrownAboveAnchor = 0.31;
 constexpr double kAnchorFromTop = 0.45;
 // Points this many stable-point widths above the anchor mean the actor has a crown; a
-// face-only mesh reaches only the forehead, about half a width up.
-constexpr double kCrownWidths = 0.8;
+// face-only mesh reaches only the brows or the forehead, at most about half a width up.
+constexpr double kCrownWidths = 0.5;
 
 // The first photo fitted into the canvas, centred: the framing of actors without a head.
 Framing PhotoFits(const Actor& actor, cv::Size canvas) {
