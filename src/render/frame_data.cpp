@@ -52,10 +52,11 @@ std::string CsvString(const std::string& text) {
 }
 
 // The line heard at `t` and its phoneme.
-void SpeechAt(const FrameRenderer& frames, double t, FrameData* data) {
+void SpeechAt(const FrameRenderer& frames, const std::vector<SubtitleCue>& spoken, double t,
+              FrameData* data) {
   const SpeechTrack* track = frames.speech();
   if (track == nullptr) return;
-  for (const SubtitleCue& line : SpokenLines(frames)) {
+  for (const SubtitleCue& line : spoken) {
     if (t >= line.start && t < line.end) data->speech = line.text;
   }
   const auto& phonemes = track->phonemes;
@@ -188,7 +189,8 @@ bool IsFrameDataFileName(const std::string& path) {
   return ext == ".jsonl" || ext == ".csv";
 }
 
-FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth) {
+FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth,
+                      const std::vector<SubtitleCue>& spoken) {
   if (with_truth && frames.timeline().actor != "builtin:synthetic") {
     throw InputError(frames.timeline().actor_loc,
                      "true points exist only for the built-in synthetic actor "
@@ -201,7 +203,7 @@ FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth) {
   const FaceRequest request = frames.RequestAt(frame, 1);
   d.points = frames.engine().Points(request);
   d.shown = frames.engine().PointsShown(request, d.points);
-  SpeechAt(frames, d.time, &d);
+  SpeechAt(frames, spoken, d.time, &d);
   if (with_truth) d.true_points = TruePoints(frames, request, d.state);
   return d;
 }
@@ -222,8 +224,9 @@ void WriteFrameData(const FrameRenderer& frames, int first, int end, const std::
   try {
     std::ofstream out(written, std::ios::binary | std::ios::trunc);
     WriteHeader(frames, first, end, with_truth, csv, out);
+    const std::vector<SubtitleCue> spoken = SpokenLines(frames);  // once, not per frame
     for (int frame = first; frame < end; ++frame) {
-      const FrameData d = FrameDataAt(frames, frame, with_truth);
+      const FrameData d = FrameDataAt(frames, frame, with_truth, spoken);
       if (csv) {
         WriteCsvRow(d, out);
       } else {

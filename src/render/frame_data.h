@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/frame_renderer.h"
+#include "video/subtitle_stream.h"
 
 namespace omokage {
 
@@ -28,8 +29,10 @@ struct FrameData {
 };
 
 /// Frame `frame`'s data; `with_truth` adds the true projections when the timeline's actor
-/// is builtin:synthetic (InputError otherwise).
-FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth);
+/// is builtin:synthetic (InputError otherwise). `spoken` is SpokenLines(frames)
+/// (render/subtitles.h), made once for all frames.
+FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth,
+                      const std::vector<SubtitleCue>& spoken);
 
 /// Whether `path` names a data file: .jsonl or .csv (any case).
 bool IsFrameDataFileName(const std::string& path);
