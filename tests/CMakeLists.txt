@@ -19,6 +19,9 @@ function(omokage_stage_tests stage)
   gtest_discover_tests(${stage}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# The stage graph is read from the sources themselves (src/CMakeLists.txt and each
+# stage's includes and links).
+omokage_stage_tests(layout)
 omokage_stage_tests(util omokage_util)
 omokage_stage_tests(geometry omokage_geometry)
 omokage_stage_tests(texture omokage_texture)

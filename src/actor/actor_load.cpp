@@ -8,7 +8,7 @@
 #include <set>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "util/did_you_mean.h"

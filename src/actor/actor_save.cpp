@@ -5,7 +5,7 @@
 #include <map>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "util/image_file.h"

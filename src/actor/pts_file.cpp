@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "util/error.h"
 
 namespace omokage {

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <string>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
@@ -15,7 +15,7 @@
 #include "util/error.h"
 #include "util/image_file.h"
 #include "util/input_file.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 
 namespace omokage {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "landmarks/review_sheet.h"

@@ -6,17 +6,17 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
-#include "landmarks/actor_folder.h"
+#include "actor/actor_folder.h"
 #include "synthetic/synthetic_actor.h"
 #include "synthetic/truth_comparison.h"
 #include "util/error.h"
 #include "util/image_file.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 
 namespace omokage {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
@@ -25,7 +25,7 @@
 #include "util/interrupt.h"
 #include "util/output_guard.h"
 #include "timeline/output_name.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 #include "video/output_folder.h"
 
 namespace omokage {

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/frame_renderer.h"
@@ -13,7 +13,7 @@
 #include "util/image_file.h"
 #include "util/interrupt.h"
 #include "util/output_guard.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 
 namespace omokage {
 namespace {

@@ -10,7 +10,7 @@
 #include <optional>
 #include <set>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"

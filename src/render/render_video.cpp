@@ -21,7 +21,7 @@
 #include "util/image_file.h"
 #include "util/interrupt.h"
 #include "video/alpha_video_writer.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 #include "video/output_folder.h"
 
 namespace omokage {

@@ -18,7 +18,7 @@
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
-#include "speech/yaml_node.h"
+#include "util/yaml_node.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {

@@ -13,7 +13,7 @@
 #include <system_error>
 #include <vector>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 
 namespace omokage::synthetic {
 namespace {

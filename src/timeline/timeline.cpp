@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "timeline/output_name.h"
 #include "timeline/yaml_read.h"
 #include "util/did_you_mean.h"

@@ -5,7 +5,7 @@
 #include <optional>
 #include <sstream>
 
-#include "speech/yaml_node.h"
+#include "util/yaml_node.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {

@@ -1,6 +1,6 @@
 // Strict reading of YAML nodes: every error names file:line:col and says what to write.
 // Numbers, locations and quoted values are read as the speech lines read them
-// (speech/yaml_node.h), so both parts of a timeline file agree.
+// (util/yaml_node.h), so both parts of a timeline file agree.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

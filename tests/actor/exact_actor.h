@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "geometry/pose.h"
 #include "util/image_file.h"

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"

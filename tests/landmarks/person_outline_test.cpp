@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "geometry/face_geometry.h"
 #include "landmarks/actor_builder.h"
 #include "landmarks/head_outline.h"

@@ -9,7 +9,7 @@
 
 #include "mp4_probe.h"
 #include "util/error.h"
-#include "video/output_file.h"
+#include "util/output_file.h"
 
 namespace omokage {
 namespace {

@@ -1,4 +1,4 @@
-#include "actor/file_io.h"
+#include "util/file_io.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "video/output_file.h"
+#include "util/output_file.h"
 
 #include <cstdio>
 #include <filesystem>

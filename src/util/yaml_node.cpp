@@ -1,4 +1,4 @@
-#include "speech/yaml_node.h"
+#include "util/yaml_node.h"
 
 #include <yaml-cpp/yaml.h>
 

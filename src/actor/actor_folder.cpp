@@ -1,4 +1,4 @@
-#include "landmarks/actor_folder.h"
+#include "actor/actor_folder.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "actor/actor_file.h"
-#include "actor/file_io.h"
+#include "util/file_io.h"
 #include "util/error.h"
 
 namespace omokage {

@@ -1,5 +1,5 @@
-// Small strict readers of YAML nodes, shared by the files made of YAML: the timeline's
-// speech lines here, and the timeline itself above (timeline/yaml_read.h).
+// Small strict readers of YAML nodes, shared by the files made of YAML: timelines,
+// speech lines and actor manifests.
 #pragma once
 
 #include <optional>
