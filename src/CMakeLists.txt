@@ -1,8 +1,8 @@
 # One library per stage; a stage uses only stages above it in this list.
-#   util       errors with file:line:col, small shared helpers
+#   util       errors with file:line:col, files in and out, YAML nodes, small helpers
 #   geometry   method §2: feature points for any pose and expression (Eigen only, no I/O)
 #   texture    method §3: per-triangle weighted warping, culling, depth order, compositing
-#   actor      actor manifests, .pts and mesh files
+#   actor      actor manifests and folders, .pts and mesh files
 #   engine     an actor's geometry + texture together: one synthesized face per request
 #   synthetic  the built-in 3D actor with known true views
 #   speech     text -> voice and phoneme timing -> mouth-shape weights (espeak-ng)
