@@ -1,20 +1,18 @@
 // LoadActor: the manifest of docs/contract.md ("Actor manifest"), checked key by key.
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
-#include "util/did_you_mean.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/parallel_for.h"
-#include "util/yaml_keys.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace fs = std::filesystem;
@@ -24,104 +22,51 @@ namespace {
 constexpr const char* kFormat = "omokage-actor/1";
 // More feature points than any face annotation uses; beyond it the value is surely a typo.
 constexpr int kMaxPoints = 100000;
+// A reference coordinate, pixels: far beyond any photo, yet finite arithmetic.
+constexpr double kLargestCoordinate = 1e9;
 
 class ManifestLoader {
  public:
   ManifestLoader(const std::string& path, const LoadActorOptions& options)
-      : path_(path), options_(options) {
+      : path_(path), yaml_(path), options_(options) {
     dir_ = fs::path(path).parent_path();
   }
 
   Actor Load(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw InputError(Loc(e.mark), "not valid YAML: " + e.msg + "; fix the syntax");
-    }
-    CheckUniqueKeys(root, path_);
+    const YAML::Node root = ParseYaml(text, path_);
     if (!root.IsMap()) {
       throw InputError(Loc(root), "an actor manifest is a YAML map starting with 'format: " +
                                       std::string(kFormat) + "'");
     }
-    const std::map<std::string, YAML::Node> keys = Keys(
-        root, {"format", "name", "points", "triangles", "stable", "reference", "views"}, "");
-    CheckFormat(Required(root, keys, "format", "format: omokage-actor/1"));
+    const std::map<std::string, YAML::Node> keys = yaml_.Keys(
+        root, "the actor manifest",
+        {"format", "name", "points", "triangles", "stable", "reference", "views"});
+    CheckFormat(yaml_.Required(root, keys, "format", "format: omokage-actor/1"));
     actor_.manifest_file = path_;
     actor_.name = keys.count("name") ? Text(keys.at("name"), "name") : DefaultName();
-    actor_.point_count = Int(Required(root, keys, "points", "points: N (feature points per photo)"),
+    actor_.point_count = Int(yaml_.Required(root, keys, "points", "points: N (feature points per photo)"),
                              "points", 1, kMaxPoints);
-    ReadStable(Required(root, keys, "stable", "stable: [i, j, ...] (representative points)"));
+    ReadStable(yaml_.Required(root, keys, "stable", "stable: [i, j, ...] (representative points)"));
     if (keys.count("reference")) ReadReference(keys.at("reference"));
-    ReadTriangles(Required(root, keys, "triangles", "triangles: mesh.tri"));
-    ReadViews(Required(root, keys, "views", "views: [{image: ..., points: ..., expression: ...}]"));
+    ReadTriangles(yaml_.Required(root, keys, "triangles", "triangles: mesh.tri"));
+    ReadViews(yaml_.Required(root, keys, "views", "views: [{image: ..., points: ..., expression: ...}]"));
     CheckTrianglesHaveArea();
     return std::move(actor_);
   }
 
  private:
-  FileLoc Loc(const YAML::Mark& mark) const {
-    return FileLoc{path_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
-  }
-  FileLoc Loc(const YAML::Node& node) const { return Loc(node.Mark()); }
+  FileLoc Loc(const YAML::Node& node) const { return yaml_.Loc(node); }
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
-    throw InputError(Loc(node), what);
+    yaml_.Fail(node, what);
   }
-
-  // The map's entries by key; unknown or repeated keys are errors. `where` prefixes names.
-  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::vector<std::string>& known,
-                                         const std::string& where) const {
-    std::map<std::string, YAML::Node> keys;
-    for (const auto& entry : map) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        const std::string guess = DidYouMean(key, known);
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        Fail(entry.first, "unknown key '" + where + key + "'" +
-                              (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                              " (known keys: " + list + ")");
-      }
-      keys[key] = entry.second;
-    }
-    return keys;
-  }
-
-  YAML::Node Required(const YAML::Node& map, const std::map<std::string, YAML::Node>& keys,
-                      const std::string& key, const std::string& example) const {
-    if (!keys.count(key)) Fail(map, "missing key '" + key + "'; add '" + example + "'");
-    return keys.at(key);
-  }
-
   std::string Text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, what + " must be a non-empty text");
-    return node.Scalar();
+    return yaml_.String(node, what);
   }
-
   int Int(const YAML::Node& node, const std::string& what, int low, int high) const {
-    const std::string text = node.IsScalar() ? node.Scalar() : "";
-    long value = 0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < low ||
-        value > high) {
-      Fail(node, what + " must be a whole number from " + std::to_string(low) + " to " +
-                     std::to_string(high) + ", got '" + (node.IsScalar() ? text : "a list or map") + "'");
-    }
-    return static_cast<int>(value);
+    return yaml_.Integer(node, what, low, high);
   }
-
   double Number(const YAML::Node& node, const std::string& what) const {
-    std::string text = node.IsScalar() ? node.Scalar() : "";
-    if (!text.empty() && text[0] == '+') text.erase(0, 1);
-    double value = 0;
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const bool parsed = !text.empty() && ec == std::errc() && ptr == text.data() + text.size();
-    const bool nan = (parsed && std::isnan(value)) || text == ".nan" || text == ".NaN" || text == ".NAN";
-    if (nan) Fail(node, what + " is NaN; give a finite number in pixels");
-    if (!parsed || !std::isfinite(value)) {
-      Fail(node, what + " must be a finite number, got '" + (node.IsScalar() ? node.Scalar() : "a list or map") + "'");
-    }
-    return value;
+    return yaml_.Number(node, what, -kLargestCoordinate, kLargestCoordinate);
   }
 
   void CheckFormat(const YAML::Node& node) const {
@@ -255,9 +200,10 @@ class ManifestLoader {
       const YAML::Node& item = node[i];
       const std::string where = "views[" + std::to_string(i) + "].";
       if (!item.IsMap()) Fail(item, "views[" + std::to_string(i) + "] must be a map {image, points, expression}");
-      const auto keys = Keys(item, {"image", "points", "expression"}, where);
+      const auto keys = yaml_.Keys(item, "views[" + std::to_string(i) + "]",
+                                   {"image", "points", "expression"});
       ActorView view;
-      const YAML::Node expression = Required(item, keys, "expression", "expression: neutral");
+      const YAML::Node expression = yaml_.Required(item, keys, "expression", "expression: neutral");
       const std::string name = Text(expression, where + "expression");
       view.expression = actor_.ExpressionIndex(name);
       if (view.expression < 0) {
@@ -267,8 +213,8 @@ class ManifestLoader {
         counts.push_back(0);
       }
       ++counts[view.expression];
-      ReadViewPoints(Required(item, keys, "points", "points: FILE.pts"), where, view);
-      ReadViewImage(Required(item, keys, "image", "image: FILE.png"), where, view);
+      ReadViewPoints(yaml_.Required(item, keys, "points", "points: FILE.pts"), where, view);
+      ReadViewImage(yaml_.Required(item, keys, "image", "image: FILE.png"), where, view);
       actor_.views.push_back(std::move(view));
     }
     DecodeImages();
@@ -335,6 +281,7 @@ class ManifestLoader {
   }
 
   std::string path_;
+  YamlReader yaml_;
   fs::path dir_;
   LoadActorOptions options_;
   Actor actor_;

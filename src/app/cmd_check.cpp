@@ -15,6 +15,7 @@
 #include "geometry/pose.h"
 #include "render/check_timeline.h"
 #include "util/error.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace {
@@ -46,13 +47,7 @@ std::string FormatOf(const std::string& path) {
   const std::string text = ReadWholeFile(path);
   const std::string formats = std::string(kActorFormat) + " (an actor manifest) or " +
                               kTimelineFormat + " (a timeline)";
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(FileLoc{path, e.mark.line + 1, e.mark.column + 1},
-                     "not valid YAML: " + e.msg + "; fix the syntax");
-  }
+  const YAML::Node root = ParseYaml(text, path);
   if (!root.IsMap() || !root["format"]) {
     throw InputError(FileLoc{path, 1, 1}, "missing the 'format:' key; start the file with "
                                           "'format: " + formats);

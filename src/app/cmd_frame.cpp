@@ -94,12 +94,9 @@ void SetTexture(const std::string& mode, const Actor& actor, FaceRequest& reques
   if (e < 0) {
     std::vector<std::string> names = {"blend", "nearest"};
     names.insert(names.end(), actor.expressions.begin(), actor.expressions.end());
-    const std::string guess = DidYouMean(mode, names);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     throw InputError("--texture '" + mode + "' is unknown" +
-                     (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                     " (one of: " + list + ")");
+                     DidYouMeanHint(mode, names) +
+                     " (one of: " + JoinedList(names) + ")");
   }
   request.texture = TextureMode::kSingleExpression;
   request.texture_expression = e;

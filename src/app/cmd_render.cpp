@@ -210,9 +210,8 @@ EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
   if (auto preset = args.Get("preset")) {
     const auto& presets = X264Presets();
     if (std::find(presets.begin(), presets.end(), *preset) == presets.end()) {
-      const std::string guess = DidYouMean(*preset, presets);
       throw InputError("--preset: unknown libx264 preset '" + *preset + "'" +
-                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                       DidYouMeanHint(*preset, presets) +
                        " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, "
                        "veryslow, placebo)");
     }

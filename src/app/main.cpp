@@ -91,9 +91,8 @@ int Dispatch(const std::vector<std::string>& argv) {
     }
   }
   const std::string word = argv[0] == "actor" && argv.size() >= 2 ? "actor " + argv[1] : argv[0];
-  const std::string guess = DidYouMean(word, names);
   throw InputError("unknown command '" + word + "'" +
-                   (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                   DidYouMeanHint(word, names) +
                    " (see 'omokage --help')");
 }
 

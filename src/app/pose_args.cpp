@@ -10,12 +10,6 @@
 namespace omokage {
 namespace {
 
-std::string KnownList(const std::vector<std::string>& names) {
-  std::string list;
-  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
-  return list;
-}
-
 // One "NAME=W" item of --expression.
 std::pair<std::string, double> ParseWeightItem(const std::string& item) {
   const size_t eq = item.find('=');
@@ -98,10 +92,9 @@ Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
     const auto [name, weight] = ParseWeightItem(text->substr(start, comma - start));
     const auto it = std::find(expressions.begin(), expressions.end(), name);
     if (it == expressions.end()) {
-      const std::string guess = DidYouMean(name, expressions);
       throw InputError("--expression: the actor has no expression '" + name + "'" +
-                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                       " (its expressions: " + KnownList(expressions) + ")");
+                       DidYouMeanHint(name, expressions) +
+                       " (its expressions: " + JoinedList(expressions) + ")");
     }
     const size_t e = it - expressions.begin();
     if (given[e]) throw InputError("--expression gives '" + name + "' twice; give it once");

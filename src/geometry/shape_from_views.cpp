@@ -7,6 +7,7 @@
 
 #include "geometry/camera_fit.h"
 #include "geometry/pose.h"
+#include "util/check.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -82,15 +83,13 @@ int DistinctDirections(const std::vector<ViewCamera>& cameras) {
 ShapeFit FitShapeToViews(const std::vector<Eigen::MatrixX2d>& views, const Eigen::MatrixX3d& prior,
                          double prior_weight) {
   const Eigen::Index n = prior.rows();
-  if (views.empty() || n < 4 || !(prior_weight > 0)) {
-    throw Failure("FitShapeToViews needs a view, 4 or more points and a positive prior weight");
-  }
+  OMOKAGE_CHECK(!views.empty() && n >= 4 && prior_weight > 0,
+                "FitShapeToViews needs a view, 4 or more points and a positive prior weight");
   std::vector<Eigen::MatrixX2d> centred(views.size());
   std::vector<Eigen::Vector2d> shifts(views.size());
   for (size_t f = 0; f < views.size(); ++f) {
-    if (views[f].rows() != n || !views[f].allFinite()) {
-      throw Failure("FitShapeToViews: view " + std::to_string(f) + " does not match the prior");
-    }
+    OMOKAGE_CHECK(views[f].rows() == n && views[f].allFinite(),
+                  "FitShapeToViews: view " + std::to_string(f) + " does not match the prior");
     shifts[f] = views[f].colwise().mean().transpose();
     centred[f] = views[f].rowwise() - shifts[f].transpose();
   }

@@ -18,52 +18,17 @@
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
-#include "util/yaml_node.h"
+#include "util/yaml_read.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {
 namespace {
 
+// Any finite time is read; the limits below say what is wrong with it.
+constexpr double kAnyNumber = 1e300;
+
 const std::vector<std::string> kKeys = {"time",  "text",  "voice", "rate",
                                         "pitch", "audio", "timing"};
-
-void CheckKeys(const YAML::Node& entry, const std::string& file) {
-  for (const auto& kv : entry) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    const std::string guess = DidYouMean(key, kKeys);
-    throw InputError(YamlLoc(kv.first, file),
-                     "unknown key '" + key + "' in a speech line" +
-                         (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                         " (known keys: time, text, voice, rate, pitch, audio, timing)");
-  }
-}
-
-double Number(const YAML::Node& node, const std::string& key, const std::string& file) {
-  const std::optional<double> value = YamlNumber(node);
-  if (!value) {
-    throw InputError(YamlLoc(node, file), key + " must be a number, got " + YamlShown(node));
-  }
-  return *value;
-}
-
-int Integer(const YAML::Node& node, const std::string& key, int lo, int hi,
-            const std::string& file) {
-  const double value = Number(node, key, file);
-  if (value != std::floor(value) || value < lo || value > hi) {
-    throw InputError(YamlLoc(node, file), key + " is " + YamlShown(node) +
-                                              "; it must be a whole number from " +
-                                              std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return static_cast<int>(value);
-}
-
-std::string Text(const YAML::Node& node, const std::string& key, const std::string& file) {
-  if (!node.IsScalar()) {
-    throw InputError(YamlLoc(node, file), key + " must be a text value, got " + YamlShown(node));
-  }
-  return node.Scalar();
-}
 
 std::string Resolved(const std::string& path, const std::string& timeline_file) {
   const std::filesystem::path p(path);
@@ -85,83 +50,82 @@ bool IsVoiceName(const std::string& voice) {
   return is_word(voice.substr(0, plus)) && is_word(voice.substr(plus + 1));
 }
 
-void ReadVoice(const YAML::Node& entry, const std::string& file, SpeechLine& line) {
+void ReadVoice(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line) {
   if (entry["voice"]) {
-    line.voice = Text(entry["voice"], "voice", file);
+    line.voice = yaml.String(entry["voice"], "voice");
     if (!IsVoiceName(line.voice)) {
-      throw InputError(YamlLoc(entry["voice"], file),
+      throw InputError(yaml.Loc(entry["voice"]),
                        "'" + line.voice +
                            "' is not a voice name; write LANGUAGE or "
                            "LANGUAGE+VARIANT with letters, digits, - and _ only (e.g. en, en-us, "
                            "en+f3)");
     }
     if (!EspeakHasVoice(line.voice)) {
-      const std::string guess = DidYouMean(line.voice, EspeakVoiceNames());
-      throw InputError(YamlLoc(entry["voice"], file),
+      throw InputError(yaml.Loc(entry["voice"]),
                        "unknown voice '" + line.voice + "'" +
-                           (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                           DidYouMeanHint(line.voice, EspeakVoiceNames()) +
                            " (an espeak-ng voice: en, en-us, en-gb, fr, de, es, it, ja, zh, ...)");
     }
   }
-  if (entry["rate"]) line.rate = Integer(entry["rate"], "rate (words per minute)", 80, 450, file);
-  if (entry["pitch"]) line.pitch = Integer(entry["pitch"], "pitch", 0, 100, file);
+  if (entry["rate"]) line.rate = yaml.Integer(entry["rate"], "rate (words per minute)", 80, 450);
+  if (entry["pitch"]) line.pitch = yaml.Integer(entry["pitch"], "pitch", 0, 100);
 }
 
 // A recorded line: the WAV and timing file must exist and be readable now.
-void ReadRecording(const YAML::Node& entry, const std::string& file, SpeechLine& line,
+void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
                    double* seconds, int* rate) {
   for (const char* key : {"voice", "rate", "pitch"}) {
     if (entry[key]) {
-      throw InputError(YamlLoc(entry[key], file), std::string(key) +
+      throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                       " applies to text lines only; remove it from "
                                                       "this recorded (audio:) line");
     }
   }
   if (!entry["timing"]) {
-    throw InputError(YamlLoc(entry, file),
+    throw InputError(yaml.Loc(entry),
                      "a recorded line needs timing: FILE too (when each "
                      "phoneme or viseme is said; see the README)");
   }
-  line.audio_file = Resolved(Text(entry["audio"], "audio", file), file);
-  line.timing_file = Resolved(Text(entry["timing"], "timing", file), file);
+  line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
+  line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
   WavInfo info;
   try {
     info = ReadWavInfo(line.audio_file);
   } catch (const InputError& e) {
-    throw InputError(YamlLoc(entry["audio"], file), e.detail());
+    throw InputError(yaml.Loc(entry["audio"]), e.detail());
   }
   if (info.frames == 0) {
-    throw InputError(YamlLoc(entry["audio"], file),
+    throw InputError(yaml.Loc(entry["audio"]),
                      "the WAV file " + line.audio_file + " is empty; record some speech");
   }
   try {
     ReadTimingFile(line.timing_file, info.Duration());
   } catch (const InputError& e) {
     if (!e.loc().file.empty()) throw;
-    throw InputError(YamlLoc(entry["timing"], file), e.detail());
+    throw InputError(yaml.Loc(entry["timing"]), e.detail());
   }
   *seconds = info.Duration();
   *rate = info.sample_rate;
 }
 
-SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* seconds, int* rate) {
+SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds, int* rate) {
   if (!entry.IsMap()) {
     throw InputError(
-        YamlLoc(entry, file),
+        yaml.Loc(entry),
         "a speech line must be a map like {time: 0.5, text: \"Hello\"}, got " + YamlShown(entry));
   }
-  CheckKeys(entry, file);
+  yaml.CheckMap(entry, "a speech line", kKeys);
   SpeechLine line;
-  line.loc = YamlLoc(entry, file);
+  line.loc = yaml.Loc(entry);
   if (!entry["time"])
     throw InputError(line.loc, "a speech line needs time: SECONDS (when it starts)");
-  line.time = Number(entry["time"], "time", file);
+  line.time = yaml.Number(entry["time"], "time", -kAnyNumber, kAnyNumber);
   if (line.time < 0) {
-    throw InputError(YamlLoc(entry["time"], file),
+    throw InputError(yaml.Loc(entry["time"]),
                      "negative time " + entry["time"].Scalar() + "; speech starts at 0 s or later");
   }
   if (line.time >= kMaxSpeechStart) {
-    throw InputError(YamlLoc(entry["time"], file),
+    throw InputError(yaml.Loc(entry["time"]),
                      "time " + entry["time"].Scalar() +
                          " s is a day or more into the video; a line starts before 86400 s");
   }
@@ -177,20 +141,20 @@ SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* se
   *seconds = 0;
   *rate = 0;
   if (text) {
-    line.text = Text(entry["text"], "text", file);
+    line.text = yaml.String(entry["text"], "text");
     if (line.text.find_first_not_of(" \t\r\n") == std::string::npos) {
-      throw InputError(YamlLoc(entry["text"], file),
+      throw InputError(yaml.Loc(entry["text"]),
                        "empty text; write what is said, or remove the line");
     }
     if (line.text.size() > kMaxLineTextBytes) {
-      throw InputError(YamlLoc(entry["text"], file),
+      throw InputError(yaml.Loc(entry["text"]),
                        "this text has " + std::to_string(line.text.size()) + " bytes, more than " +
                            std::to_string(kMaxLineTextBytes) +
                            " (about 10 minutes of speech); split it into several lines");
     }
-    ReadVoice(entry, file, line);
+    ReadVoice(entry, yaml, line);
   } else {
-    ReadRecording(entry, file, line, seconds, rate);
+    ReadRecording(entry, yaml, line, seconds, rate);
   }
   return line;
 }
@@ -199,8 +163,9 @@ SpeechLine ReadLine(const YAML::Node& entry, const std::string& file, double* se
 
 std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::string& file) {
   if (!speech.IsDefined() || speech.IsNull()) return {};
+  const YamlReader yaml(file);
   if (!speech.IsSequence()) {
-    throw InputError(YamlLoc(speech, file),
+    throw InputError(yaml.Loc(speech),
                      "speech must be a list of lines like - {time: 0.5, text: \"Hello\"}, got " +
                          YamlShown(speech));
   }
@@ -214,10 +179,10 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
   for (const auto& entry : speech) {
     double seconds = 0;
     int rate = 0;
-    parsed.push_back({ReadLine(entry, file, &seconds, &rate), seconds});
+    parsed.push_back({ReadLine(entry, yaml, &seconds, &rate), seconds});
     text_bytes += parsed.back().line.text.size();
     if (text_bytes > kMaxSpeechTextBytes) {
-      throw InputError(YamlLoc(entry, file),
+      throw InputError(yaml.Loc(entry),
                        "with this line the speech has more than " +
                            std::to_string(kMaxSpeechTextBytes) +
                            " bytes of text (about 50 minutes of speech, which is held in "
@@ -227,7 +192,7 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
     if (recording_rate == 0) {
       recording_rate = rate;
     } else if (rate != recording_rate) {
-      throw InputError(YamlLoc(entry["audio"], file),
+      throw InputError(yaml.Loc(entry["audio"]),
                        "the WAV file " + parsed.back().line.audio_file + " is at " +
                            std::to_string(rate) + " Hz but an earlier recording is at " +
                            std::to_string(recording_rate) +

@@ -15,20 +15,12 @@
 namespace omokage {
 namespace {
 
-std::string NameList() {
-  std::string out;
-  for (const std::string& n : synthetic::ExpressionNames()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 int ExpressionIndexOf(const std::string& name) {
   const std::vector<std::string>& names = synthetic::ExpressionNames();
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) {
-    const std::string guess = DidYouMean(name, names);
     throw InputError("the synthetic actor has no expression '" + name + "'" +
-                     (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                     "; use one of: " + NameList());
+                     DidYouMeanHint(name, names) + " (use one of: " + JoinedList(names) + ")");
   }
   return static_cast<int>(it - names.begin());
 }

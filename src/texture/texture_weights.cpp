@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/check.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -35,9 +36,8 @@ Eigen::VectorXd BlendWeights(const Eigen::VectorXd& view_angles,
                              const Eigen::VectorXd& expression_weights) {
   const Eigen::Index views = view_angles.size();
   const Eigen::Index expressions = expression_weights.size();
-  if (static_cast<Eigen::Index>(view_expression.size()) != views || expressions == 0) {
-    throw Failure("BlendWeights: one expression per view and at least one expression needed");
-  }
+  OMOKAGE_CHECK(static_cast<Eigen::Index>(view_expression.size()) == views && expressions > 0,
+                "BlendWeights: one expression per view and at least one expression needed");
   const Eigen::VectorXd shares = TextureExpressionShares(expression_weights);
   // Per photo its pose weight; per expression the sum over its photos. A photo at the
   // wanted direction makes every other photo of its expression count for nothing.
@@ -45,7 +45,7 @@ Eigen::VectorXd BlendWeights(const Eigen::VectorXd& view_angles,
   Eigen::VectorXi exact = Eigen::VectorXi::Zero(expressions);
   for (Eigen::Index i = 0; i < views; ++i) {
     const int e = view_expression[i];
-    if (e < 0 || e >= expressions) throw Failure("BlendWeights: view expression out of range");
+    OMOKAGE_CHECK(e >= 0 && e < expressions, "BlendWeights: view expression out of range");
     pose[i] = PoseWeight(view_angles[i]);
     if (std::abs(view_angles[i]) < kSameDirectionDegrees) exact[e] = 1;
   }
@@ -63,7 +63,7 @@ Eigen::VectorXd BlendWeights(const Eigen::VectorXd& view_angles,
   }
   // An expression with a share but no photo would lose its share: renormalise.
   const double total = weights.sum();
-  if (!(total > 0)) throw Failure("BlendWeights: no photo can take the texture weight");
+  OMOKAGE_CHECK(total > 0, "BlendWeights: no photo can take the texture weight");
   weights /= total;
   DropNegligible(weights);
   return weights;

@@ -10,6 +10,7 @@
 #include "texture/colour_match.h"
 #include "texture/contributions.h"
 #include "texture/span_kernel.h"
+#include "util/check.h"
 #include "util/error.h"
 #include "util/run_together.h"
 
@@ -424,12 +425,11 @@ cv::Rect LayerRoi(const Eigen::MatrixX2d& points, cv::Size canvas) {
 }
 
 void CheckRequest(const TextureSource& source, const WarpRequest& request) {
-  if (request.points.rows() != source.point_count() ||
-      request.weights.size() != source.view_count() ||
-      (request.depth.size() != 0 && request.depth.size() != source.point_count())) {
-    throw InputError("the output needs " + std::to_string(source.point_count()) + " points, " +
-                     std::to_string(source.view_count()) + " weights and as many depths as points");
-  }
+  OMOKAGE_CHECK(request.points.rows() == source.point_count() &&
+                    request.weights.size() == source.view_count() &&
+                    (request.depth.size() == 0 || request.depth.size() == source.point_count()),
+                "the output needs " + std::to_string(source.point_count()) + " points, " +
+                    std::to_string(source.view_count()) + " weights and as many depths as points");
   if (!request.points.allFinite() || !request.weights.allFinite() || !request.depth.allFinite()) {
     throw Failure("the synthesized points, weights or depths are not finite numbers");
   }

@@ -11,9 +11,8 @@
 
 #include "util/file_io.h"
 #include "timeline/output_name.h"
-#include "timeline/yaml_read.h"
+#include "util/yaml_read.h"
 #include "util/did_you_mean.h"
-#include "util/yaml_keys.h"
 
 namespace omokage {
 namespace {
@@ -79,12 +78,9 @@ VideoSettings ReadVideo(const YamlReader& r, const YAML::Node& node) {
     v.preset = r.String(node["preset"], "video preset");
     const auto& presets = X264Presets();
     if (std::find(presets.begin(), presets.end(), v.preset) == presets.end()) {
-      const std::string guess = DidYouMean(v.preset, presets);
-      std::string list;
-      for (const auto& p : presets) list += (list.empty() ? "" : ", ") + p;
       r.Fail(node["preset"], "unknown preset '" + v.preset + "'" +
-                                 (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                                 " (libx264 presets: " + list + ")");
+                                 DidYouMeanHint(v.preset, presets) +
+                                 " (libx264 presets: " + JoinedList(presets) + ")");
     }
   }
   return v;
@@ -225,18 +221,6 @@ void CheckSpeechStartsBeforeTheEnd(const Timeline& t) {
           "lasts until the speech ends)";
     throw InputError(line.loc, os.str());
   }
-}
-
-YAML::Node ParseYaml(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(FileLoc{file, e.mark.line + 1, e.mark.column + 1},
-                     "this is not valid YAML (" + e.msg + "); fix the syntax here");
-  }
-  CheckUniqueKeys(root, file);
-  return root;
 }
 
 }  // namespace

@@ -27,12 +27,6 @@ Track BuildTrack(const Timeline& t, bool smooth, Get get) {
   return Track(std::move(keys), smooth);
 }
 
-std::string Listed(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 // The framing scale between the keyframes that set it must stay a usable size (the
 // engine takes 0 < scale < 10000): a cubic-bezier whose y control points lie far beyond
 // 0..1 can carry it below zero or past that. Sampled, as a frame would be, 256 times a
@@ -92,10 +86,9 @@ Eigen::VectorXd TimelineSampler::WeightsOf(const Keyframe& key) const {
       if (expressions_[i] == e.name) index = static_cast<int>(i);
     }
     if (index < 0) {
-      const std::string guess = DidYouMean(e.name, expressions_);
       throw InputError(e.loc, "the actor has no expression '" + e.name + "'" +
-                                  (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                                  " (its expressions: " + Listed(expressions_) + ")");
+                                  DidYouMeanHint(e.name, expressions_) +
+                                  " (its expressions: " + JoinedList(expressions_) + ")");
     }
     w[index] = e.weight;
   }
@@ -109,11 +102,10 @@ int TimelineSampler::TextureOf(const Keyframe& key) const {
   }
   std::vector<std::string> known = expressions_;
   known.insert(known.begin(), "blend");
-  const std::string guess = DidYouMean(*key.texture, known);
   throw InputError(key.texture_loc,
                    "unknown texture '" + *key.texture + "'" +
-                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                       " (use blend, or one expression's photos only: " + Listed(expressions_) +
+                       DidYouMeanHint(*key.texture, known) +
+                       " (use blend, or one expression's photos only: " + JoinedList(expressions_) +
                        ")");
 }
 

@@ -35,4 +35,15 @@ std::string DidYouMean(const std::string& word, const std::vector<std::string>& 
   return best;
 }
 
+std::string DidYouMeanHint(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string guess = DidYouMean(word, candidates);
+  return guess.empty() ? "" : "; did you mean '" + guess + "'?";
+}
+
+std::string JoinedList(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 }  // namespace omokage

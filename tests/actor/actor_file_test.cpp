@@ -123,13 +123,13 @@ TEST_F(ActorFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST_F(ActorFileTest, KeyErrors) {
-  ExpectError("points: 12", "pionts: 12", 3, "unknown key 'pionts'; did you mean 'points'?");
+  ExpectError("points: 12", "pionts: 12", 3, "unknown key 'pionts' in the actor manifest; did you mean 'points'?");
   ExpectError("name: exact\n", "name: exact\nname: again\n", 3, "given twice");
   ExpectError("triangles: mesh.tri\n", "", 1, "missing key 'triangles'");
   ExpectError("stable: [0, 1, 2, 3, 4]\n", "", 1, "missing key 'stable'");
   ExpectError("    expression: neutral\n  - image: neutral-1.png",
               "    expresion: neutral\n  - image: neutral-1.png", 15,
-              "unknown key 'views[0].expresion'; did you mean 'expression'?");
+              "unknown key 'expresion' in views[0]; did you mean 'expression'?");
   ExpectError("  - image: neutral-0.png\n", "  - imag: neutral-0.png\n", 13, "did you mean 'image'");
 }
 
@@ -195,7 +195,7 @@ TEST_F(ActorFileTest, ReferenceErrors) {
   text = Replaced("  4: [", "  4: [.nan, 2, 3]\n  9999: [");
   ErrorOf(text, 11, "reference 4 is NaN");
   text = Replaced("  4: [", "  4: [abc, 2, 3]\n  9999: [");
-  ErrorOf(text, 11, "reference 4 must be a finite number, got 'abc'");
+  ErrorOf(text, 11, "reference 4 must be a number, got 'abc'");
   const size_t at = actor_.ManifestText().find("  4: [");
   const size_t end = actor_.ManifestText().find('\n', at);
   ExpectError(actor_.ManifestText().substr(at, end - at + 1), "", 7, "lacks stable point 4");
@@ -234,7 +234,7 @@ TEST_F(ActorFileTest, ViewListErrors) {
   ErrorOf(head + "views:\n  - {image: neutral-0.png, expression: neutral}\n", 13,
           "missing key 'points'");
   ErrorOf(head + "views:\n  - {image: neutral-0.png, points: neutral-0.pts, expression: [a]}\n", 13,
-          "views[0].expression must be a non-empty text");
+          "views[0].expression must be a text value");
 }
 
 TEST_F(ActorFileTest, NameDefaultsToTheFolder) {

@@ -12,7 +12,7 @@
 
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
-#include "util/yaml_node.h"
+#include "util/yaml_read.h"
 #include "speech_test_util.h"
 
 namespace omokage {

@@ -7,6 +7,7 @@
 #include "texture/composite.h"
 #include "texture/texture_source.h"
 #include "texture_test_util.h"
+#include "util/check.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -332,9 +333,11 @@ TEST(WarpFace, FarOutsideTheCanvasIsClippedNotCrashed) {
 TEST(WarpFace, RejectsMismatchedSizes) {
   const Grid g = MakeGrid(3, 3, {10, 10, 100, 80});
   const TextureSource source({MakePhoto(kSize, 9)}, {g.points}, g.mesh);
+  // Sizes that do not match are the caller's bug, not bad input.
   EXPECT_THROW(WarpFace(source, Request(g.points.topRows(4), Eigen::VectorXd::Ones(1), kSize)),
-               InputError);
-  EXPECT_THROW(WarpFace(source, Request(g.points, Eigen::VectorXd::Ones(2), kSize)), InputError);
+               InternalError);
+  EXPECT_THROW(WarpFace(source, Request(g.points, Eigen::VectorXd::Ones(2), kSize)),
+               InternalError);
   Eigen::MatrixX2d nan = g.points;
   nan(0, 0) = NAN;
   EXPECT_THROW(WarpFace(source, Request(nan, Eigen::VectorXd::Ones(1), kSize)), Failure);

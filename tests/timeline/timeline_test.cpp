@@ -188,14 +188,14 @@ TEST(TimelineTest, ErrorsNameTheirPlaceAndTheFix) {
   const std::string base = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
   const std::string kf = "keyframes:\n  - {time: 0}\n";
   ExpectError(base + "video: {width: 641, height: 480}\n" + kf, 3, 16, "even");
-  ExpectError(base + "video: {width: -640}\n" + kf, 3, 16, "between 16 and");
-  ExpectError(base + "video: {width: 640, height: 100000}\n" + kf, 3, 29, "between 16 and");
+  ExpectError(base + "video: {width: -640}\n" + kf, 3, 16, "whole number from 16 to 8192");
+  ExpectError(base + "video: {width: 640, height: 100000}\n" + kf, 3, 29, "from 16 to 8192");
   // The range the message gives is the one checked: 0 is refused, so it says 1.
   ExpectError(base + "video: {fps: 0}\n" + kf, 3, 14,
               "video fps (frames per second) is 0; it must be between 1 and 240");
   ExpectError(base + "video: {fps: 1000}\n" + kf, 3, 14, "between 1 and 240");
   ExpectError(base + "video: {fps: thirty}\n" + kf, 3, 14, "must be a number");
-  ExpectError(base + "video: {crf: 60}\n" + kf, 3, 14, "between 0 and 51");
+  ExpectError(base + "video: {crf: 60}\n" + kf, 3, 14, "from 0 to 51, got '60'");
   ExpectError(base + "video: {preset: quick}\n" + kf, 3, 17, "libx264 presets");
   ExpectError(base + "video: {preset: fsat}\n" + kf, 3, 17, "did you mean 'fast'");
   ExpectError(base + "vidoe: {}\n" + kf, 3, 1, "did you mean 'video'");

@@ -1,23 +1,52 @@
-#include "timeline/yaml_read.h"
+#include "util/yaml_read.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <optional>
 #include <sstream>
 
-#include "util/yaml_node.h"
 #include "util/did_you_mean.h"
+#include "util/yaml_keys.h"
 
 namespace omokage {
-namespace {
 
-std::string Joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
-  return s;
+YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const FileLoc loc = e.mark.is_null() ? FileLoc{file}
+                                         : FileLoc{file, e.mark.line + 1, e.mark.column + 1};
+    throw InputError(loc, "not valid YAML: " + e.msg + "; fix the syntax");
+  }
+  CheckUniqueKeys(root, file);
+  return root;
 }
 
-}  // namespace
+FileLoc YamlLoc(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return FileLoc{file};
+  return FileLoc{file, mark.line + 1, mark.column + 1};
+}
+
+std::string YamlShown(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::optional<double> YamlNumber(const YAML::Node& node) {
+  if (!node.IsScalar() || node.Scalar().empty()) return std::nullopt;
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
 
 FileLoc YamlReader::Loc(const YAML::Node& node) const { return YamlLoc(node, file_); }
 
@@ -37,16 +66,46 @@ void YamlReader::CheckMap(const YAML::Node& node, const std::string& what,
                         "must be quoted, e.g. \"#1c2230\": YAML reads # as a comment)");
     }
     if (ok) continue;
-    const std::string guess = DidYouMean(key, known);
     Fail(entry.first, "unknown key '" + key + "' in " + what +
-                          (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                          " (known keys: " + Joined(known) + ")");
+                          DidYouMeanHint(key, known) +
+                          " (known keys: " + JoinedList(known) + ")");
   }
 }
+
+std::map<std::string, YAML::Node> YamlReader::Keys(const YAML::Node& node,
+                                                   const std::string& what,
+                                                   const std::vector<std::string>& known) const {
+  CheckMap(node, what, known);
+  std::map<std::string, YAML::Node> keys;
+  for (const auto& entry : node) keys[entry.first.Scalar()] = entry.second;
+  return keys;
+}
+
+YAML::Node YamlReader::Required(const YAML::Node& map,
+                                const std::map<std::string, YAML::Node>& keys,
+                                const std::string& key, const std::string& example) const {
+  const auto it = keys.find(key);
+  if (it == keys.end()) Fail(map, "missing key '" + key + "'; add '" + example + "'");
+  return it->second;
+}
+
+namespace {
+
+// YAML's own spellings of NaN, and C's.
+bool IsNanText(const YAML::Node& node) {
+  if (!node.IsScalar()) return false;
+  std::string text = node.Scalar();
+  if (!text.empty() && (text[0] == '+' || text[0] == '-')) text.erase(0, 1);
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text == ".nan" || text == "nan";
+}
+
+}  // namespace
 
 double YamlReader::Number(const YAML::Node& node, const std::string& key, double lo,
                           double hi) const {
   const std::optional<double> number = YamlNumber(node);
+  if (!number && IsNanText(node)) Fail(node, key + " is NaN; give a finite number");
   if (!number) Fail(node, key + " must be a number, got " + YamlShown(node));
   const double value = *number;
   if (value < lo || value > hi) {
@@ -58,11 +117,12 @@ double YamlReader::Number(const YAML::Node& node, const std::string& key, double
 }
 
 int YamlReader::Integer(const YAML::Node& node, const std::string& key, int lo, int hi) const {
-  const double value = Number(node, key, lo, hi);
-  if (value != std::floor(value)) {
-    Fail(node, key + " must be a whole number, got " + YamlShown(node));
+  const std::optional<double> value = YamlNumber(node);
+  if (!value || *value != std::floor(*value) || *value < lo || *value > hi) {
+    Fail(node, key + " must be a whole number from " + std::to_string(lo) + " to " +
+                   std::to_string(hi) + ", got " + YamlShown(node));
   }
-  return static_cast<int>(value);
+  return static_cast<int>(*value);
 }
 
 std::string YamlReader::String(const YAML::Node& node, const std::string& key) const {
