@@ -344,19 +344,19 @@ TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features,
   TriangleMesh mesh = WithoutLipBand(features, Delaunay(features, features.size()));
   AddMouthInside(features, &mesh);
   // Beside the neck the layout's convex hull spans gaps (between the neck, the head's
-  // lower edge and the shoulders) that no surface fills: long edges between parts, or
-  // from the neck's points.
-  constexpr double kLongestJoin = 0.35;      // model units, from one part to another
+  // lower edge and the shoulders) that no surface fills: long edges from the neck's part
+  // to another, or within it. The ears' long joins to the head stay: they close the
+  // head's silhouette behind the ear, which views turned 30 degrees show.
+  constexpr double kLongestJoin = 0.35;      // model units, from the neck to another part
   constexpr double kLongestNeckEdge = 0.5;   // on the neck and shoulders
   const int neck = features.back().part;     // the shoulders' points come last
   PeelBorder(&mesh, [&](const Triangle& t) {
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
       const double length = (neutral.row(a) - neutral.row(b)).norm();
-      if (features[a].part != features[b].part && length > kLongestJoin) return true;
-      if ((features[a].part == neck || features[b].part == neck) && length > kLongestNeckEdge) {
-        return true;
-      }
+      const bool on_the_neck = features[a].part == neck || features[b].part == neck;
+      if (on_the_neck && features[a].part != features[b].part && length > kLongestJoin) return true;
+      if (on_the_neck && length > kLongestNeckEdge) return true;
     }
     // Slivers on the outline of one part; where parts join, thin triangles are what
     // closes the seam.

@@ -230,8 +230,10 @@ void AddNeckPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
   // it leaves the head (the skin just above, the neck just below), then rows down into
   // the shirt. The neck is laid out as the head's surface at the seam continues: on
   // outward from the face's middle, turned down as the neck runs, as far as it runs.
-  for (double a_deg : {0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0, -120.0, 120.0}) {
-    const double a = a_deg * kDegree;
+  // Every 15 degrees: the neck's silhouette, at 90 degrees from the view's direction,
+  // then lies within 1.3 degrees' chord of a column of points for any yaw.
+  for (int column = -8; column <= 8; ++column) {
+    const double a = 15 * column * kDegree;
     double seam = kNeckTop;  // the height where the neck comes out of the head
     while (seam < 1.2 && NeckAt(a, seam).norm() < SkinRadiusToward(NeckAt(a, seam))) {
       seam += 0.005;
