@@ -212,7 +212,12 @@ std::vector<MeshPart> MakeOuterParts() {
     }
   }
   // Shoulders in a dark shirt.
-  AddEllipsoid({{0, 1.85, 0.15}, {1.0, 0.42, 0.45}, 0, 40, 16}, &neck,
+  AddEllipsoid({{0, kShouldersY, kShouldersZ},
+                {kShouldersRadiusX, kShouldersRadiusY, kShouldersRadiusZ},
+                0,
+                40,
+                16},
+               &neck,
                [](const Eigen::Vector3d&) { return Eigen::Vector3f(0.17f, 0.22f, 0.3f); });
   parts.push_back(std::move(neck));
   return parts;

@@ -34,6 +34,10 @@ constexpr double kEarTurn = 0.45;
 // The neck: an elliptic cylinder about the vertical line x = 0, z = kNeckZ, from inside
 // the head (y = kNeckTop) down into the shirt.
 constexpr double kNeckRadiusX = 0.39, kNeckRadiusZ = 0.36, kNeckZ = 0.1, kNeckTop = 0.3;
+// The shoulders: an ellipsoid in a dark shirt about (0, kShouldersY, kShouldersZ), the
+// neck coming out of its top.
+constexpr double kShouldersY = 1.85, kShouldersZ = 0.15;
+constexpr double kShouldersRadiusX = 1.0, kShouldersRadiusY = 0.42, kShouldersRadiusZ = 0.45;
 
 /// Longitude and latitude (radians) of parameters (s, t).
 double ThetaOfS(double s);

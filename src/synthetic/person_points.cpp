@@ -120,11 +120,14 @@ Eigen::Vector2d OnTheEar(const FeaturePoint&, const Eigen::Vector3d& p) {
   return p.head<2>() + HeadLayout(angles.x(), angles.y()) - DesignOf(angles.x(), angles.y());
 }
 
-// The shoulders' top as the frontal view shows it, a little lower: the neck's layout
-// runs out below the head's, past the frontal xy of its bottom.
+// The shoulders as a view from above shows them (along kShoulderView), a little lower:
+// the neck's layout runs out below the head's, past the frontal xy of its bottom. A view
+// from above sees their top and front without folds, out to their silhouette.
+const Eigen::Vector3d kShoulderView(0, std::sin(30 * kDegree), std::cos(30 * kDegree));
 Eigen::Vector2d OnTheShoulders(const FeaturePoint&, const Eigen::Vector3d& p) {
   constexpr double kShoulderDrop = 0.25;
-  return {p.x(), p.y() + kShoulderDrop};
+  const double along = (p.z() - kShouldersZ) / kShoulderView.z();
+  return {p.x(), p.y() - along * kShoulderView.y() + kShoulderDrop};
 }
 
 // The point of `part` first hit by the ray, when there is one outside the head, laid
@@ -265,18 +268,45 @@ void AddNeckPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
       AddPointOf(head, neck, ray_from(y), -toward, down_the_neck, "neck", features);
     }
   }
-  // The shoulders' top and the chest below the neck, seen from the front and 30 degrees
-  // above, as a view tipped forward shows them (they lie below the frame otherwise).
-  const Eigen::Vector3d down(0, std::sin(30 * kDegree), std::cos(30 * kDegree));
-  for (double x : {-1.05, -0.85, -0.65, -0.45, 0.45, 0.65, 0.85, 1.05}) {
-    for (double y : {1.4, 1.6, 1.8, 2.0}) {
-      AddPointOf(head, neck, Eigen::Vector3d(x, y, 0) - 2 * down, down, OnTheShoulders,
-                 "shoulder", features);
+  // The shoulders and the chest below the neck, seen from 30 degrees above, as a view
+  // tipped forward shows them (they lie below the frame otherwise): rings round their
+  // outline as that view shows it, inside it. That outline is the shoulders' ellipsoid
+  // projected along kShoulderView onto z = 0: an ellipse with half-axes kAcross, kUpDown.
+  const double kAcross = kShouldersRadiusX;
+  const double kUpDown = std::hypot(kShouldersRadiusY * kShoulderView.z(),
+                                    kShouldersRadiusZ * kShoulderView.y()) / kShoulderView.z();
+  const double kMiddleY = kShouldersY - kShouldersZ * kShoulderView.y() / kShoulderView.z();
+  for (double ring : {0.8, 0.6}) {
+    for (int k = 0; k <= 16; ++k) {
+      const double g = (-210 + 15 * k) * kDegree;  // from low on the left, over the top
+      const double x = ring * kAcross * std::cos(g), y = kMiddleY + ring * kUpDown * std::sin(g);
+      if (std::abs(x) < 0.5) continue;  // the neck
+      AddPointOf(head, neck, Eigen::Vector3d(x, y, 0) - 2 * kShoulderView, kShoulderView,
+                 OnTheShoulders, "shoulder", features);
+    }
+  }
+  // Their silhouettes in views from 20 and 10 degrees above, where the surface turns
+  // edge-on to the view: the mesh's outline there, which no fixed ring could follow. On the
+  // ellipsoid c + R u (|u| = 1) those are the u at right angles to R^-1 v, a great circle.
+  const Eigen::Vector3d radii(kShouldersRadiusX, kShouldersRadiusY, kShouldersRadiusZ);
+  for (double above : {20.0, 10.0}) {
+    const Eigen::Vector3d view(0, std::sin(above * kDegree), std::cos(above * kDegree));
+    const Eigen::Vector3d w = view.cwiseQuotient(radii).normalized();
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d over = across.cross(w).normalized();  // toward the top and back
+    for (int k = 1; k < 24; ++k) {
+      const double g = 7.5 * k * kDegree;
+      const Eigen::Vector3d u = std::cos(g) * across + std::sin(g) * over;
+      const Eigen::Vector3d p =
+          Eigen::Vector3d(0, kShouldersY, kShouldersZ) + radii.cwiseProduct(u);
+      if (std::abs(p.x()) < 0.45) continue;  // the neck
+      AddPointOf(head, neck, p - 2 * kShoulderView, kShoulderView, OnTheShoulders,
+                 "shoulder_outline", features);
     }
   }
   for (double x : {-0.2, 0.2}) {
-    AddPointOf(head, neck, Eigen::Vector3d(x, 2.0, 0) - 2 * down, down, OnTheShoulders,
-               "chest", features);
+    AddPointOf(head, neck, Eigen::Vector3d(x, 2.0, 0) - 2 * kShoulderView, kShoulderView,
+               OnTheShoulders, "chest", features);
   }
 }
 
