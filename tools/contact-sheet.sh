@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Writes docs/synthetic-actor.png: the built-in synthetic actor's photos (each expression
-# from its two directions) and a row of true views; and docs/synthesis-vs-truth.png: true
-# views at novel poses and mixes, the engine's synthesis there, and the error.
+# from its two directions, neutral from four) and a row of true views; and
+# docs/synthesis-vs-truth.png: true views at novel poses and mixes, the engine's synthesis
+# there, and the error.
 # Rerunnable; the output is the same bytes every time.
 #   usage: tools/contact-sheet.sh [OUT.png [QUALITY.png]]
 set -euo pipefail

@@ -87,8 +87,8 @@ cv::Mat Thumbnail(const cv::Mat& image, int side, const std::string& label) {
 }
 
 // Hidden: the README's contact sheet. Top rows: the photos of the built-in actor (each
-// expression from its two directions); bottom row: true views at the paper's Fig. 3 grid
-// corners and a few mixes.
+// expression from its two directions, neutral from four); bottom row: true views at the
+// paper's Fig. 3 grid corners and a few mixes.
 int RunSheet(const std::string& path) {
   CheckPngPath("--sheet", path);
   constexpr int kThumb = 112;

@@ -142,7 +142,7 @@ std::string ImageBytes(const cv::Mat& image) {
   return bytes;
 }
 
-// The image in a cached file, read straight into its pixels (22 photos are 17 MB: a
+// The image in a cached file, read straight into its pixels (24 photos are 19 MB: a
 // second copy showed in the start-up time); empty when the file is not one of ours.
 cv::Mat ReadCachedImage(const fs::path& file) {
   if (file.empty()) return {};

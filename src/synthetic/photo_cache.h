@@ -1,5 +1,5 @@
 // A disk cache of the synthetic actor's photos and their points, so that every process
-// does not render them again (rendering the 22 default photos costs seconds, building the
+// does not render them again (rendering the 24 default photos costs seconds, building the
 // head model for their points 0.1 s; reading them, milliseconds).
 //
 // Files live in <cache>/synthetic-<build id>/, where <cache> is $OMOKAGE_CACHE_DIR,

@@ -169,6 +169,13 @@ std::vector<SyntheticView> DefaultSyntheticViews() {
   for (const std::string& name : synthetic::ExpressionNames()) {
     views.push_back({Pose{-30, 5, 0}, {{name, 1.0}}});
     views.push_back({Pose{30, -5, 0}, {{name, 1.0}}});
+    if (views.size() == 2) {
+      // Neutral also straight ahead with the head tipped forward and back: they show the
+      // shoulders (in the frame only when the head tips forward) and under the chin, which
+      // the side photos show edge-on or not at all.
+      views.push_back({Pose{0, -25, 0}, {{name, 1.0}}});
+      views.push_back({Pose{0, 25, 0}, {{name, 1.0}}});
+    }
   }
   return views;
 }

@@ -37,7 +37,8 @@ struct SyntheticActorOptions {
 std::vector<std::string> SyntheticExpressionNames();
 
 /// Each expression from two directions, like the paper's Fig. 6: yaw -30 deg with
-/// pitch +5 deg, then yaw +30 deg with pitch -5 deg; neutral first.
+/// pitch +5 deg, then yaw +30 deg with pitch -5 deg; neutral first, and neutral also
+/// straight ahead tipped forward and back (pitch -25 deg, then +25 deg): 24 photos.
 std::vector<SyntheticView> DefaultSyntheticViews();
 
 /// Parses the `--views` syntax: comma-separated NAME:YAW:PITCH[:ROLL], degrees, e.g.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -113,22 +114,27 @@ double LargestAngleError(const std::vector<ListedView>& listed, const std::vecto
 constexpr double kListedAngleTolerance = 0.051;  // degrees
 
 // The synthetic actor as `actor synth --out` writes it, given as its folder: every
-// expression at yaw -30/pitch 5 (the "-0" photo) and yaw 30/pitch -5 (the "-1" photo).
+// expression at yaw -30/pitch 5 (the "-0" photo) and yaw 30/pitch -5 (the "-1" photo),
+// and neutral straight ahead at pitch -25 and 25 ("neutral-2", "neutral-3").
 TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   TempDir dir("cli-check");
   const auto synth = RunOmokage({"actor", "synth", "--out", dir.File("synthetic")}, dir);
   ASSERT_EQ(synth.status, 0) << synth.err;
   const auto run = RunOmokage({"check", dir.File("synthetic")}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 22 views, 11 expressions, 361 points");
+  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 24 views, 11 expressions, 437 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
-  ASSERT_EQ(listed.size(), 22u) << run.out;
+  ASSERT_EQ(listed.size(), 24u) << run.out;
+  const std::vector<Pose> directions = {{-30, 5, 0}, {30, -5, 0}, {0, -25, 0}, {0, 25, 0}};
   std::vector<Pose> truth;
   for (const ListedView& v : listed) {
-    const bool left = v.file.find("-0.png") != std::string::npos;
-    EXPECT_NE(v.file.find(left ? "-0.png" : "-1.png"), std::string::npos) << v.file;
-    EXPECT_EQ(v.file, v.expression + (left ? "-0.png" : "-1.png"));
-    truth.push_back(left ? Pose{-30, 5, 0} : Pose{30, -5, 0});
+    const size_t dash = v.file.rfind('-');
+    ASSERT_NE(dash, std::string::npos) << v.file;
+    EXPECT_EQ(v.file.substr(0, dash), v.expression);
+    const int nth = std::atoi(v.file.c_str() + dash + 1);
+    ASSERT_LT(nth, v.expression == "neutral" ? 4 : 2) << v.file;
+    EXPECT_EQ(v.file, v.expression + "-" + std::to_string(nth) + ".png");
+    truth.push_back(directions[nth]);
   }
   const double error = LargestAngleError(listed, truth);
   std::printf("  synthetic actor: largest listed angle error %.3f degrees\n", error);

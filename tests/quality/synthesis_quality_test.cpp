@@ -13,12 +13,13 @@ namespace omokage {
 namespace {
 
 constexpr double kMeanPsnrTarget = 30.0;
-// Measured mean: 30.94 dB with the mesh over the whole person (30.96 over the face alone,
-// 30.65 before the weights counted foreshortening); the floor keeps that gain.
-constexpr double kMeanPsnrFloor = 30.7;
+// Measured mean: 33.08 dB with the neutral photos tipped forward and back (30.94 from the
+// side photos alone, 30.65 before the weights counted foreshortening); the floor keeps
+// that gain.
+constexpr double kMeanPsnrFloor = 32.8;
 // Floors a little under what this code measures (see the printed table).
-constexpr double kWorstPsnrFloor = 27.8;  // measured worst: 28.16 dB (28.25 over the face alone)
-constexpr double kWorstSsimFloor = 0.90;  // measured worst: 0.903 (0.906 over the face alone)
+constexpr double kWorstPsnrFloor = 29.2;  // measured worst: 29.53 dB (28.16 from the side photos)
+constexpr double kWorstSsimFloor = 0.91;  // measured worst: 0.920 (0.903 from the side photos)
 
 struct Case {
   Pose pose;

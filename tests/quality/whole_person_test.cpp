@@ -19,14 +19,16 @@
 namespace omokage {
 namespace {
 
-// Measured at 512 px (see the printed table): worst person PSNR 16.8 dB and worst IoU
-// 0.926, both at pitch -20, where the shoulders come into the frame and no photo shows
-// them; at pitch 0 and +20 the worst are 20.5 dB and 0.943. Face median 30.1 dB.
-constexpr double kWorstPersonPsnrFloor = 16.5;
-constexpr double kLevelPersonPsnrFloor = 20.0;  // pitch 0 and +20
-constexpr double kWorstIouFloor = 0.92;
-constexpr double kLevelIouFloor = 0.94;  // pitch 0 and +20
-constexpr double kMedianFacePsnrFloor = 30.0;
+// Measured at 512 px (see the printed table): worst person PSNR 19.7 dB and worst IoU
+// 0.952, at pitch -20 and yaw -30 where the photos turned 30 degrees put their own
+// background's colour on the shoulders they see outside their frame; at pitch 0 and +20
+// the worst are 21.1 dB and 0.952. Face median 31.9 dB. Before the shoulders' outline,
+// the ears' joins and the photos tipped forward and back: 16.8, 0.926; 20.1, 0.941; 30.5.
+constexpr double kWorstPersonPsnrFloor = 19.4;
+constexpr double kLevelPersonPsnrFloor = 20.8;  // pitch 0 and +20
+constexpr double kWorstIouFloor = 0.95;
+constexpr double kLevelIouFloor = 0.95;  // pitch 0 and +20
+constexpr double kMedianFacePsnrFloor = 31.5;
 
 struct Case {
   Pose pose;
@@ -154,8 +156,8 @@ TEST(WholePerson, PartlyOpenMouthIsTexturedByTheOpenPhotos) {
   const double psnr = 10 * std::log10(255.0 * 255.0 / mse);
   std::printf("0.7 mouth_a + 0.3 neutral: %d pixels of open mouth, PSNR %.2f dB\n",
               cv::countNonZero(mouth), psnr);
-  // Measured 21.0 dB; 19.5 when the shut photos' lip band counted with their weight.
-  EXPECT_GE(psnr, 20.5);
+  // Measured 21.5 dB; 19.5 when the shut photos' lip band counted with their weight.
+  EXPECT_GE(psnr, 21.0);
 }
 
 }  // namespace
