@@ -38,7 +38,8 @@ struct FaceRequest {
   double scale = 1;
   Eigen::Vector2d offset{0, 0};
   Background background;
-  double feather = 3;  ///< width of the seam between face and background, output pixels
+  double feather = 1;  ///< width of the seam between face and background, output pixels:
+                       ///< one pixel antialiases the outline, as a camera would
   int threads = 1;     ///< row bands rendered in parallel
   /// Exposure and white balance of the photos matched before they are blended
   /// (WarpRequest::match_colours); off shows the photos' own colours side by side.
