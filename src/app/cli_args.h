@@ -36,7 +36,7 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
 std::pair<int, int> ParseSize(const std::string& option, const std::string& text);
 
 /// Value options of POSE and EXPR (docs/contract.md, "POSE and EXPR"): yaw, pitch, roll,
-/// sample, expression.
+/// sample, expression, blink.
 extern const std::set<std::string> kPoseAndExpressionOptions;
 
 }  // namespace omokage

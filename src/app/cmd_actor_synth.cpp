@@ -1,5 +1,6 @@
 // omokage actor synth: the built-in synthetic actor on disk, its true views, and a
 // contact sheet of both (for the README).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
@@ -11,6 +12,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
+#include "engine/eyelids.h"
 #include "landmarks/actor_folder.h"
 #include "synthetic/synthetic_actor.h"
 #include "synthetic/truth_comparison.h"
@@ -35,12 +37,12 @@ constexpr const char* kUsage =
     "                 neutral:-30:5,neutral:30:-5,smiling:-30:5,smiling:30:-5\n"
     "                 (default: every expression at yaw -30 pitch 5 and yaw 30 pitch -5;\n"
     "                 neutral views come first)\n"
-    "  --truth        render the true view at POSE and EXPR instead\n"
+    "  --truth        render the true view at POSE and EXPR (--blink B too) instead\n"
     "  -o FILE.png    the true view (with --truth)\n"
     "  --points FILE  its true feature points (.pts)\n"
     "  --mask FILE    the person's matte: white where the view shows the person\n"
     "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
-    "mouth_m, mouth_f, mouth_l.\n";
+    "mouth_m, mouth_f, mouth_l, blink (the eyes closed).\n";
 
 std::string EncodePng(const cv::Mat& image) { return EncodeImage(image, ".png"); }
 
@@ -65,7 +67,11 @@ int RunTruth(const ParsedArgs& args, int size) {
   }
   const Pose pose = *PoseFromArgs(args);
   const std::vector<std::string> names = SyntheticExpressionNames();
-  const Eigen::VectorXd weights = ExpressionWeightsFromArgs(args, names);
+  Eyelids lids;  // the blink is the synthetic actor's blink expression, as drawn
+  lids.blink_expression = static_cast<int>(
+      std::find(names.begin(), names.end(), kBlinkExpression) - names.begin());
+  const Eigen::VectorXd weights =
+      BlinkGeometryWeights(lids, ExpressionWeightsFromArgs(args, names), BlinkFromArgs(args));
   ExpressionMix mix;
   for (Eigen::Index e = 0; e < weights.size(); ++e) {
     if (weights[e] != 0) mix.emplace_back(names[e], weights[e]);
@@ -211,7 +217,8 @@ int RunActorSynth(const Args& raw) {
   if (!out) {
     throw InputError("actor synth needs --out DIR (the actor) or --truth (a true view); see --help");
   }
-  for (const char* name : {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "sample"}) {
+  for (const char* name :
+       {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "blink", "sample"}) {
     if (args.Has(name)) {
       throw InputError(std::string("actor synth: --") + name + " belongs with --truth, not --out");
     }

@@ -33,6 +33,7 @@ constexpr char kUsage[] =
     "  POSE                    --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts\n"
     "                          (a photo's points: 'omokage actor points PHOTO -o SAMPLE.pts')\n"
     "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
+    "                          and --blink B: the eyelids, 0 open (default) .. 1 closed\n"
     "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
     "  --size WxH              canvas size (default: the actor's first photo's size)\n"
     "  --background COLOR|IMAGE|none  black (default), white, grey, #RRGGBB, R,G,B, an\n"
@@ -158,6 +159,7 @@ int RunFrame(const Args& args) {
   SetTexture(parsed.Get("texture").value_or("blend"), actor, request);
   request.target = TargetFromArgs(parsed, engine.geometry());
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
+  request.blink = BlinkFromArgs(parsed);
   if (const auto pose = PoseFromArgs(parsed); pose && FacesAwayFromCamera(*pose)) {
     Warn("the head is turned " + std::to_string(std::lround(TurnFromCamera(*pose))) +
          " degrees from the camera, so the face looks away: the image shows at most its edge; "

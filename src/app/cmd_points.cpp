@@ -7,6 +7,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
+#include "engine/eyelids.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -23,7 +24,8 @@ constexpr const char* kUsage =
     "      --sample SAMPLE.pts   (all points, or the stable points in order; 'nan nan' = hidden;\n"
     "      'omokage actor points PHOTO -o SAMPLE.pts' finds them in a photo)\n"
     "EXPR  --expression NAME=W[,NAME=W...]      (default: the actor's first expression at 1;\n"
-    "      weights are normalised to sum 1, weights outside [0, 1] extrapolate)\n";
+    "      weights are normalised to sum 1, weights outside [0, 1] extrapolate)\n"
+    "      and --blink B: the eyelids, 0 open (default) .. 1 closed\n";
 
 // The shortest text that reads back as exactly `value` (valid JSON for finite values).
 std::string JsonNumber(double value) {
@@ -50,9 +52,13 @@ int RunPoints(const Args& args) {
   options.load_images = false;
   const Actor actor = LoadActor(ActorManifestPath(parsed.positional[0]), options);
   const Eigen::VectorXd weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
+  const double blink = BlinkFromArgs(parsed);
   const FaceGeometry geometry = BuildFaceGeometry(actor);
   const StableTarget target = TargetFromArgs(parsed, geometry);
-  const Eigen::MatrixX2d points = geometry.Synthesize(target, weights);
+  // As the engine draws them (FaceEngine::Points, before framing).
+  const Eyelids lids = EyelidsOf(actor);
+  Eigen::MatrixX2d points = geometry.Synthesize(target, BlinkGeometryWeights(lids, weights, blink));
+  CloseLids(lids, blink, points);
   if (!points.allFinite()) {
     throw Failure("the synthesized points are not finite; the actor's views may be nearly "
                   "identical in direction");

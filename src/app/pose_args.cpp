@@ -116,4 +116,12 @@ Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
   return weights;
 }
 
+double BlinkFromArgs(const ParsedArgs& args) {
+  const double blink = args.GetDouble("blink").value_or(0);
+  if (blink < 0 || blink > 1) {
+    throw InputError("--blink wants 0 (eyes open) .. 1 (closed), got " + *args.Get("blink"));
+  }
+  return blink;
+}
+
 }  // namespace omokage

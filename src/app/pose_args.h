@@ -1,6 +1,6 @@
 // POSE and EXPR of the contract, read from a subcommand's parsed arguments.
 //   POSE: --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts
-//   EXPR: --expression NAME=W[,NAME=W...]; default: the first expression at 1
+//   EXPR: --expression NAME=W[,NAME=W...] [--blink B]; default: the first expression at 1
 #pragma once
 
 #include <Eigen/Core>
@@ -26,5 +26,8 @@ StableTarget TargetFromArgs(const ParsedArgs& args, const FaceGeometry& geometry
 /// are InputErrors listing the known ones; non-finite weights too.
 Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
                                           const std::vector<std::string>& expressions);
+
+/// --blink B: how closed the eyelids are, 0 (open, the default) .. 1; InputError outside.
+double BlinkFromArgs(const ParsedArgs& args);
 
 }  // namespace omokage

@@ -1,5 +1,6 @@
 #include "engine/face_engine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -60,7 +61,20 @@ cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
 }  // namespace
 
 FaceEngine::FaceEngine(const Actor& actor)
-    : actor_(actor), geometry_(BuildFaceGeometry(actor)), texture_(BuildTexture(actor)) {}
+    : actor_(actor),
+      geometry_(BuildFaceGeometry(actor)),
+      texture_(BuildTexture(actor)),
+      eyelids_(EyelidsOf(actor)) {}
+
+Eigen::VectorXd FaceEngine::GeometryWeights(const FaceRequest& request) const {
+  if (!(request.blink >= 0 && request.blink <= 1)) {
+    throw InputError("blink must lie in 0..1 (0 open, 1 closed)");
+  }
+  if (request.expression_weights.size() != geometry_.expression_count()) {
+    return request.expression_weights;  // Synthesize and TextureWeights say what is wrong
+  }
+  return BlinkGeometryWeights(eyelids_, request.expression_weights, request.blink);
+}
 
 Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
   if (!(std::isfinite(request.scale) && request.scale > 0 && request.scale < 1e4) ||
@@ -69,8 +83,8 @@ Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
         "the framing scale must be a positive number below 10000 and the offset "
         "finite");
   }
-  const Eigen::MatrixX2d actor_points =
-      geometry_.Synthesize(request.target, request.expression_weights);
+  Eigen::MatrixX2d actor_points = geometry_.Synthesize(request.target, GeometryWeights(request));
+  CloseLids(eyelids_, request.blink, actor_points);
   Eigen::MatrixX2d out = request.scale * actor_points;
   out.rowwise() += request.offset.transpose();
   return out;
@@ -109,7 +123,8 @@ Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   for (size_t i = 0; i < rotations.size(); ++i) {
     angles[i] = ViewingAngleDegrees(rotations[i], target);
   }
-  Eigen::VectorXd b = request.expression_weights;
+  Eigen::VectorXd b =
+      BlinkTextureWeights(eyelids_, request.expression_weights, std::clamp(request.blink, 0.0, 1.0));
   const double sum = b.sum();
   if (std::abs(sum) > 1e-12) b /= sum;  // negative totals flip to the intended signs
   if (request.texture == TextureMode::kSingleExpression) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "actor/actor.h"
+#include "engine/eyelids.h"
 #include "geometry/face_geometry.h"
 #include "texture/texture_source.h"
 
@@ -31,6 +32,8 @@ struct Background {
 struct FaceRequest {
   StableTarget target;                 ///< from FaceGeometry::TargetFromPose / TargetFromSample
   Eigen::VectorXd expression_weights;  ///< #E, geometry weights (normalised by the engine)
+  /// The eyelids, 0 open .. 1 closed, on top of the expression (engine/eyelids.h).
+  double blink = 0;
   TextureMode texture = TextureMode::kBlend;
   int texture_expression = -1;  ///< expression id, for kSingleExpression
   cv::Size canvas;              ///< empty = the size of the actor's first photo
@@ -92,6 +95,11 @@ class FaceEngine {
   /// no triangle counts as shown when it is inside the canvas.
   std::vector<bool> PointsShown(const FaceRequest& request, const Eigen::MatrixX2d& points) const;
 
+  /// How the actor closes its eyes (engine/eyelids.h).
+  const Eyelids& eyelids() const { return eyelids_; }
+  /// The expression weights the geometry is made with: the request's with its blink.
+  Eigen::VectorXd GeometryWeights(const FaceRequest& request) const;
+
   /// The texture weight of every photo for a request (#V, sums to 1), before per-triangle
   /// visibility; exposed for tests and diagnostics.
   Eigen::VectorXd TextureWeights(const FaceRequest& request) const;
@@ -107,6 +115,7 @@ class FaceEngine {
   Actor actor_;
   FaceGeometry geometry_;
   TextureSource texture_;
+  Eyelids eyelids_;
 };
 
 }  // namespace omokage

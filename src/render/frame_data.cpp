@@ -72,10 +72,12 @@ Eigen::MatrixX2d TruePoints(const FrameRenderer& frames, const FaceRequest& requ
                             const FrameState& state) {
   const std::vector<std::string> truth_names = SyntheticExpressionNames();
   const std::vector<std::string>& names = frames.sampler().expressions();
+  // The expression as drawn: the blink is the blink expression's share.
+  const Eigen::VectorXd drawn = frames.engine().GeometryWeights(request);
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(truth_names.size()));
   for (size_t i = 0; i < names.size(); ++i) {
     const auto it = std::find(truth_names.begin(), truth_names.end(), names[i]);
-    if (it != truth_names.end()) weights[it - truth_names.begin()] = state.expression_weights[i];
+    if (it != truth_names.end()) weights[it - truth_names.begin()] = drawn[i];
   }
   const int size = frames.engine().actor().views.at(0).image.cols;
   Eigen::MatrixX2d points = synthetic::HeadViewPoints(state.pose, weights, size);
@@ -92,7 +94,7 @@ void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_trut
   if (csv) {
     out << "# format: " << kFrameDataFormat << ", " << video.width << "x" << video.height
         << " at " << Number(video.fps) << " fps\n";
-    out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,speech,phoneme,"
+    out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,blink,speech,phoneme,"
            "box_x0,box_y0,box_x1,box_y1";
     for (const std::string& name : names) out << ",w_" << name;
     for (int i = 0; i < count; ++i) out << ",p" << i << "_x,p" << i << "_y,p" << i << "_shown";
@@ -126,7 +128,8 @@ void WriteCsvRow(const FrameData& d, std::ostream& out) {
   const Pose& p = d.state.pose;
   out << d.frame << "," << Number(d.time) << "," << Number(p.yaw) << "," << Number(p.pitch) << ","
       << Number(p.roll) << "," << Number(d.state.scale) << "," << Number(d.state.offset.x())
-      << "," << Number(d.state.offset.y()) << "," << CsvString(d.speech) << ","
+      << "," << Number(d.state.offset.y()) << "," << Number(d.state.blink) << ","
+      << CsvString(d.speech) << ","
       << CsvString(d.phoneme);
   const std::vector<double> box = ShownBox(d);
   for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
@@ -160,7 +163,7 @@ void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std
     out << (e ? ", " : "") << JsonString(names[e]) << ": "
         << Number(d.state.expression_weights[static_cast<Eigen::Index>(e)]);
   }
-  out << "}, \"scale\": " << Number(d.state.scale) << ", \"offset\": [" << Number(d.state.offset.x())
+  out << "}, \"blink\": " << Number(d.state.blink) << ", \"scale\": " << Number(d.state.scale) << ", \"offset\": [" << Number(d.state.offset.x())
       << ", " << Number(d.state.offset.y()) << "], \"speech\": " << JsonString(d.speech)
       << ", \"phoneme\": " << JsonString(d.phoneme) << ", \"box\": ";
   const std::vector<double> box = ShownBox(d);

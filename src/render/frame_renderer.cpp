@@ -83,6 +83,7 @@ FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   FaceRequest r;
   r.target = engine_->geometry().TargetFromPose(s.pose);
   r.expression_weights = s.expression_weights;
+  r.blink = s.blink;
   if (s.texture_expression >= 0) {
     r.texture = TextureMode::kSingleExpression;
     r.texture_expression = s.texture_expression;

@@ -27,11 +27,12 @@ struct Amounts {
   double lip_tuck = 0;         // lower lip up and back under the upper teeth
   double nostril = 0;          // nostrils flare
   double tongue_up = 0;        // tongue tip up behind the upper teeth
+  double lids_closed = 0;      // upper lids down onto the lower lids (1: shut)
 };
 
-const std::array<Amounts, 11>& ExpressionAmounts() {
-  static const std::array<Amounts, 11> kAmounts = [] {
-    std::array<Amounts, 11> a{};
+const std::array<Amounts, 12>& ExpressionAmounts() {
+  static const std::array<Amounts, 12> kAmounts = [] {
+    std::array<Amounts, 12> a{};
     // smiling
     a[1].corner_out = 0.03, a[1].corner_up = 0.045, a[1].corner_back = 0.025;
     a[1].cheek_up = 0.028, a[1].lower_lid_up = 0.011, a[1].upper_lip = 0.008, a[1].jaw = 0.014;
@@ -56,10 +57,18 @@ const std::array<Amounts, 11>& ExpressionAmounts() {
     a[9].jaw = 0.02, a[9].lip_tuck = 0.022, a[9].upper_lip = 0.012;
     // mouth_l
     a[10].jaw = 0.05, a[10].tongue_up = 1, a[10].upper_lip = 0.006;
+    // blink
+    a[11].lids_closed = 1;
     return a;
   }();
   return kAmounts;
 }
+
+// How far above the upper lid line the skin follows it down when the lids close (the
+// lid up to below the brow), design units.
+constexpr double kLidStretch = 0.1;
+// How far below the lower lid line the skin gives way to the shut upper lid.
+constexpr double kLowerPush = 0.03;
 
 double SmoothStep(double e0, double e1, double x) {
   const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
@@ -90,6 +99,40 @@ double LipWeight(const Eigen::Vector2d& d, double reach) {
          (1 - SmoothStep(kMouthHalfWidth - 0.02, kMouthHalfWidth + 0.06, std::abs(d.x())));
 }
 
+// The upper lid drawn down over the eyeball onto the lower lid, `amount` 1 shut. The lid
+// line comes down by the opening's height, the skin above it stretching after it (less
+// the nearer the brow), and the cut-away opening between the lids folds onto the lower
+// lid line. The skin slides over the neutral skin's own surface, which hugs the eyeball,
+// and a little in front of it: a lid has thickness, and mixed halfway (a half blink) the
+// straight path between the open and shut places must not sink into the ball.
+Eigen::Vector3d LidClosing(double amount, const Eigen::Vector3d& n, const Eigen::Vector2d& d) {
+  const double x = d.x(), y = d.y();
+  const int side = x < 0 ? -1 : 1;
+  const double upper = UpperLidY(x, side), lower = LowerLidY(x, side);
+  const double u = (x - side * kEyeX) * side / kEyeHalfWidth;
+  const bool front = n.z() < -0.3;
+  if (!front || std::abs(u) >= 1 || y > lower + kLowerPush || y < upper - kLidStretch) {
+    return Eigen::Vector3d::Zero();
+  }
+  // Shut, the upper lid's edge tucks a little past the lower one and presses it down
+  // (the lower lid's skin gives way below), so that along every line down the face the
+  // skin keeps its order: nothing folds over, no sliver of the opening stays.
+  constexpr double kOverlap = 0.008;
+  double drop = 0;
+  if (y > lower) {
+    drop = kOverlap * (1 - SmoothStep(0, kLowerPush, y - lower));
+  } else if (y >= upper) {
+    drop = lower - y + kOverlap;
+  } else {
+    drop = (lower - upper + kOverlap) * (1 - SmoothStep(0, kLidStretch, upper - y));
+  }
+  if (drop <= 0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector2d st = ParamsOfDesign({x, y + drop});
+  const double forward = y > lower ? 0 : 0.004 * drop / (lower - upper + kOverlap);
+  const double z = SkinPosition(st.x(), st.y()).z() - forward;
+  return amount * Eigen::Vector3d(0, drop, z - n.z());
+}
+
 Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
                                  const Eigen::Vector2d& d) {
   const double x = d.x(), y = d.y();
@@ -117,6 +160,7 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
   out += a.lip_press * lip_band * Eigen::Vector3d(0, e > 0 ? -1 : 1, 0.5);
   out += a.lip_tuck * LipWeight(d, 0.05) * jaw * Eigen::Vector3d(0, -1, 1.3);
   out.x() += side * a.nostril * Gauss(x, y, side * 0.08, 0.23, 0.04, 0.04);
+  if (a.lids_closed != 0) out += LidClosing(a.lids_closed, n, d);
   return out;
 }
 
@@ -125,8 +169,21 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
 const std::vector<std::string>& ExpressionNames() {
   static const std::vector<std::string> kNames = {
       "neutral", "smiling", "angry",   "surprised", "mouth_a", "mouth_e",
-      "mouth_o", "mouth_u", "mouth_m", "mouth_f",   "mouth_l"};
+      "mouth_o", "mouth_u", "mouth_m", "mouth_f",   "mouth_l", "blink"};
   return kNames;
+}
+
+double LidClosure(const Eigen::VectorXd& weights) {
+  double closure = 0;
+  for (Eigen::Index e = 0; e < weights.size(); ++e) {
+    closure += weights[e] * ExpressionAmounts().at(static_cast<size_t>(e)).lids_closed;
+  }
+  return std::clamp(closure, 0.0, 1.0);
+}
+
+double StillFalloff(int expression) {
+  // Closed lids meet right up to the eye corners, one of which is a stable point.
+  return ExpressionAmounts().at(expression).lids_closed != 0 ? 0.015 : 0.07;
 }
 
 Eigen::Vector3d ExpressionDisplacement(int expression, Part part, const Eigen::Vector3d& neutral,

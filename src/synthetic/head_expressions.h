@@ -33,4 +33,11 @@ const std::vector<std::string>& ExpressionNames();
 Eigen::Vector3d ExpressionDisplacement(int expression, Part part, const Eigen::Vector3d& neutral,
                                        const Eigen::Vector2d& design);
 
+/// How shut the lids are in a mix (#E weights): 0 open .. 1 shut.
+double LidClosure(const Eigen::VectorXd& weights);
+
+/// Over how much distance (model units) beyond a stable point's own skin triangle an
+/// expression's skin field fades in, so that the stable point itself never moves.
+double StillFalloff(int expression);
+
 }  // namespace omokage::synthetic

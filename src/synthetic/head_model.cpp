@@ -246,7 +246,7 @@ void AddDisplacements(HeadModel* head) {
           // Stable points do not move: the field vanishes near each of them.
           for (size_t k = 0; k < head->stable.size(); ++k) {
             const double r = still_radius[k];
-            d *= SmoothStep(r, r + 0.07,
+            d *= SmoothStep(r, r + StillFalloff(e),
                             (p - features.row(head->stable[k]).transpose()).norm());
           }
         }

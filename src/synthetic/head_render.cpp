@@ -31,7 +31,7 @@ struct ScreenVertex {
 // parts are drawn only behind a hole, so they can never poke through the skin. The skin
 // must come first.
 void RasterizePart(const MeshPart& part, int part_index, const std::vector<ScreenVertex>& v,
-                   SampleBuffer* buf) {
+                   double lid_closure, SampleBuffer* buf) {
   const int n = buf->width;
   for (size_t t = 0; t < part.triangles.size(); ++t) {
     const std::array<int, 3>& tri = part.triangles[t];
@@ -62,7 +62,7 @@ void RasterizePart(const MeshPart& part, int part_index, const std::vector<Scree
         if (hole) {
           const Eigen::Vector2f uv =
               w0 * part.uv[tri[0]] + w1 * part.uv[tri[1]] + w2 * part.uv[tri[2]];
-          if (IsHole(DesignOf(ThetaOfS(uv.x()), PhiOfT(uv.y())))) {
+          if (IsHole(DesignOf(ThetaOfS(uv.x()), PhiOfT(uv.y())), lid_closure)) {
             buf->hole_z[k] = std::min(buf->hole_z[k], z);
             continue;
           }
@@ -250,6 +250,7 @@ HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
   buf.part.assign(samples, -1);
   buf.w1.assign(samples, 0);
   buf.w2.assign(samples, 0);
+  const double lid_closure = LidClosure(weights);
   for (size_t p = 0; p < head.parts.size(); ++p) {
     const std::vector<Eigen::Vector3d> model = DeformedVertices(head.parts[p], weights);
     std::vector<ScreenVertex> screen(model.size());
@@ -258,7 +259,7 @@ HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
       screen[i] = {static_cast<float>((q.x() + 0.5) * ss - 0.5),
                    static_cast<float>((q.y() + 0.5) * ss - 0.5), static_cast<float>(q.z())};
     }
-    RasterizePart(head.parts[p], static_cast<int>(p), screen, &buf);
+    RasterizePart(head.parts[p], static_cast<int>(p), screen, lid_closure, &buf);
   }
   HeadRender out;
   out.points3d = HeadFeaturePoints(weights, size);

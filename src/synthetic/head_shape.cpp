@@ -187,16 +187,21 @@ double LowerLidY(double x, int side) {
   return EyeCornerLineY(u) + kEyeLower * std::pow(1 - u * u, 0.75) * (1 + 0.15 * u);
 }
 
-double EyeHoleValue(const Eigen::Vector2d& design, int side) {
+double EyeHoleValue(const Eigen::Vector2d& design, int side, double lid_closure) {
   const double u = EyeU(design.x(), side);
   const double y = design.y();
-  return std::max({std::abs(u) - 1, (UpperLidY(design.x(), side) - y) / kEyeUpper,
-                   (y - LowerLidY(design.x(), side)) / kEyeLower});
+  // The skin is a coarse grid: a cell's rows of the opening fold onto the lower lid line
+  // exactly, but a cell across that line keeps a sliver of it open unless the opening
+  // ends a cell above the line.
+  const double closure = std::clamp(lid_closure, 0.0, 1.0);
+  const double lower = LowerLidY(design.x(), side) - 0.02 * closure;
+  return std::max({std::abs(u) - (1 - 0.3 * closure), (UpperLidY(design.x(), side) - y) / kEyeUpper,
+                   (y - lower) / kEyeLower});
 }
 
-bool IsHole(const Eigen::Vector2d& design) {
+bool IsHole(const Eigen::Vector2d& design, double lid_closure) {
   if (std::abs(design.y() - kEyeY) < 0.1) {
-    return EyeHoleValue(design, design.x() < 0 ? -1 : 1) < 0;
+    return EyeHoleValue(design, design.x() < 0 ? -1 : 1, lid_closure) < 0;
   }
   if (std::abs(design.x()) >= kMouthHalfWidth) return false;
   return std::abs(design.y() - MouthLineY(design.x())) < MouthGapAt(design.x());

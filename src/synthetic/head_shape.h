@@ -51,8 +51,10 @@ Eigen::Vector2d ParamsOfDesign(const Eigen::Vector2d& design);
 Eigen::Vector3d SkinPosition(double s, double t);
 
 /// Signed distance-like value of the eye hole at design coordinates (negative inside);
-/// `side` is -1 for the eye on the image left, +1 right.
-double EyeHoleValue(const Eigen::Vector2d& design, int side);
+/// `side` is -1 for the eye on the image left, +1 right. Closing lids (`lid_closure`
+/// 0 open .. 1 shut) also narrow the hole from its corners, where the lids meet first
+/// and where the skin by the stable outer eye corner is held still.
+double EyeHoleValue(const Eigen::Vector2d& design, int side, double lid_closure = 0);
 /// Design y of the upper and lower lid lines at design x (inside the eye's x range).
 double UpperLidY(double x, int side);
 double LowerLidY(double x, int side);
@@ -66,7 +68,7 @@ double LowerLipBorderY(double x);
 /// Design y of the middle of the eyebrow at design x (brows span |x| in [0.1, 0.46]).
 double BrowY(double x);
 /// True where the skin is cut away: eye openings and the lip band.
-bool IsHole(const Eigen::Vector2d& design);
+bool IsHole(const Eigen::Vector2d& design, double lid_closure = 0);
 
 /// The eyeball centre (model units) of `side`.
 Eigen::Vector3d EyeballCentre(int side);

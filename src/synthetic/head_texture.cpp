@@ -355,6 +355,8 @@ struct LazySkin {
 }  // namespace
 
 const cv::Mat& SkinTexture(int expression) {
+  // Closed lids are the open face's skin drawn over the eyes: no creases of their own.
+  if (ExpressionNames().at(static_cast<size_t>(expression)) == "blink") return SkinTexture(0);
   static std::vector<LazySkin> skins(ExpressionNames().size());
   LazySkin& skin = skins.at(static_cast<size_t>(expression));
   std::call_once(skin.once, [&] {

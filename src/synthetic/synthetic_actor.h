@@ -33,7 +33,7 @@ struct SyntheticActorOptions {
 
 /// The expressions the head can make, in this order (the first is neutral):
 /// neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u, mouth_m,
-/// mouth_f, mouth_l.
+/// mouth_f, mouth_l, blink (the eyes closed).
 std::vector<std::string> SyntheticExpressionNames();
 
 /// Each expression from two directions, like the paper's Fig. 6: yaw -30 deg with

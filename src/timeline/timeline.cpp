@@ -24,11 +24,11 @@ constexpr int kMaxSide = 8192;
 
 const std::vector<std::string> kTopKeys = {"format", "actor",      "video",     "output",
                                            "duration", "smooth",   "ease",      "background",
-                                           "keyframes", "speech"};
+                                           "keyframes", "speech",   "blink"};
 const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
 const std::vector<std::string> kKeyframeKeys = {"time",  "yaw",    "pitch",      "roll",
                                                 "expression", "ease", "scale", "offset",
-                                                "background", "texture"};
+                                                "background", "texture", "blink"};
 
 /// `path` as written in `file`, made relative to the file's folder.
 std::string Resolve(const std::string& file, const std::string& path) {
@@ -141,6 +141,7 @@ Keyframe ReadKeyframe(const YamlReader& r, const YAML::Node& node, const Easing&
     k.texture = r.String(node["texture"], "texture");
     k.texture_loc = r.Loc(node["texture"]);
   }
+  if (node["blink"]) k.blink = r.Number(node["blink"], "blink (0 open .. 1 closed)", 0, 1);
   return k;
 }
 
@@ -180,6 +181,24 @@ void ReadBackground(const YamlReader& r, const YAML::Node& node, Timeline& t,
   }
   if (node["colour"]) colour = r.Colour(node["colour"], "background colour");
   if (node["color"]) colour = r.Colour(node["color"], "background color");
+}
+
+// `blink: auto`, `blink: off`, or `blink: {seed: N, per_minute: R}` (auto with those).
+BlinkSettings ReadBlink(const YamlReader& r, const YAML::Node& node) {
+  BlinkSettings b;
+  b.loc = r.Loc(node);
+  if (node.IsScalar() && (node.Scalar() == "auto" || node.Scalar() == "off")) {
+    b.automatic = node.Scalar() == "auto";
+    return b;
+  }
+  if (!node.IsMap()) {
+    r.Fail(node, "blink is `auto`, `off` or `{seed: N, per_minute: R}` (natural blinks "
+                 "with that seed and rate); keyframes set the lids with `blink: 0..1`");
+  }
+  r.CheckMap(node, "blink", {"seed", "per_minute"});
+  if (node["seed"]) b.seed = static_cast<std::uint64_t>(r.Integer(node["seed"], "blink seed", 0, 2147483647));
+  if (node["per_minute"]) b.per_minute = r.Number(node["per_minute"], "blinks per_minute", 2, 40);
+  return b;
 }
 
 // With `background: none` there is no colour channel for keyframes to move.
@@ -305,6 +324,7 @@ Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
       r.Fail(root["duration"], os.str());
     }
   }
+  if (root["blink"]) t.blink = ReadBlink(r, root["blink"]);
   if (root["speech"]) t.speech = ParseSpeechLines(root["speech"], file);
   CheckSpeechStartsBeforeTheEnd(t);
   return t;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -42,6 +43,16 @@ struct Keyframe {
   std::optional<Eigen::Vector3d> background;  ///< colour, RGB 0..255
   std::optional<std::string> texture;     ///< "blend" or an expression name; holds
   FileLoc texture_loc;
+  std::optional<double> blink;  ///< the lids: 0 open .. 1 closed
+};
+
+/// The top-level `blink:` (docs/contract.md, "Timeline"): natural blinks added on top of
+/// what keyframes set, or none.
+struct BlinkSettings {
+  bool automatic = true;       ///< `auto` (the default) or a map; false for `off`
+  std::uint64_t seed = 0;      ///< another seed, other blink times
+  double per_minute = 17;      ///< the average rate
+  FileLoc loc;
 };
 
 struct Timeline {
@@ -59,6 +70,7 @@ struct Timeline {
   /// alpha and black where it has none (keyframes then set no background).
   bool background_none = false;
   FileLoc background_none_loc;
+  BlinkSettings blink;
   std::vector<Keyframe> keyframes;  ///< at least one, strictly increasing times
   std::vector<SpeechLine> speech;
 

@@ -1,5 +1,6 @@
 #include "timeline/timeline_sampler.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -79,6 +80,8 @@ TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::stri
   expression_ = BuildTrack<Eigen::VectorXd>(timeline, false, [this](const Keyframe& k) {
     return k.expression ? std::optional<Eigen::VectorXd>(WeightsOf(k)) : std::nullopt;
   });
+  blink_ = BuildTrack<double>(timeline, false, [](const Keyframe& k) { return k.blink; });
+  if (timeline.blink.automatic) auto_blinks_.emplace(timeline.blink.seed, timeline.blink.per_minute);
   for (const Keyframe& k : timeline.keyframes) {
     if (k.texture) texture_.emplace_back(k.time, TextureOf(k));
   }
@@ -126,6 +129,25 @@ Eigen::VectorXd TimelineSampler::ExpressionWeightsAt(double seconds) const {
   return expression_.At(seconds);
 }
 
+std::vector<Blink> TimelineSampler::AutoBlinksBetween(double from, double to) const {
+  if (!auto_blinks_) return {};
+  std::vector<Blink> blinks = auto_blinks_->Between(from, to);
+  if (blink_.empty()) return blinks;
+  // While keyframes move the lids, they alone do (and a gap's worth around them).
+  const double lo = blink_.keys().front().time - 0.5 * kMinBlinkGap;
+  const double hi = blink_.keys().back().time + 0.5 * kMinBlinkGap;
+  std::erase_if(blinks, [&](const Blink& b) { return b.end() > lo && b.start < hi; });
+  return blinks;
+}
+
+double TimelineSampler::BlinkAt(double seconds) const {
+  double amount = blink_.empty() ? 0 : blink_.At(seconds)[0];
+  for (const Blink& b : AutoBlinksBetween(seconds, seconds)) {
+    amount = std::max(amount, b.AmountAt(seconds));
+  }
+  return std::clamp(amount, 0.0, 1.0);  // an overshooting easing cannot open the lids wider
+}
+
 FrameState TimelineSampler::At(double seconds) const {
   const Eigen::VectorXd zero1 = Eigen::VectorXd::Zero(1);
   FrameState s;
@@ -136,6 +158,7 @@ FrameState TimelineSampler::At(double seconds) const {
   s.scale = ValueOr(scale_, seconds, Eigen::VectorXd::Ones(1))[0];
   s.offset = ValueOr(offset_, seconds, Eigen::VectorXd::Zero(2));
   s.background = ValueOr(background_, seconds, kDefaultBackground);
+  s.blink = BlinkAt(seconds);
   if (!texture_.empty()) {
     s.texture_expression = texture_.front().second;
     for (const auto& [time, texture] : texture_) {
@@ -148,7 +171,7 @@ FrameState TimelineSampler::At(double seconds) const {
 std::ostream& operator<<(std::ostream& os, const FrameState& s) {
   os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll << ", weights [" << s.expression_weights.transpose() << "], texture "
      << s.texture_expression << ", scale " << s.scale << ", offset [" << s.offset.transpose()
-     << "], background [" << s.background.transpose() << "]}";
+     << "], background [" << s.background.transpose() << "], blink " << s.blink << "}";
   return os;
 }
 

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "geometry/pose.h"
+#include "timeline/blinks.h"
 #include "timeline/timeline.h"
 #include "timeline/track.h"
 
@@ -21,6 +23,7 @@ struct FrameState {
   double scale = 1;                    ///< framing, 1 = the actor's photo fits the canvas
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< framing, output pixels
   Eigen::Vector3d background = Eigen::Vector3d::Zero();  ///< RGB 0..255
+  double blink = 0;  ///< the lids, 0 open .. 1 closed: keyframed and natural blinks
 };
 std::ostream& operator<<(std::ostream& os, const FrameState& state);
 
@@ -40,6 +43,12 @@ class TimelineSampler {
   /// Expression weights at `seconds` (#E, sum 1): the one place per-frame weights come
   /// from, so that other sources (speech mouth shapes) can be mixed in here.
   Eigen::VectorXd ExpressionWeightsAt(double seconds) const;
+  /// How closed the lids are at `seconds`: the keyframes' `blink` channel, and with
+  /// `blink: auto` the natural blinks, which keep clear of the time between the first
+  /// and the last keyframe that sets the channel. The larger of the two counts.
+  double BlinkAt(double seconds) const;
+  /// The natural blinks overlapping [from, to] that BlinkAt shows, in time order.
+  std::vector<Blink> AutoBlinksBetween(double from, double to) const;
 
  private:
   Eigen::VectorXd WeightsOf(const Keyframe& key) const;
@@ -47,7 +56,8 @@ class TimelineSampler {
 
   const Timeline& timeline_;
   std::vector<std::string> expressions_;
-  Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_;
+  Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_, blink_;
+  std::optional<AutoBlinks> auto_blinks_;
   std::vector<std::pair<double, int>> texture_;  // (time, texture_expression), step channel
 };
 
