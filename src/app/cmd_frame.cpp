@@ -154,8 +154,8 @@ int RunFrame(const Args& args) {
   }
   request.threads = Threads(parsed);
 
-  const Actor actor = LoadActor(ActorManifestPath(parsed.positional[0]));
-  const FaceEngine engine(actor);
+  const FaceEngine engine(LoadActor(ActorManifestPath(parsed.positional[0])));
+  const Actor& actor = engine.actor();  // with the closed-eyes views it may have made
   SetTexture(parsed.Get("texture").value_or("blend"), actor, request);
   request.target = TargetFromArgs(parsed, engine.geometry());
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);

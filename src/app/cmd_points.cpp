@@ -50,15 +50,14 @@ int RunPoints(const Args& args) {
   PoseFromArgs(parsed);  // usage errors before any file is read
   LoadActorOptions options;
   options.load_images = false;
-  const Actor actor = LoadActor(ActorManifestPath(parsed.positional[0]), options);
+  // With the closed-eyes views the engine adds (their points only), as the engine draws.
+  const Actor actor = WithBlinkPhotos(LoadActor(ActorManifestPath(parsed.positional[0]), options));
   const Eigen::VectorXd weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
   const double blink = BlinkFromArgs(parsed);
   const FaceGeometry geometry = BuildFaceGeometry(actor);
   const StableTarget target = TargetFromArgs(parsed, geometry);
-  // As the engine draws them (FaceEngine::Points, before framing).
-  const Eyelids lids = EyelidsOf(actor);
-  Eigen::MatrixX2d points = geometry.Synthesize(target, BlinkGeometryWeights(lids, weights, blink));
-  CloseLids(lids, blink, points);
+  const Eigen::MatrixX2d points =
+      geometry.Synthesize(target, BlinkGeometryWeights(EyelidsOf(actor), weights, blink));
   if (!points.allFinite()) {
     throw Failure("the synthesized points are not finite; the actor's views may be nearly "
                   "identical in direction");

@@ -1,6 +1,6 @@
 // How an actor closes its eyes (docs/method.md, "Blinks"): with photos of its closed
-// eyes when it has them (the `blink` expression), else by moving its upper-lid points
-// onto the lower lids, so that the lid skin above each eye stretches over it.
+// eyes (the `blink` expression), its own or made from its open-eyed photos by moving the
+// upper-lid points onto the lower lids and stretching the lid skin over the eyes.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,8 +38,12 @@ Eigen::VectorXd BlinkGeometryWeights(const Eyelids& lids, const Eigen::VectorXd&
 /// Texture weights (#E) with the blink photos mixed in by `blink`.
 Eigen::VectorXd BlinkTextureWeights(const Eyelids& lids, const Eigen::VectorXd& weights,
                                     double blink);
-/// Moves each upper-lid point of `points` (#P by 2) toward its lower-lid point by
-/// `blink` (1: onto it); nothing without lid pairs.
-void CloseLids(const Eyelids& lids, double blink, Eigen::MatrixX2d& points);
+/// `actor` with a `blink` expression: itself when it has one or no lid pairs; else with
+/// a closed-eyes view made from each photo of its open expression. Its points have each
+/// upper-lid point on the lower-lid point below it; its picture has the lid skin above
+/// each eye stretched down over the eye to past the lower lid, with a lash line where
+/// the lids meet, so that no part of the open eye shows. Views without a picture (an
+/// actor loaded for its points only) get the points alone.
+Actor WithBlinkPhotos(const Actor& actor);
 
 }  // namespace omokage

@@ -61,10 +61,10 @@ cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
 }  // namespace
 
 FaceEngine::FaceEngine(const Actor& actor)
-    : actor_(actor),
-      geometry_(BuildFaceGeometry(actor)),
-      texture_(BuildTexture(actor)),
-      eyelids_(EyelidsOf(actor)) {}
+    : actor_(WithBlinkPhotos(actor)),
+      geometry_(BuildFaceGeometry(actor_)),
+      texture_(BuildTexture(actor_)),
+      eyelids_(EyelidsOf(actor_)) {}
 
 Eigen::VectorXd FaceEngine::GeometryWeights(const FaceRequest& request) const {
   if (!(request.blink >= 0 && request.blink <= 1)) {
@@ -83,8 +83,7 @@ Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
         "the framing scale must be a positive number below 10000 and the offset "
         "finite");
   }
-  Eigen::MatrixX2d actor_points = geometry_.Synthesize(request.target, GeometryWeights(request));
-  CloseLids(eyelids_, request.blink, actor_points);
+  const Eigen::MatrixX2d actor_points = geometry_.Synthesize(request.target, GeometryWeights(request));
   Eigen::MatrixX2d out = request.scale * actor_points;
   out.rowwise() += request.offset.transpose();
   return out;

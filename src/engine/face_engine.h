@@ -57,7 +57,8 @@ struct MattedFace {
 class FaceEngine {
  public:
   /// Builds the actor's FaceGeometry. Geometry errors are InputErrors located at the
-  /// actor's manifest (when it has one).
+  /// actor's manifest (when it has one). An actor without photos of its eyes closed gets
+  /// them made (WithBlinkPhotos), so actor() may have a `blink` expression more.
   explicit FaceEngine(const Actor& actor);
 
   const Actor& actor() const { return actor_; }
