@@ -120,7 +120,7 @@ TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   ASSERT_EQ(synth.status, 0) << synth.err;
   const auto run = RunOmokage({"check", dir.File("synthetic")}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 22 views, 11 expressions, 361 points");
+  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 24 views, 12 expressions, 361 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
   ASSERT_EQ(listed.size(), 22u) << run.out;
   std::vector<Pose> truth;

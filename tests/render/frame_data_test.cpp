@@ -27,8 +27,8 @@ actor: builtin:synthetic
 video: {width: 256, height: 192, fps: 10, preset: veryfast}
 duration: 1.1
 keyframes:
-  - {time: 0, yaw: -35, pitch: 10, expression: {neutral: 1}}
-  - {time: 1.1, yaw: 35, pitch: -15, roll: 5, expression: {smiling: 0.5, surprised: 0.5}, scale: 1.3, offset: [10, -6]}
+  - {time: 0, yaw: -35, pitch: 10, expression: {neutral: 1}, blink: 0}
+  - {time: 1.1, yaw: 35, pitch: -15, roll: 5, expression: {smiling: 0.5, surprised: 0.5}, scale: 1.3, offset: [10, -6], blink: 0.6}
 speech:
   - {time: 0.2, text: "Say \"hello\", world.", voice: en}
 )";
@@ -94,8 +94,10 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
     EXPECT_NEAR(std::stod(row[Column(header, "w_smiling")]), state.expression_weights[1], 1e-7);
     const FaceRequest request = frames.RequestAt(frame, 1);
     const Eigen::MatrixX2d engine = frames.engine().Points(request);
+    EXPECT_NEAR(std::stod(row[Column(header, "blink")]), state.blink, 1e-7);
+    // The blink is drawn as the blink expression's share of the weights.
     const Eigen::MatrixX2d truth = synthetic::HeadViewPoints(
-                                       state.pose, state.expression_weights, 512) *
+                                       state.pose, frames.engine().GeometryWeights(request), 512) *
                                        request.scale +
                                    request.offset.transpose().replicate(points, 1);
     for (int i = 0; i < points; ++i) {
