@@ -4,6 +4,7 @@
 // the synthetic actor (any face dlib finds would do).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "../landmarks/test_photos.h"
@@ -31,7 +32,7 @@ const Actor& PhotoActor() {
                        &err),
               0)
         << err;
-    return LoadActor(dir / "actor" / "actor.yaml");
+    return LoadActor(dir.path() / "actor" / "actor.yaml");
   }();
   return actor;
 }
@@ -57,19 +58,20 @@ cv::Mat OpenEyes(const Eigen::MatrixX2d& points, cv::Size size) {
   return mask;
 }
 
-// The share of the masked pixels that are skin-coloured (warm: red over green over blue),
-// which neither an eye's white and iris nor the photos' grey background is.
-double SkinShare(const cv::Mat& bgr, const cv::Mat& mask) {
-  int skin = 0, all = 0;
+// The share of the masked pixels that are white or grey, as an eye's white and the
+// photos' background are and skin, lashes and an iris are not.
+double WhiteOrGreyShare(const cv::Mat& bgr, const cv::Mat& mask) {
+  int grey = 0, all = 0;
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       if (!mask.at<uchar>(y, x)) continue;
       const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
       ++all;
-      skin += p[2] > p[1] + 15 && p[1] > p[0] && p[2] > p[0] + 40;
+      grey += hi - lo < 30 && (p[0] + p[1] + p[2]) > 3 * 110;
     }
   }
-  return all ? double(skin) / all : 0;
+  return all ? double(grey) / all : 0;
 }
 
 TEST(PhotoActorBlink, TheEngineMakesClosedEyesViewsFromTheOpenOnes) {
@@ -99,8 +101,8 @@ TEST(PhotoActorBlink, ABlinkClosesTheLidsFullyOverSkin) {
     const cv::Mat eyes = OpenEyes(open, engine.actor().views[0].image.size());
     const MattedFace open_face = engine.RenderMatted(RequestAt(engine, yaw, 0));
     const MattedFace shut_face = engine.RenderMatted(RequestAt(engine, yaw, 1));
-    EXPECT_LT(SkinShare(open_face.colour, eyes), 0.5) << "the open eyes show, yaw " << yaw;
-    EXPECT_GT(SkinShare(shut_face.colour, eyes), 0.97) << "lid skin over the eyes, yaw " << yaw;
+    EXPECT_GT(WhiteOrGreyShare(open_face.colour, eyes), 0.15) << "the eyes' white, yaw " << yaw;
+    EXPECT_LT(WhiteOrGreyShare(shut_face.colour, eyes), 0.01) << "lid skin over it, yaw " << yaw;
     cv::Mat uncovered;
     cv::bitwise_and(shut_face.matte < 255, eyes, uncovered);
     EXPECT_EQ(cv::countNonZero(uncovered), 0) << "no background where the eyes were, yaw " << yaw;
