@@ -122,7 +122,7 @@ TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 24 views, 12 expressions, 361 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
-  ASSERT_EQ(listed.size(), 22u) << run.out;
+  ASSERT_EQ(listed.size(), 24u) << run.out;
   std::vector<Pose> truth;
   for (const ListedView& v : listed) {
     const bool left = v.file.find("-0.png") != std::string::npos;
