@@ -68,8 +68,8 @@ int RunTruth(const ParsedArgs& args, int size) {
   const Pose pose = *PoseFromArgs(args);
   const std::vector<std::string> names = SyntheticExpressionNames();
   Eyelids lids;  // the blink is the synthetic actor's blink expression, as drawn
-  lids.blink_expression = static_cast<int>(
-      std::find(names.begin(), names.end(), kBlinkExpression) - names.begin());
+  lids.blink_expression =
+      static_cast<int>(std::find(names.begin(), names.end(), kBlinkExpression) - names.begin());
   const Eigen::VectorXd weights =
       BlinkGeometryWeights(lids, ExpressionWeightsFromArgs(args, names), BlinkFromArgs(args));
   ExpressionMix mix;

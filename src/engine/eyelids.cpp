@@ -139,7 +139,8 @@ Actor WithBlinkPhotos(const Actor& actor) {
     shut.expression = blink;
     shut.image_file += " (eyes closed)";
     shut.points_file += " (eyes closed)";
-    for (const auto& [upper, lower] : lids.lid_pairs) shut.points.row(upper) = view.points.row(lower);
+    for (const auto& [upper, lower] : lids.lid_pairs)
+      shut.points.row(upper) = view.points.row(lower);
     if (!view.image.empty()) shut.image = ShutEyesPicture(view.image, view.points);
     out.views.push_back(std::move(shut));
   }

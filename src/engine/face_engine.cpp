@@ -83,7 +83,8 @@ Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
         "the framing scale must be a positive number below 10000 and the offset "
         "finite");
   }
-  const Eigen::MatrixX2d actor_points = geometry_.Synthesize(request.target, GeometryWeights(request));
+  const Eigen::MatrixX2d actor_points =
+      geometry_.Synthesize(request.target, GeometryWeights(request));
   Eigen::MatrixX2d out = request.scale * actor_points;
   out.rowwise() += request.offset.transpose();
   return out;
@@ -122,8 +123,8 @@ Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
   for (size_t i = 0; i < rotations.size(); ++i) {
     angles[i] = ViewingAngleDegrees(rotations[i], target);
   }
-  Eigen::VectorXd b =
-      BlinkTextureWeights(eyelids_, request.expression_weights, std::clamp(request.blink, 0.0, 1.0));
+  Eigen::VectorXd b = BlinkTextureWeights(eyelids_, request.expression_weights,
+                                          std::clamp(request.blink, 0.0, 1.0));
   const double sum = b.sum();
   if (std::abs(sum) > 1e-12) b /= sum;  // negative totals flip to the intended signs
   if (request.texture == TextureMode::kSingleExpression) {

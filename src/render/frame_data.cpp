@@ -127,10 +127,9 @@ std::vector<double> ShownBox(const FrameData& d) {
 void WriteCsvRow(const FrameData& d, std::ostream& out) {
   const Pose& p = d.state.pose;
   out << d.frame << "," << Number(d.time) << "," << Number(p.yaw) << "," << Number(p.pitch) << ","
-      << Number(p.roll) << "," << Number(d.state.scale) << "," << Number(d.state.offset.x())
-      << "," << Number(d.state.offset.y()) << "," << Number(d.state.blink) << ","
-      << CsvString(d.speech) << ","
-      << CsvString(d.phoneme);
+      << Number(p.roll) << "," << Number(d.state.scale) << "," << Number(d.state.offset.x()) << ","
+      << Number(d.state.offset.y()) << "," << Number(d.state.blink) << "," << CsvString(d.speech)
+      << "," << CsvString(d.phoneme);
   const std::vector<double> box = ShownBox(d);
   for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
   for (Eigen::Index e = 0; e < d.state.expression_weights.size(); ++e) {
@@ -163,9 +162,10 @@ void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std
     out << (e ? ", " : "") << JsonString(names[e]) << ": "
         << Number(d.state.expression_weights[static_cast<Eigen::Index>(e)]);
   }
-  out << "}, \"blink\": " << Number(d.state.blink) << ", \"scale\": " << Number(d.state.scale) << ", \"offset\": [" << Number(d.state.offset.x())
-      << ", " << Number(d.state.offset.y()) << "], \"speech\": " << JsonString(d.speech)
-      << ", \"phoneme\": " << JsonString(d.phoneme) << ", \"box\": ";
+  out << "}, \"blink\": " << Number(d.state.blink) << ", \"scale\": " << Number(d.state.scale)
+      << ", \"offset\": [" << Number(d.state.offset.x()) << ", " << Number(d.state.offset.y())
+      << "], \"speech\": " << JsonString(d.speech) << ", \"phoneme\": " << JsonString(d.phoneme)
+      << ", \"box\": ";
   const std::vector<double> box = ShownBox(d);
   if (box.empty()) {
     out << "null";

@@ -167,9 +167,9 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
 }  // namespace
 
 const std::vector<std::string>& ExpressionNames() {
-  static const std::vector<std::string> kNames = {
-      "neutral", "smiling", "angry",   "surprised", "mouth_a", "mouth_e",
-      "mouth_o", "mouth_u", "mouth_m", "mouth_f",   "mouth_l", "blink"};
+  static const std::vector<std::string> kNames = {"neutral", "smiling", "angry",   "surprised",
+                                                  "mouth_a", "mouth_e", "mouth_o", "mouth_u",
+                                                  "mouth_m", "mouth_f", "mouth_l", "blink"};
   return kNames;
 }
 

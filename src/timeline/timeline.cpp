@@ -22,12 +22,12 @@ constexpr char kFormat[] = "omokage-timeline/1";
 constexpr double kMaxSeconds = 24 * 3600;  // a day of video is already absurd
 constexpr int kMaxSide = 8192;
 
-const std::vector<std::string> kTopKeys = {"format", "actor",      "video",     "output",
-                                           "duration", "smooth",   "ease",      "background",
-                                           "keyframes", "speech",   "blink"};
+const std::vector<std::string> kTopKeys = {"format",    "actor",  "video", "output",
+                                           "duration",  "smooth", "ease",  "background",
+                                           "keyframes", "speech", "blink"};
 const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
-const std::vector<std::string> kKeyframeKeys = {"time",  "yaw",    "pitch",      "roll",
-                                                "expression", "ease", "scale", "offset",
+const std::vector<std::string> kKeyframeKeys = {"time",       "yaw",     "pitch", "roll",
+                                                "expression", "ease",    "scale", "offset",
                                                 "background", "texture", "blink"};
 
 /// `path` as written in `file`, made relative to the file's folder.
@@ -192,11 +192,13 @@ BlinkSettings ReadBlink(const YamlReader& r, const YAML::Node& node) {
     return b;
   }
   if (!node.IsMap()) {
-    r.Fail(node, "blink is `auto`, `off` or `{seed: N, per_minute: R}` (natural blinks "
-                 "with that seed and rate); keyframes set the lids with `blink: 0..1`");
+    r.Fail(node,
+           "blink is `auto`, `off` or `{seed: N, per_minute: R}` (natural blinks "
+           "with that seed and rate); keyframes set the lids with `blink: 0..1`");
   }
   r.CheckMap(node, "blink", {"seed", "per_minute"});
-  if (node["seed"]) b.seed = static_cast<std::uint64_t>(r.Integer(node["seed"], "blink seed", 0, 2147483647));
+  if (node["seed"])
+    b.seed = static_cast<std::uint64_t>(r.Integer(node["seed"], "blink seed", 0, 2147483647));
   if (node["per_minute"]) b.per_minute = r.Number(node["per_minute"], "blinks per_minute", 2, 40);
   return b;
 }

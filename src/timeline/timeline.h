@@ -49,9 +49,9 @@ struct Keyframe {
 /// The top-level `blink:` (docs/contract.md, "Timeline"): natural blinks added on top of
 /// what keyframes set, or none.
 struct BlinkSettings {
-  bool automatic = true;       ///< `auto` (the default) or a map; false for `off`
-  std::uint64_t seed = 0;      ///< another seed, other blink times
-  double per_minute = 17;      ///< the average rate
+  bool automatic = true;   ///< `auto` (the default) or a map; false for `off`
+  std::uint64_t seed = 0;  ///< another seed, other blink times
+  double per_minute = 17;  ///< the average rate
   FileLoc loc;
 };
 

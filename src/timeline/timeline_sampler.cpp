@@ -81,7 +81,8 @@ TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::stri
     return k.expression ? std::optional<Eigen::VectorXd>(WeightsOf(k)) : std::nullopt;
   });
   blink_ = BuildTrack<double>(timeline, false, [](const Keyframe& k) { return k.blink; });
-  if (timeline.blink.automatic) auto_blinks_.emplace(timeline.blink.seed, timeline.blink.per_minute);
+  if (timeline.blink.automatic)
+    auto_blinks_.emplace(timeline.blink.seed, timeline.blink.per_minute);
   for (const Keyframe& k : timeline.keyframes) {
     if (k.texture) texture_.emplace_back(k.time, TextureOf(k));
   }
@@ -169,9 +170,10 @@ FrameState TimelineSampler::At(double seconds) const {
 }
 
 std::ostream& operator<<(std::ostream& os, const FrameState& s) {
-  os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll << ", weights [" << s.expression_weights.transpose() << "], texture "
-     << s.texture_expression << ", scale " << s.scale << ", offset [" << s.offset.transpose()
-     << "], background [" << s.background.transpose() << "], blink " << s.blink << "}";
+  os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll
+     << ", weights [" << s.expression_weights.transpose() << "], texture " << s.texture_expression
+     << ", scale " << s.scale << ", offset [" << s.offset.transpose() << "], background ["
+     << s.background.transpose() << "], blink " << s.blink << "}";
   return os;
 }
 

@@ -27,10 +27,10 @@ const Actor& PhotoActor() {
       photos += " " + photo;
     }
     std::string err;
-    EXPECT_EQ(RunShell(std::string(OMOKAGE_BINARY) + " actor build" + photos + " -o " +
-                           (dir / "actor"),
-                       &err),
-              0)
+    EXPECT_EQ(
+        RunShell(std::string(OMOKAGE_BINARY) + " actor build" + photos + " -o " + (dir / "actor"),
+                 &err),
+        0)
         << err;
     return LoadActor(dir.path() / "actor" / "actor.yaml");
   }();
@@ -96,7 +96,8 @@ TEST(PhotoActorBlink, ABlinkClosesTheLidsFullyOverSkin) {
       EXPECT_GT((open.row(lower) - open.row(upper)).norm(), 3) << "yaw " << yaw;
       EXPECT_LT((shut.row(lower) - shut.row(upper)).norm(), 1) << "yaw " << yaw;
       EXPECT_NEAR((half.row(lower) - half.row(upper)).norm(),
-                  0.5 * (open.row(lower) - open.row(upper)).norm(), 1) << "yaw " << yaw;
+                  0.5 * (open.row(lower) - open.row(upper)).norm(), 1)
+          << "yaw " << yaw;
     }
     const cv::Mat eyes = OpenEyes(open, engine.actor().views[0].image.size());
     const MattedFace open_face = engine.RenderMatted(RequestAt(engine, yaw, 0));

@@ -23,8 +23,10 @@ double EyeRegionPsnr(const TruthComparison& c) {
       lo = lo.cwiseMin(c.truth.points.row(i).transpose());
       hi = hi.cwiseMax(c.truth.points.row(i).transpose());
     }
-    const cv::Point a(static_cast<int>(std::floor(lo.x() - 6)), static_cast<int>(std::floor(lo.y() - 6)));
-    const cv::Point b(static_cast<int>(std::ceil(hi.x() + 6)), static_cast<int>(std::ceil(hi.y() + 6)));
+    const cv::Point a(static_cast<int>(std::floor(lo.x() - 6)),
+                      static_cast<int>(std::floor(lo.y() - 6)));
+    const cv::Point b(static_cast<int>(std::ceil(hi.x() + 6)),
+                      static_cast<int>(std::ceil(hi.y() + 6)));
     mask(cv::Rect(a, b) & cv::Rect(cv::Point(0, 0), mask.size())).setTo(255);
   }
   cv::Mat diff;

@@ -96,10 +96,10 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
     const Eigen::MatrixX2d engine = frames.engine().Points(request);
     EXPECT_NEAR(std::stod(row[Column(header, "blink")]), state.blink, 1e-7);
     // The blink is drawn as the blink expression's share of the weights.
-    const Eigen::MatrixX2d truth = synthetic::HeadViewPoints(
-                                       state.pose, frames.engine().GeometryWeights(request), 512) *
-                                       request.scale +
-                                   request.offset.transpose().replicate(points, 1);
+    const Eigen::MatrixX2d truth =
+        synthetic::HeadViewPoints(state.pose, frames.engine().GeometryWeights(request), 512) *
+            request.scale +
+        request.offset.transpose().replicate(points, 1);
     for (int i = 0; i < points; ++i) {
       const std::string p = "p" + std::to_string(i);
       const double x = std::stod(row[Column(header, p + "_x")]);

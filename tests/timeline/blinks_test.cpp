@@ -16,8 +16,11 @@ namespace {
 const std::vector<std::string> kExpressions = {"neutral", "smiling"};
 
 Timeline Parse(const std::string& body) {
-  return ParseTimeline("format: omokage-timeline/1\nactor: builtin:synthetic\n"
-                       "video: {width: 64, height: 48, fps: 30}\n" + body, "t.yaml");
+  return ParseTimeline(
+      "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+      "video: {width: 64, height: 48, fps: 30}\n" +
+          body,
+      "t.yaml");
 }
 
 TEST(BlinksTest, AMinuteHoldsFifteenToTwentyBlinksOfNaturalLengthApartFromEachOther) {
@@ -31,7 +34,9 @@ TEST(BlinksTest, AMinuteHoldsFifteenToTwentyBlinksOfNaturalLengthApartFromEachOt
       EXPECT_LT(b.closing, b.opening) << "the lids fall faster than they rise";
       EXPECT_GE(b.end() - b.start, 0.08);
       EXPECT_LE(b.end() - b.start, 0.4);
-      if (i > 0) EXPECT_GE(b.start - blinks[i - 1].end(), kMinBlinkGap - 1e-9);
+      if (i > 0) {
+        EXPECT_GE(b.start - blinks[i - 1].end(), kMinBlinkGap - 1e-9);
+      }
     }
   }
 }
@@ -96,9 +101,10 @@ TEST(BlinksTest, KeyframesSetTheLidsAndNaturalBlinksKeepClearOfThem) {
 }
 
 TEST(BlinksTest, BadBlinkValuesAreRefusedWhereTheyAreWritten) {
-  for (const std::string& bad : {std::string("blink: sometimes\nkeyframes:\n  - {time: 0}\n"),
-                                 std::string("blink: {seed: 1, rate: 3}\nkeyframes:\n  - {time: 0}\n"),
-                                 std::string("keyframes:\n  - {time: 0, blink: 1.5}\n")}) {
+  for (const std::string& bad :
+       {std::string("blink: sometimes\nkeyframes:\n  - {time: 0}\n"),
+        std::string("blink: {seed: 1, rate: 3}\nkeyframes:\n  - {time: 0}\n"),
+        std::string("keyframes:\n  - {time: 0, blink: 1.5}\n")}) {
     try {
       Parse(bad);
       ADD_FAILURE() << "accepted:\n" << bad;
