@@ -119,7 +119,8 @@ int RunSheet(const std::string& path) {
                  {{20, 0, 10}, {{"mouth_a", 1}}, "A, roll 10"},
                  {{0, 0, 0}, {{"mouth_o", 1}}, "O"},
                  {{-45, 0, 0}, {}, "yaw -45"},
-                 {{0, 0, 0}, {{"mouth_f", 1}}, "F"}};
+                 {{0, 0, 0}, {{"mouth_f", 1}}, "F"},
+                 {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"}};
   int col = 0;
   for (const auto& t : kTruths) {
     if (col >= columns) break;

@@ -17,8 +17,9 @@ Eyelids EyelidsOf(const Actor& actor) {
   };
   if (actor.point_count >= 68 && stable(36) && stable(45)) {
     // iBUG 68: upper lids 37, 38 and 43, 44 over lower lids 41, 40 and 47, 46. Closed
-    // onto the points below them, the triangles inside an eye have no area (they are
-    // cut between points above each other) and the lids' skin covers it.
+    // onto the points below them, the triangles inside an eye have no area (the meshes
+    // `actor build` makes cut each eye between points above each other) and the lids'
+    // skin covers it.
     lids.lid_pairs = {{37, 41}, {38, 40}, {43, 47}, {44, 46}};
   }
   return lids;
@@ -71,7 +72,8 @@ double ChainY(const Eigen::MatrixX2d& p, const std::array<int, N>& chain, double
   return p(chain[N - 1], 1);
 }
 
-// Blends `a` and `b` (the pixels above and below y = row + f) into `px`, darkened.
+// Sets `px` to column x of `image` at height source_y (linear between rows), darkened
+// by `shade`.
 void SetPixel(const cv::Mat& image, double source_y, int x, double shade, cv::Vec3b& px) {
   const int ys = std::clamp(static_cast<int>(std::floor(source_y)), 0, image.rows - 2);
   const double f = std::clamp(source_y - ys, 0.0, 1.0);

@@ -32,7 +32,8 @@ class TimelineSampler {
   /// Binds `timeline` to an actor's `expressions` (names, in the actor's order). Unknown
   /// expression or texture names are InputErrors at their file:line:col listing the
   /// known ones. Channels no keyframe sets: angles 0, the first expression at 1, blended
-  /// texture, scale 1, offset 0, a dark grey background.
+  /// texture, scale 1, offset 0, a dark grey background, open eyes (natural blinks
+  /// unless the timeline says `blink: off`).
   TimelineSampler(const Timeline& timeline, std::vector<std::string> expressions);
 
   const Timeline& timeline() const { return timeline_; }
