@@ -19,15 +19,16 @@
 namespace omokage {
 namespace {
 
-// Measured at 512 px (see the printed table): worst person PSNR 19.7 dB and worst IoU
-// 0.952, at pitch -20 and yaw -30 where the photos turned 30 degrees put their own
+// Measured at 512 px (see the printed table): worst person PSNR 20.3 dB and worst IoU
+// 0.964, at pitch -20 and yaw -30 where the photos turned 30 degrees put their own
 // background's colour on the shoulders they see outside their frame; at pitch 0 and +20
-// the worst are 21.1 dB and 0.952. Face median 31.9 dB. Before the shoulders' outline,
-// the ears' joins and the photos tipped forward and back: 16.8, 0.926; 20.1, 0.941; 30.5.
-constexpr double kWorstPersonPsnrFloor = 19.4;
-constexpr double kLevelPersonPsnrFloor = 20.8;  // pitch 0 and +20
-constexpr double kWorstIouFloor = 0.95;
-constexpr double kLevelIouFloor = 0.95;  // pitch 0 and +20
+// the worst are 21.9 dB and 0.965. Face median 31.9 dB. With the 3-pixel seam: 19.7,
+// 0.952; 21.1, 0.952. Before the shoulders' outline, the ears' joins and the photos
+// tipped forward and back: 16.8, 0.926; 20.1, 0.941; 30.5.
+constexpr double kWorstPersonPsnrFloor = 20.0;
+constexpr double kLevelPersonPsnrFloor = 21.6;  // pitch 0 and +20
+constexpr double kWorstIouFloor = 0.96;
+constexpr double kLevelIouFloor = 0.96;  // pitch 0 and +20
 constexpr double kMedianFacePsnrFloor = 31.5;
 
 struct Case {
