@@ -14,12 +14,14 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/render_options.h"
 #include "actor/file_io.h"
 #include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/subtitles.h"
 #include "render/turned_away.h"
+#include "timeline/sweep.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
 #include "util/interrupt.h"
@@ -34,7 +36,9 @@ namespace {
 const char kUsage[] =
     "usage: omokage render TIMELINE.yaml [-o OUT] [--frames A:B] [--threads N]\n"
     "                      [--crf N] [--preset P] [--data FILE [--truth]]\n"
-    "                      [--subtitles FILE] [--quiet]\n\n"
+    "                      [--subtitles FILE] [--quiet]\n"
+    "       omokage render SWEEP.yaml [-o DIR/%03d.mp4] [--data DIR/%03d.jsonl]\n"
+    "                      [--manifest FILE] [--jobs N] [--variation K] [--manifest-only]\n\n"
     "Renders a timeline to a video, or to one picture per frame. The output's name says what:\n"
     "  OUT.mp4        H.264, yuv420p, faststart; the voice as AAC, the lines as subtitles\n"
     "  OUT.mov        ProRes 4444 with alpha (the person's matte); the voice as AAC\n"
@@ -61,6 +65,19 @@ const char kUsage[] =
     "  --subtitles FILE  the speech lines as subtitles, in the video's time (FILE.srt: SubRip,\n"
     "                 FILE.vtt: WebVTT)\n"
     "  --quiet        no progress on stderr\n"
+    "A timeline with a `sweep:` section describes many videos (docs/sweeps.md): each\n"
+    "variation is written to its own video and data file, numbered, and a manifest lists\n"
+    "what each got:\n"
+    "  -o PATTERN     the videos (default: the sweep's `output:`, else a folder named as\n"
+    "                 the timeline beside it, %03d.mp4)\n"
+    "  --data PATTERN their data files (default: the sweep's `data:`, else the videos'\n"
+    "                 names as .jsonl)\n"
+    "  --manifest FILE  one row per variation, .jsonl or .csv (default: the sweep's\n"
+    "                 `manifest:`, else manifest.jsonl beside the videos)\n"
+    "  --jobs N       variations rendered at once, 1..8 (default 1)\n"
+    "  --variation K  only variation K (0-based), without the manifest: one piece of a\n"
+    "                 sweep spread over machines (tools/render-parallel.sh)\n"
+    "  --manifest-only  the manifest alone, nothing rendered\n"
     "Ctrl-C stops the render and leaves no output (exit status 130).\n";
 
 int ParseFrameNumber(const std::string& text, const std::string& spec) {
@@ -103,19 +120,6 @@ std::pair<int, int> FrameRange(const FrameSpec& spec, int count) {
   return {a, b};
 }
 
-// The kind of output comes from its name; a device or pipe gets MP4, and a link goes by
-// its target's name.
-OutputKind KindOfOutput(const std::string& path) {
-  if (const auto kind = OutputKindOfName(path)) return *kind;
-  if (IsSpecialFile(path)) return OutputKind::kMp4;
-  if (const auto kind = OutputKindOfName(RenameTarget(path))) {
-    if (*kind != OutputKind::kPngFrames) return *kind;
-  }
-  throw InputError(FileLoc{path},
-                   std::string("render cannot write this kind of output; give a name for ") +
-                       kOutputNames);
-}
-
 // Nothing is written when the output could not be: refused before the work.
 void CheckOutput(const std::string& path, OutputKind kind) {
   if (kind != OutputKind::kPngFrames) return CheckOutputPath(path);
@@ -132,38 +136,6 @@ void WarnAboutOutput(const Timeline& t, OutputKind kind) {
     Warn(t.file + ": an MP4 has no alpha, so `background: none` shows black; render a .mov, "
                   ".webm or frames/%05d.png for a transparent background");
   }
-}
-
-// A rough upper estimate of a render's memory, in bytes: libx264 keeps some 50 frames
-// (its lookahead, references, B-frames and frame threads) of about 6 bytes per pixel (the
-// planes, their half-pixel copies and the lookahead's quarter-size ones), and every
-// synthesis thread has two BGR frames in flight, the pool a few more.
-double EstimatedRenderBytes(const EncoderSettings& e, int synthesis_threads) {
-  const double pixels = double(e.width) * e.height;
-  const double x264_frames = 50;
-  const double our_frames = kFramesInFlightPerThread * synthesis_threads + 4;
-  return pixels * (6 * x264_frames + 3 * our_frames);
-}
-
-double PhysicalMemoryBytes() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? double(pages) * double(page) : 0;
-}
-
-// Refused before anything is loaded: otherwise libx264 runs out of memory midway.
-void CheckMemoryFits(const RenderJob& job, const std::string& timeline_file) {
-  const int threads =
-      job.threads > 0 ? job.threads : std::max(1, int(std::thread::hardware_concurrency()));
-  const double needed = EstimatedRenderBytes(job.encoder, threads);
-  const double have = PhysicalMemoryBytes();
-  if (have <= 0 || needed <= have) return;
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "a %dx%d video with %d synthesis threads needs about %.1f GB of memory to "
-                "render, more than this machine's %.1f GB; make it smaller or give fewer "
-                "--threads",
-                job.encoder.width, job.encoder.height, threads, needed / 1e9, have / 1e9);
-  throw InputError(FileLoc{timeline_file}, text);
 }
 
 // A file written beside the video (--data, --subtitles): its kind by its name, never the
@@ -190,43 +162,33 @@ void CheckTruth(const std::optional<std::string>& data, bool truth, const Timeli
   }
 }
 
+// The options of a sweep mean nothing for one timeline.
+void CheckNoSweepOptions(const ParsedArgs& args) {
+  for (const char* option : {"jobs", "variation", "manifest"}) {
+    if (args.Get(option)) {
+      throw InputError(std::string("--") + option + " is for a sweep (a timeline with a `sweep:` "
+                       "section, docs/sweeps.md); this timeline has none");
+    }
+  }
+  if (args.Has("manifest-only")) {
+    throw InputError("--manifest-only is for a sweep (a timeline with a `sweep:` section); "
+                     "this timeline has none");
+  }
+}
+
 std::string DefaultOutput(const Timeline& t) {
   if (!t.output.empty()) return t.output;
   return std::filesystem::path(t.file).replace_extension(".mp4").string();
-}
-
-EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
-  EncoderSettings e;
-  e.width = t.video.width;
-  e.height = t.video.height;
-  e.fps = t.video.fps;
-  e.crf = t.video.crf;
-  e.preset = t.video.preset;
-  if (auto crf = args.GetInt("crf")) {
-    if (*crf < 0 || *crf > 51) throw InputError("--crf wants 0..51 (lower is better), got " +
-                                                std::to_string(*crf));
-    e.crf = *crf;
-  }
-  if (auto preset = args.Get("preset")) {
-    const auto& presets = X264Presets();
-    if (std::find(presets.begin(), presets.end(), *preset) == presets.end()) {
-      const std::string guess = DidYouMean(*preset, presets);
-      throw InputError("--preset: unknown libx264 preset '" + *preset + "'" +
-                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                       " (ultrafast, superfast, veryfast, faster, fast, medium, slow, slower, "
-                       "veryslow, placebo)");
-    }
-    e.preset = *preset;
-  }
-  return e;
 }
 
 }  // namespace
 
 int RunRender(const Args& argv) {
   const ParsedArgs args =
-      ParseArgs("render", argv, {"output", "frames", "threads", "crf", "preset", "data", "subtitles"},
-                {"quiet", "help", "truth"});
+      ParseArgs("render", argv,
+                {"output", "frames", "threads", "crf", "preset", "data", "subtitles", "jobs",
+                 "variation", "manifest"},
+                {"quiet", "help", "truth", "manifest-only"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -234,6 +196,8 @@ int RunRender(const Args& argv) {
   if (args.positional.size() != 1) {
     throw InputError("render wants one TIMELINE.yaml (see 'omokage render --help')");
   }
+  if (IsSweepText(ReadWholeFile(args.positional[0]))) return RunRenderSweep(args);
+  CheckNoSweepOptions(args);
   InstallInterruptHandlers();
   const Timeline timeline = LoadTimeline(args.positional[0]);
   RenderJob job;

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "render/subtitles.h"
+#include "render/text_fields.h"
 #include "synthetic/head_render.h"
 #include "synthetic/synthetic_actor.h"
 #include "util/error.h"
@@ -26,29 +27,6 @@ std::string Number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", value == 0 ? 0.0 : value);  // no "-0"
   return text;
-}
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-
-std::string CsvString(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 // The line heard at `t` and its phoneme.

@@ -11,7 +11,7 @@
 namespace omokage {
 namespace {
 
-const Actor& ActorOf(const Timeline& t, std::unique_ptr<Actor>& loaded) {
+const Actor& ActorOf(const Timeline& t, std::unique_ptr<const Actor>& loaded) {
   if (t.actor == "builtin:synthetic") return BuiltinSyntheticActor();
   if (t.actor.rfind("builtin:", 0) == 0) {
     throw InputError(t.actor_loc, "unknown built-in actor '" + t.actor +
@@ -22,7 +22,7 @@ const Actor& ActorOf(const Timeline& t, std::unique_ptr<Actor>& loaded) {
     throw InputError(t.actor_loc, "actor manifest " + t.actor +
                                       " does not exist; the path is relative to the timeline");
   }
-  loaded = std::make_unique<Actor>(LoadActor(ActorManifestPath(t.actor)));
+  loaded = std::make_unique<const Actor>(LoadActor(ActorManifestPath(t.actor)));
   return *loaded;
 }
 
@@ -50,9 +50,30 @@ std::vector<std::pair<std::string, double>> Named(const Eigen::VectorXd& weights
 
 }  // namespace
 
+std::shared_ptr<const FaceEngine> LoadEngine(const Timeline& timeline) {
+  // The engine refers to its actor, so the two live together.
+  struct Loaded {
+    std::unique_ptr<const Actor> actor;  // null for built-in actors
+    std::unique_ptr<const FaceEngine> engine;
+  };
+  auto loaded = std::make_shared<Loaded>();
+  loaded->engine = std::make_unique<const FaceEngine>(ActorOf(timeline, loaded->actor));
+  return std::shared_ptr<const FaceEngine>(loaded, loaded->engine.get());
+}
+
+std::shared_ptr<const FaceEngine> EngineCache::For(const Timeline& timeline) {
+  std::lock_guard lock(mutex_);
+  std::shared_ptr<const FaceEngine>& engine = engines_[timeline.actor];
+  if (!engine) engine = LoadEngine(timeline);
+  return engine;
+}
+
 FrameRenderer::FrameRenderer(const Timeline& timeline)
+    : FrameRenderer(timeline, LoadEngine(timeline)) {}
+
+FrameRenderer::FrameRenderer(const Timeline& timeline, std::shared_ptr<const FaceEngine> engine)
     : timeline_(timeline),
-      engine_(std::make_unique<FaceEngine>(ActorOf(timeline, loaded_actor_))),
+      engine_(std::move(engine)),
       sampler_(timeline, engine_->actor().expressions),
       background_image_(LoadBackground(timeline)),
       framing_(VideoCallFraming(*engine_, cv::Size(timeline.video.width, timeline.video.height))) {

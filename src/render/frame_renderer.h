@@ -3,6 +3,7 @@
 #pragma once
 
 #include <list>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
@@ -17,12 +18,30 @@
 
 namespace omokage {
 
+/// The engine of the actor `timeline` names, loaded (InputError at the timeline's
+/// `actor:` when it cannot be).
+std::shared_ptr<const FaceEngine> LoadEngine(const Timeline& timeline);
+
+/// The engines of the actors a run's timelines name, each loaded once: a sweep's
+/// variations share them instead of loading the actor again for every video.
+/// Thread-safe.
+class EngineCache {
+ public:
+  std::shared_ptr<const FaceEngine> For(const Timeline& timeline);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const FaceEngine>> engines_;  // by actor
+};
+
 class FrameRenderer {
  public:
   /// Loads what `timeline` names (actor, background image, speech) and checks it against
   /// the actor. InputError at the timeline's file:line:col on anything unusable.
   /// `timeline` must outlive this.
   explicit FrameRenderer(const Timeline& timeline);
+  /// The same with the actor's engine already loaded (LoadEngine, EngineCache).
+  FrameRenderer(const Timeline& timeline, std::shared_ptr<const FaceEngine> engine);
 
   const Timeline& timeline() const { return timeline_; }
   const TimelineSampler& sampler() const { return sampler_; }
@@ -49,8 +68,7 @@ class FrameRenderer {
 
  private:
   const Timeline& timeline_;
-  std::unique_ptr<Actor> loaded_actor_;  // null for built-in actors
-  std::unique_ptr<FaceEngine> engine_;
+  std::shared_ptr<const FaceEngine> engine_;
   TimelineSampler sampler_;
   cv::Mat background_image_;  // canvas sized, or empty
   Framing framing_;           // where scale 1, offset 0 puts the actor

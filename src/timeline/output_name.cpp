@@ -24,9 +24,13 @@ bool HasFrameNumber(const std::string& name) {
 }  // namespace
 
 std::optional<FramePattern> ParseFramePattern(const std::string& path) {
+  if (LowerExtension(fs::path(path).filename().string()) != ".png") return std::nullopt;
+  return ParseNumberedName(path);
+}
+
+std::optional<FramePattern> ParseNumberedName(const std::string& path) {
   const fs::path p(path);
   const std::string name = p.filename().string();
-  if (LowerExtension(name) != ".png") return std::nullopt;
   // A '%' in a folder's name would be a folder per frame: not a sequence we write.
   if (p.parent_path().string().find('%') != std::string::npos) return std::nullopt;
   FramePattern pattern;

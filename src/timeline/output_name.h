@@ -41,5 +41,7 @@ struct FramePattern {
 /// The pattern of a kPngFrames name: one %d, %Nd or %0Nd (N up to 9) in the file's name;
 /// `%%` is a literal '%'. nullopt for any other name.
 std::optional<FramePattern> ParseFramePattern(const std::string& path);
+/// The same for a name of any extension (a sweep's numbered videos and data files).
+std::optional<FramePattern> ParseNumberedName(const std::string& path);
 
 }  // namespace omokage

@@ -257,11 +257,23 @@ std::ostream& operator<<(std::ostream& os, const VideoSettings& v) {
 }
 
 Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
+  return ParseTimelineYaml(ParseTimelineText(yaml_text, file), file);
+}
+
+YAML::Node ParseTimelineText(const std::string& yaml_text, const std::string& file) {
+  return ParseYaml(yaml_text, file);
+}
+
+Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file) {
   const YamlReader r(file);
-  const YAML::Node root = ParseYaml(yaml_text, file);
   if (!root.IsMap()) {
     throw InputError(r.Loc(root), "a timeline must be a YAML map starting with `format: " +
                                       std::string(kFormat) + "`");
+  }
+  // A sweep's variations come through timeline/sweep.h, which takes the section away.
+  if (root["sweep"]) {
+    r.Fail(root["sweep"], "this timeline is a sweep (many videos); `omokage render` renders its "
+                          "variations, `omokage render FILE --variation K` one of them");
   }
   r.CheckMap(root, "the timeline", kTopKeys);
   if (!root["format"]) {

@@ -11,6 +11,10 @@
 #include "timeline/easing.h"
 #include "util/error.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace omokage {
 
 /// The `video:` settings. Encoding options are libx264's.
@@ -79,5 +83,9 @@ const std::vector<std::string>& X264Presets();
 Timeline LoadTimeline(const std::string& path);
 /// The same from YAML text; `file` names it in messages and anchors relative paths.
 Timeline ParseTimeline(const std::string& yaml_text, const std::string& file);
+/// The two halves of ParseTimeline: the YAML text read (syntax, keys given twice), and
+/// its tree read as a timeline (a sweep changes the tree in between, timeline/sweep.h).
+YAML::Node ParseTimelineText(const std::string& yaml_text, const std::string& file);
+Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file);
 
 }  // namespace omokage

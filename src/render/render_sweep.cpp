@@ -1,0 +1,108 @@
+#include "render/render_sweep.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "render/frame_data.h"
+#include "render/progress.h"
+#include "render/turned_away.h"
+#include "util/interrupt.h"
+
+namespace omokage {
+namespace {
+
+std::string Named(const SweepItem& item) {
+  return item.variation->timeline.file + ", variation " + std::to_string(item.variation->index);
+}
+
+// Renders one variation's video and data file; the status of RenderVideo.
+int RenderItem(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
+  const Timeline& timeline = item.variation->timeline;
+  const FrameRenderer frames(timeline, engines.For(timeline));
+  RenderJob job = item.job;
+  job.first_frame = 0;
+  job.end_frame = VideoLengthOf(frames).FrameCount();
+  job.quiet = true;  // the sweep's progress counts variations, not frames
+  for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
+    Warn(Named(item) + ": " + warning);
+  }
+  const int status = RenderVideo(frames, job);
+  if (status == 0) WriteFrameData(frames, job.first_frame, job.end_frame, item.data, run.truth);
+  return status;
+}
+
+/// Variations done, on stderr: in place on a terminal, a line each otherwise.
+class SweepProgress {
+ public:
+  SweepProgress(bool quiet, int total) : style_(Progress::StyleForStderr(quiet)), total_(total) {}
+  void Done(const SweepItem& item) {
+    if (style_ == Progress::Style::kNone) return;
+    std::lock_guard lock(mutex_);
+    ++done_;
+    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    const char* end = style_ == Progress::Style::kBar ? "\033[K\r" : "\n";
+    std::fprintf(stderr, "render: %d/%d variations, %.1f s (%s)%s", done_, total_, seconds,
+                 item.job.output.c_str(), end);
+    if (done_ == total_ && style_ == Progress::Style::kBar) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Progress::Style style_;
+  int total_, done_ = 0;
+  Clock::time_point start_ = Clock::now();
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+void CheckSweepItems(const std::vector<SweepItem>& items, EngineCache& engines) {
+  for (const SweepItem& item : items) {
+    const Timeline& timeline = item.variation->timeline;
+    const TimelineSampler sampler(timeline, engines.For(timeline)->actor().expressions);
+  }
+}
+
+int RenderSweep(const std::vector<SweepItem>& items, const SweepRun& run, EngineCache& engines) {
+  // Signals are noticed between variations and frames; outputs in progress are removed.
+  const InterruptPolling polling;
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::atomic<int> status{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  SweepProgress progress(run.quiet, static_cast<int>(items.size()));
+  const auto work = [&] {
+    try {
+      for (size_t i = next++; i < items.size() && !stop; i = next++) {
+        if (InterruptSignal() != 0) break;
+        const int s = RenderItem(items[i], run, engines);
+        if (s != 0) {
+          status = s;
+          stop = true;
+          break;
+        }
+        progress.Done(items[i]);
+      }
+    } catch (...) {
+      std::lock_guard lock(error_mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int j = 1; j < run.jobs; ++j) workers.emplace_back(work);
+  work();
+  for (auto& t : workers) t.join();
+  if (error) std::rethrow_exception(error);
+  if (status != 0) return status;
+  if (const int signal = InterruptSignal(); signal != 0) return 128 + signal;
+  return 0;
+}
+
+}  // namespace omokage
