@@ -28,7 +28,10 @@ constexpr const char* kUsage =
     "Validates an actor manifest (format: omokage-actor/1) with every photo and .pts file it\n"
     "names, or a timeline (format: omokage-timeline/1) with its actor and speech. A folder\n"
     "is an actor folder: its actor.yaml is checked. Prints one 'ok: ...' line per file and\n"
-    "exits 0, or prints the first error and exits 2.\n"
+    "exits 0, or prints the first error and exits 2. A timeline's line gives its length:\n"
+    "  ok: timeline t.yaml, 90 frames at 30 fps (3 s)\n"
+    "a sweep's (a timeline with a `sweep:` section) its variations, every one checked:\n"
+    "  ok: sweep s.yaml, 100 variations, 9000 frames in all at 30 fps\n"
     "\n"
     "For an actor, the 'ok' line is followed by one line per photo: its file, expression\n"
     "and the direction it was taken from, as the photos' points show it:\n"
@@ -101,10 +104,15 @@ void PrintViewDirections(const Actor& actor, const FaceGeometry& geometry) {
 void CheckFile(const std::string& given) {
   const std::string path = ActorManifestPath(given);
   if (FormatOf(path) == kTimelineFormat) {
-    for (const std::string& warning : CheckTimelineFile(path)) {
-      Warn(path + ": " + warning);
+    const TimelineCheck check = CheckTimelineFile(path);
+    for (const std::string& warning : check.warnings) Warn(path + ": " + warning);
+    if (check.variations > 0) {
+      std::printf("ok: sweep %s, %d variations, %d frames in all at %g fps\n", path.c_str(),
+                  check.variations, check.frames, check.fps);
+    } else {
+      std::printf("ok: timeline %s, %d frames at %g fps (%g s)\n", path.c_str(), check.frames,
+                  check.fps, check.frames / check.fps);
     }
-    std::printf("ok: timeline %s\n", path.c_str());
     return;
   }
   const Actor actor = LoadActor(path);

@@ -10,6 +10,7 @@ namespace omokage {
 using Args = std::vector<std::string>;
 
 int RunRender(const Args& args);       // cmd_render.cpp
+int RunJoin(const Args& args);         // cmd_join.cpp
 int RunStill(const Args& args);        // cmd_still.cpp
 int RunFrame(const Args& args);        // cmd_frame.cpp
 int RunPoints(const Args& args);       // cmd_points.cpp

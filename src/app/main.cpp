@@ -23,6 +23,8 @@ struct Command {
 const Command kCommands[] = {
     {"render", "TIMELINE.yaml [-o OUT.mp4] [--frames A:B]", "render a timeline to an MP4 video",
      RunRender},
+    {"join", "PIECE.mp4... -o OUT.mp4", "the pieces of one render, joined without re-encoding",
+     RunJoin},
     {"still", "TIMELINE.yaml --time SEC -o OUT.png", "the frame 'render' makes at a time",
      RunStill},
     {"frame", "ACTOR.yaml|DIR POSE [EXPR] -o OUT.png", "one synthesized image", RunFrame},

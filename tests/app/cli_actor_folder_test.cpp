@@ -64,7 +64,7 @@ TEST(CliActorFolder, TimelineActorMayBeAFolder) {
   WriteText(dir.File("t.yaml"), header + "actor: actor\n");
   const auto run = RunOmokage({"check", dir.File("t.yaml")}, dir);
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + "\n");
+  EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + ", 5 frames at 5 fps (1 s)\n");
   std::filesystem::create_directory(dir.File("empty"));
   WriteText(dir.File("e.yaml"), header + "actor: empty\n");
   ExpectOneLineError(RunOmokage({"check", dir.File("e.yaml")}, dir),

@@ -263,7 +263,7 @@ TEST(CliCheck, FramesThatShowNoFaceAreAWarning) {
             "  - {time: 2, yaw: 30}\n");
   const auto run = RunOmokage({"check", dir.File("t.yaml")}, dir);
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + "\n");
+  EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + ", 20 frames at 10 fps (2 s)\n");
   EXPECT_NE(
       run.err.find("omokage: warning: " + dir.File("t.yaml") + ": frames 2-8 (0.200-0.800 s)"),
       std::string::npos)
