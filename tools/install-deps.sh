@@ -17,6 +17,7 @@ packages=(
   libespeak-ng-dev espeak-ng-data       # speech synthesis with phoneme events
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang libclang-rt-14-dev              # fuzzing: libFuzzer (tools/fuzz.sh)
+  parallel                              # GNU parallel: renders over several machines (tools/render-parallel.sh)
 )
 
 missing=()

@@ -16,13 +16,13 @@ set -euo pipefail
 omokage=${OMOKAGE:-omokage}
 read -r -a render_options <<< "${OMOKAGE_RENDER_OPTIONS:-}"
 timeline=$1
-task=${SLURM_ARRAY_TASK_ID:?run as a job array: sbatch --array=0-N ...}
+task=${SLURM_ARRAY_TASK_ID:?run as a job array: sbatch --array=0-N}
 summary=$("$omokage" check "$timeline")
 if [[ "$summary" =~ ^ok:\ sweep ]]; then
   exec "$omokage" render "$timeline" --variation "$task" --quiet "${render_options[@]}"
 fi
-output=${2:?give the joined video's name: TIMELINE.yaml OUT.mp4}
-pieces=${SLURM_ARRAY_TASK_COUNT:?the array's size (sbatch --array sets it)}
+output=${2:?give the joined video: TIMELINE.yaml OUT.mp4}
+pieces=${SLURM_ARRAY_TASK_COUNT:?the size of the array (sbatch --array sets it)}
 [[ "$summary" =~ ,\ ([0-9]+)\ frames\ at ]] || { echo "slurm-render.sbatch: cannot read '$summary'" >&2; exit 1; }
 frames=${BASH_REMATCH[1]}
 mkdir -p "$output.pieces"

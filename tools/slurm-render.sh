@@ -17,7 +17,7 @@ if [[ "$summary" =~ ^ok:\ sweep\ .*,\ ([0-9]+)\ variations, ]]; then
   "$omokage" render "$timeline" --manifest-only "${render_options[@]}"
   exec sbatch --array=0-$((BASH_REMATCH[1] - 1)) "$@" "$here/slurm-render.sbatch" "$timeline"
 fi
-output=${1:?give the joined video's name: TIMELINE.yaml OUT.mp4 [PIECES]}
+output=${1:?give the joined video: TIMELINE.yaml OUT.mp4 [PIECES]}
 shift
 pieces=8
 if [[ "${1:-}" =~ ^[1-9][0-9]*$ ]]; then

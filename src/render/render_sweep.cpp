@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -19,15 +20,29 @@ std::string Named(const SweepItem& item) {
   return item.variation->timeline.file + ", variation " + std::to_string(item.variation->index);
 }
 
+// Speaking a variation's lines sends stderr aside for a moment (speech/espeak_voice.h):
+// messages of the other variations wait for it.
+std::mutex& ConsoleMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::unique_ptr<FrameRenderer> Bound(const Timeline& timeline, EngineCache& engines) {
+  std::shared_ptr<const FaceEngine> engine = engines.For(timeline);
+  std::lock_guard lock(ConsoleMutex());
+  return std::make_unique<FrameRenderer>(timeline, std::move(engine));
+}
+
 // Renders one variation's video and data file; the status of RenderVideo.
 int RenderItem(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
-  const Timeline& timeline = item.variation->timeline;
-  const FrameRenderer frames(timeline, engines.For(timeline));
+  const std::unique_ptr<FrameRenderer> bound = Bound(item.variation->timeline, engines);
+  const FrameRenderer& frames = *bound;
   RenderJob job = item.job;
   job.first_frame = 0;
   job.end_frame = VideoLengthOf(frames).FrameCount();
   job.quiet = true;  // the sweep's progress counts variations, not frames
   for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
+    std::lock_guard lock(ConsoleMutex());
     Warn(Named(item) + ": " + warning);
   }
   const int status = RenderVideo(frames, job);
@@ -41,7 +56,7 @@ class SweepProgress {
   SweepProgress(bool quiet, int total) : style_(Progress::StyleForStderr(quiet)), total_(total) {}
   void Done(const SweepItem& item) {
     if (style_ == Progress::Style::kNone) return;
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(ConsoleMutex());
     ++done_;
     const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     const char* end = style_ == Progress::Style::kBar ? "\033[K\r" : "\n";
@@ -56,7 +71,6 @@ class SweepProgress {
   Progress::Style style_;
   int total_, done_ = 0;
   Clock::time_point start_ = Clock::now();
-  std::mutex mutex_;
 };
 
 }  // namespace

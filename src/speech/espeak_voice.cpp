@@ -1,9 +1,13 @@
 #include "speech/espeak_voice.h"
 
 #include <espeak-ng/speak_lib.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -132,24 +136,140 @@ std::vector<std::string> EspeakVoiceNames() {
   return names;
 }
 
+// espeak-ng's wave generator keeps state from one line to the next (its pitch flutter's
+// phase and its gain control are statics no call resets), so a line came out a few
+// samples different after other lines. Each line is spoken by a child process forked
+// for it, whose espeak-ng has spoken nothing yet: a line sounds the same in any run and
+// after any other lines (a sweep's variations, rendered in any order or apart; see
+// docs/sweeps.md). This process itself never speaks, so its children all start alike.
+namespace {
+
+bool WriteAll(int fd, const void* data, size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// The child: speaks, sends the status, the samples and the phonemes, and ends.
+[[noreturn]] void SpeakInChild(int fd, const std::string& text, const std::string& voice,
+                               std::optional<int> rate, std::optional<int> pitch) {
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(signal, SIG_DFL);
+  EspeakUtterance utterance;
+  int status = espeak_SetVoiceByName(voice.c_str()) == EE_OK ? 0 : 1;
+  if (status == 0) {
+    // Set every time: a previous line's rate or pitch must not carry over.
+    espeak_SetParameter(espeakRATE, rate.value_or(espeakRATE_NORMAL), 0);
+    espeak_SetParameter(espeakPITCH, pitch.value_or(50), 0);
+    g_target = &utterance;
+    status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8,
+                          nullptr, nullptr) == EE_OK
+                 ? 0
+                 : 2;
+    espeak_Synchronize();
+    g_target = nullptr;
+  }
+  const uint64_t samples = utterance.samples.size(), phonemes = utterance.phonemes.size();
+  bool ok = WriteAll(fd, &status, sizeof status) && WriteAll(fd, &samples, sizeof samples) &&
+            WriteAll(fd, utterance.samples.data(), samples * sizeof(float)) &&
+            WriteAll(fd, &phonemes, sizeof phonemes);
+  for (const EspeakPhoneme& p : utterance.phonemes) {
+    const uint64_t length = p.name.size();
+    ok = ok && WriteAll(fd, &p.start, sizeof p.start) && WriteAll(fd, &length, sizeof length) &&
+         WriteAll(fd, p.name.data(), length);
+  }
+  ::_exit(ok ? 0 : 3);
+}
+
+/// Reads what SpeakInChild sent; false when the child stopped short.
+class ChildReader {
+ public:
+  explicit ChildReader(int fd) : fd_(fd) {}
+  bool Read(void* data, size_t size) {
+    char* p = static_cast<char*>(data);
+    while (size > 0) {
+      const ssize_t n = ::read(fd_, p, size);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      p += n;
+      size -= static_cast<size_t>(n);
+    }
+    return true;
+  }
+
+ private:
+  int fd_;
+};
+
+// At most a day of samples and a phoneme per millisecond of it: a child's numbers are
+// trusted only that far.
+constexpr uint64_t kMaxSamples = uint64_t(86400) * 48000;
+
+bool ReadUtterance(int fd, int& status, EspeakUtterance& utterance) {
+  ChildReader in(fd);
+  uint64_t samples = 0, phonemes = 0;
+  if (!in.Read(&status, sizeof status) || !in.Read(&samples, sizeof samples) ||
+      samples > kMaxSamples) {
+    return false;
+  }
+  utterance.samples.resize(samples);
+  if (!in.Read(utterance.samples.data(), samples * sizeof(float)) ||
+      !in.Read(&phonemes, sizeof phonemes) || phonemes > samples + 1000) {
+    return false;
+  }
+  for (uint64_t i = 0; i < phonemes; ++i) {
+    EspeakPhoneme p;
+    uint64_t length = 0;
+    if (!in.Read(&p.start, sizeof p.start) || !in.Read(&length, sizeof length) || length > 64) {
+      return false;
+    }
+    p.name.resize(length);
+    if (!in.Read(p.name.data(), length)) return false;
+    utterance.phonemes.push_back(std::move(p));
+  }
+  return true;
+}
+
+}  // namespace
+
 EspeakUtterance EspeakSpeak(const std::string& text, const std::string& voice,
                             std::optional<int> rate, std::optional<int> pitch) {
   std::lock_guard lock(EspeakMutex());
   EnsureInitialized();
   CapturedStderr chatter;
-  if (espeak_SetVoiceByName(voice.c_str()) != EE_OK) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw Failure("cannot start speaking: no pipe for espeak-ng");
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw Failure("cannot start speaking: no process for espeak-ng");
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    SpeakInChild(fds[1], text, voice, rate, pitch);
+  }
+  ::close(fds[1]);
+  EspeakUtterance utterance;
+  int status = 0;
+  const bool complete = ReadUtterance(fds[0], status, utterance);
+  ::close(fds[0]);
+  int wait_status = 0;
+  while (::waitpid(child, &wait_status, 0) < 0 && errno == EINTR) {
+  }
+  if (!complete || !WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
+    throw Failure("espeak-ng stopped while speaking with the voice '" + voice + "'" +
+                  chatter.FirstLine());
+  }
+  if (status == 1) {
     throw Failure("espeak-ng has no voice '" + voice + "'" + chatter.FirstLine());
   }
-  // Set every time: a previous line's rate or pitch must not carry over.
-  espeak_SetParameter(espeakRATE, rate.value_or(espeakRATE_NORMAL), 0);
-  espeak_SetParameter(espeakPITCH, pitch.value_or(50), 0);
-  EspeakUtterance utterance;
-  g_target = &utterance;
-  const espeak_ERROR status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
-                                           espeakCHARS_UTF8, nullptr, nullptr);
-  espeak_Synchronize();
-  g_target = nullptr;
-  if (status != EE_OK) {
+  if (status != 0) {
     throw Failure("espeak-ng could not speak with the voice '" + voice + "'" + chatter.FirstLine() +
                   "; try another voice");
   }
