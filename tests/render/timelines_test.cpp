@@ -6,6 +6,8 @@
 #include "render/check_timeline.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
+#include "actor/file_io.h"
+#include "timeline/sweep.h"
 #include "timeline/timeline.h"
 
 namespace omokage {
@@ -19,7 +21,9 @@ TEST(TimelinesTest, EveryShippedTimelineChecksAndRenders) {
     const std::string path = entry.path().string();
     SCOPED_TRACE(path);
     ASSERT_NO_THROW(CheckTimelineFile(path));
-    const Timeline t = LoadTimeline(path);
+    // A sweep's variations are timelines too (docs/sweeps.md): its first stands for it.
+    const bool sweep = IsSweepText(ReadWholeFile(path));
+    const Timeline t = sweep ? MakeVariation(LoadSweep(path), 0).timeline : LoadTimeline(path);
     const FrameRenderer frames(t);
     const VideoLength length = VideoLengthOf(frames);
     EXPECT_GE(length.seconds(), 5);
