@@ -2,6 +2,7 @@
 //                [--jobs N] [--variation K] [--manifest-only] ...: every variation of a
 // sweep (docs/sweeps.md) to its own video and data file, and a manifest of them all.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -197,6 +198,10 @@ int RunRenderSweep(const ParsedArgs& args) {
     run.truth = args.Has("truth");
     run.quiet = args.Has("quiet");
     status = RenderSweep(items, run, engines);
+    if (status != 0 && !run.quiet) {
+      std::fprintf(stderr, "\nomokage: interrupted; the variations finished are written, the "
+                           "one in progress and the manifest are not\n");
+    }
   }
   if (status == 0 && !one_variation) {
     if (!manifest_folder.empty()) MakeFolder(manifest_folder);
