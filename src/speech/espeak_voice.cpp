@@ -1,6 +1,7 @@
 #include "speech/espeak_voice.h"
 
 #include <espeak-ng/speak_lib.h>
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -88,6 +89,8 @@ int CollectSpeech(short* wave, int count, espeak_EVENT* events) {
   return 0;  // continue synthesis
 }
 
+void StartSpeechServer();  // below, with EspeakSpeak
+
 // Initializes espeak-ng once; the caller holds the mutex.
 void EnsureInitialized() {
   if (g_sample_rate > 0) return;
@@ -102,6 +105,7 @@ void EnsureInitialized() {
   }
   g_sample_rate = rate;
   espeak_SetSynthCallback(CollectSpeech);
+  StartSpeechServer();  // now, while this process is small (see EspeakSpeak)
 }
 
 }  // namespace
@@ -138,10 +142,12 @@ std::vector<std::string> EspeakVoiceNames() {
 
 // espeak-ng's wave generator keeps state from one line to the next (its pitch flutter's
 // phase and its gain control are statics no call resets), so a line came out a few
-// samples different after other lines. Each line is spoken by a child process forked
-// for it, whose espeak-ng has spoken nothing yet: a line sounds the same in any run and
-// after any other lines (a sweep's variations, rendered in any order or apart; see
-// docs/sweeps.md). This process itself never speaks, so its children all start alike.
+// samples different after other lines. Each line is spoken by a process of its own
+// whose espeak-ng has spoken nothing yet: a line sounds the same in any run and after
+// any other lines (a sweep's variations, rendered in any order or apart; see
+// docs/sweeps.md). Forking the program for every line would copy a large, busy
+// process (an actor loaded, other videos encoding), so a small server is forked once,
+// when espeak-ng starts (before anything else is loaded); it forks a child per line.
 namespace {
 
 bool WriteAll(int fd, const void* data, size_t size) {
@@ -156,80 +162,163 @@ bool WriteAll(int fd, const void* data, size_t size) {
   return true;
 }
 
-// The child: speaks, sends the status, the samples and the phonemes, and ends.
-[[noreturn]] void SpeakInChild(int fd, const std::string& text, const std::string& voice,
-                               std::optional<int> rate, std::optional<int> pitch) {
-  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(signal, SIG_DFL);
+bool ReadAll(int fd, void* data, size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// Texts within the speech's limits (speech_line.h): a peer's lengths are trusted only so far.
+constexpr uint64_t kMaxText = uint64_t(1) << 20;
+
+bool WriteText(int fd, const std::string& text) {
+  const uint64_t size = text.size();
+  return WriteAll(fd, &size, sizeof size) && WriteAll(fd, text.data(), size);
+}
+
+bool ReadText(int fd, std::string& text) {
+  uint64_t size = 0;
+  if (!ReadAll(fd, &size, sizeof size) || size > kMaxText) return false;
+  text.resize(size);
+  return ReadAll(fd, text.data(), size);
+}
+
+struct SpeechRequest {
+  std::string text, voice;
+  int32_t rate = -1, pitch = -1;  // -1: espeak-ng's default
+};
+
+bool WriteRequest(int fd, const SpeechRequest& r) {
+  return WriteText(fd, r.text) && WriteText(fd, r.voice) && WriteAll(fd, &r.rate, sizeof r.rate) &&
+         WriteAll(fd, &r.pitch, sizeof r.pitch);
+}
+
+bool ReadRequest(int fd, SpeechRequest& r) {
+  return ReadText(fd, r.text) && ReadText(fd, r.voice) && ReadAll(fd, &r.rate, sizeof r.rate) &&
+         ReadAll(fd, &r.pitch, sizeof r.pitch);
+}
+
+// Status of a spoken line.
+constexpr int32_t kSpoken = 0, kNoVoice = 1, kNotSpoken = 2;
+
+// A child of the server: speaks one line and writes [status][espeak-ng's first line of
+// complaint][samples][phonemes] to `fd`.
+[[noreturn]] void SpeakLine(int fd, const SpeechRequest& r) {
   EspeakUtterance utterance;
-  int status = espeak_SetVoiceByName(voice.c_str()) == EE_OK ? 0 : 1;
-  if (status == 0) {
+  CapturedStderr chatter;
+  int32_t status = espeak_SetVoiceByName(r.voice.c_str()) == EE_OK ? kSpoken : kNoVoice;
+  if (status == kSpoken) {
     // Set every time: a previous line's rate or pitch must not carry over.
-    espeak_SetParameter(espeakRATE, rate.value_or(espeakRATE_NORMAL), 0);
-    espeak_SetParameter(espeakPITCH, pitch.value_or(50), 0);
+    espeak_SetParameter(espeakRATE, r.rate >= 0 ? r.rate : espeakRATE_NORMAL, 0);
+    espeak_SetParameter(espeakPITCH, r.pitch >= 0 ? r.pitch : 50, 0);
     g_target = &utterance;
-    status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8,
-                          nullptr, nullptr) == EE_OK
-                 ? 0
-                 : 2;
+    if (espeak_Synth(r.text.c_str(), r.text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8,
+                     nullptr, nullptr) != EE_OK) {
+      status = kNotSpoken;
+    }
     espeak_Synchronize();
     g_target = nullptr;
   }
   const uint64_t samples = utterance.samples.size(), phonemes = utterance.phonemes.size();
-  bool ok = WriteAll(fd, &status, sizeof status) && WriteAll(fd, &samples, sizeof samples) &&
+  bool ok = WriteAll(fd, &status, sizeof status) && WriteText(fd, chatter.FirstLine()) &&
+            WriteAll(fd, &samples, sizeof samples) &&
             WriteAll(fd, utterance.samples.data(), samples * sizeof(float)) &&
             WriteAll(fd, &phonemes, sizeof phonemes);
   for (const EspeakPhoneme& p : utterance.phonemes) {
-    const uint64_t length = p.name.size();
-    ok = ok && WriteAll(fd, &p.start, sizeof p.start) && WriteAll(fd, &length, sizeof length) &&
-         WriteAll(fd, p.name.data(), length);
+    ok = ok && WriteAll(fd, &p.start, sizeof p.start) && WriteText(fd, p.name);
   }
   ::_exit(ok ? 0 : 3);
 }
 
-/// Reads what SpeakInChild sent; false when the child stopped short.
-class ChildReader {
- public:
-  explicit ChildReader(int fd) : fd_(fd) {}
-  bool Read(void* data, size_t size) {
-    char* p = static_cast<char*>(data);
-    while (size > 0) {
-      const ssize_t n = ::read(fd_, p, size);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return false;
-      p += n;
-      size -= static_cast<size_t>(n);
+// The server: a child per request, its answer passed on whole with a leading 1, or a
+// lone 0 when the child did not finish it.
+[[noreturn]] void ServeSpeech(int requests, int replies) {
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(signal, SIG_DFL);
+  SpeechRequest request;
+  while (ReadRequest(requests, request)) {
+    int fds[2];
+    if (::pipe(fds) != 0) ::_exit(4);
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::close(fds[0]);
+      SpeakLine(fds[1], request);
     }
-    return true;
+    ::close(fds[1]);
+    std::string answer;
+    char buffer[65536];
+    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;) {
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) break;
+      answer.append(buffer, static_cast<size_t>(n));
+    }
+    ::close(fds[0]);
+    int wait_status = 0;
+    while (child > 0 && ::waitpid(child, &wait_status, 0) < 0 && errno == EINTR) {
+    }
+    const uint8_t complete =
+        child > 0 && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0 ? 1 : 0;
+    const uint64_t size = complete ? answer.size() : 0;
+    if (!WriteAll(replies, &complete, 1) || !WriteAll(replies, &size, sizeof size) ||
+        !WriteAll(replies, answer.data(), size)) {
+      ::_exit(0);
+    }
   }
+  ::_exit(0);  // the program closed its end: it has ended
+}
 
- private:
-  int fd_;
-};
+// The program's ends of the server's pipes; -1 until started.
+int g_requests = -1, g_replies = -1;
 
-// At most a day of samples and a phoneme per millisecond of it: a child's numbers are
-// trusted only that far.
+// Forks the server; the caller holds the mutex and has initialized espeak-ng.
+void StartSpeechServer() {
+  int to_server[2], from_server[2];
+  if (::pipe(to_server) != 0) throw Failure("cannot start espeak-ng: no pipe");
+  if (::pipe(from_server) != 0) {
+    ::close(to_server[0]);
+    ::close(to_server[1]);
+    throw Failure("cannot start espeak-ng: no pipe");
+  }
+  std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t server = ::fork();
+  if (server < 0) throw Failure("cannot start espeak-ng: no process for it");
+  if (server == 0) {
+    ::close(to_server[1]);
+    ::close(from_server[0]);
+    ServeSpeech(to_server[0], from_server[1]);
+  }
+  ::close(to_server[0]);
+  ::close(from_server[1]);
+  // Not inherited by programs this one starts, nor by later servers' children.
+  ::fcntl(to_server[1], F_SETFD, FD_CLOEXEC);
+  ::fcntl(from_server[0], F_SETFD, FD_CLOEXEC);
+  g_requests = to_server[1];
+  g_replies = from_server[0];
+}
+
+// At most a day of samples at 48 kHz, and fewer phonemes than samples.
 constexpr uint64_t kMaxSamples = uint64_t(86400) * 48000;
 
-bool ReadUtterance(int fd, int& status, EspeakUtterance& utterance) {
-  ChildReader in(fd);
+// Reads a spoken line's answer: false when it is cut short or out of bounds.
+bool ReadUtterance(int fd, int32_t& status, std::string& chatter, EspeakUtterance& utterance) {
   uint64_t samples = 0, phonemes = 0;
-  if (!in.Read(&status, sizeof status) || !in.Read(&samples, sizeof samples) ||
-      samples > kMaxSamples) {
+  if (!ReadAll(fd, &status, sizeof status) || !ReadText(fd, chatter) ||
+      !ReadAll(fd, &samples, sizeof samples) || samples > kMaxSamples) {
     return false;
   }
   utterance.samples.resize(samples);
-  if (!in.Read(utterance.samples.data(), samples * sizeof(float)) ||
-      !in.Read(&phonemes, sizeof phonemes) || phonemes > samples + 1000) {
+  if (!ReadAll(fd, utterance.samples.data(), samples * sizeof(float)) ||
+      !ReadAll(fd, &phonemes, sizeof phonemes) || phonemes > samples + 1000) {
     return false;
   }
   for (uint64_t i = 0; i < phonemes; ++i) {
     EspeakPhoneme p;
-    uint64_t length = 0;
-    if (!in.Read(&p.start, sizeof p.start) || !in.Read(&length, sizeof length) || length > 64) {
-      return false;
-    }
-    p.name.resize(length);
-    if (!in.Read(p.name.data(), length)) return false;
+    if (!ReadAll(fd, &p.start, sizeof p.start) || !ReadText(fd, p.name)) return false;
     utterance.phonemes.push_back(std::move(p));
   }
   return true;
@@ -241,36 +330,22 @@ EspeakUtterance EspeakSpeak(const std::string& text, const std::string& voice,
                             std::optional<int> rate, std::optional<int> pitch) {
   std::lock_guard lock(EspeakMutex());
   EnsureInitialized();
-  CapturedStderr chatter;
-  int fds[2];
-  if (::pipe(fds) != 0) throw Failure("cannot start speaking: no pipe for espeak-ng");
-  const pid_t child = ::fork();
-  if (child < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw Failure("cannot start speaking: no process for espeak-ng");
+  SpeechRequest request{text, voice, rate.value_or(-1), pitch.value_or(-1)};
+  uint8_t complete = 0;
+  uint64_t size = 0;
+  if (!WriteRequest(g_requests, request) || !ReadAll(g_replies, &complete, 1) ||
+      !ReadAll(g_replies, &size, sizeof size) || !complete) {
+    throw Failure("espeak-ng stopped while speaking with the voice '" + voice + "'");
   }
-  if (child == 0) {
-    ::close(fds[0]);
-    SpeakInChild(fds[1], text, voice, rate, pitch);
-  }
-  ::close(fds[1]);
   EspeakUtterance utterance;
-  int status = 0;
-  const bool complete = ReadUtterance(fds[0], status, utterance);
-  ::close(fds[0]);
-  int wait_status = 0;
-  while (::waitpid(child, &wait_status, 0) < 0 && errno == EINTR) {
+  int32_t status = kNotSpoken;
+  std::string chatter;
+  if (!ReadUtterance(g_replies, status, chatter, utterance)) {
+    throw Failure("espeak-ng's answer for the voice '" + voice + "' was cut short");
   }
-  if (!complete || !WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0) {
-    throw Failure("espeak-ng stopped while speaking with the voice '" + voice + "'" +
-                  chatter.FirstLine());
-  }
-  if (status == 1) {
-    throw Failure("espeak-ng has no voice '" + voice + "'" + chatter.FirstLine());
-  }
-  if (status != 0) {
-    throw Failure("espeak-ng could not speak with the voice '" + voice + "'" + chatter.FirstLine() +
+  if (status == kNoVoice) throw Failure("espeak-ng has no voice '" + voice + "'" + chatter);
+  if (status != kSpoken) {
+    throw Failure("espeak-ng could not speak with the voice '" + voice + "'" + chatter +
                   "; try another voice");
   }
   return utterance;
