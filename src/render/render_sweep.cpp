@@ -1,6 +1,10 @@
 #include "render/render_sweep.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -11,7 +15,10 @@
 #include "render/frame_data.h"
 #include "render/progress.h"
 #include "render/turned_away.h"
+#include "speech/espeak_voice.h"
+#include "util/error.h"
 #include "util/interrupt.h"
+#include "util/printable.h"
 
 namespace omokage {
 namespace {
@@ -27,27 +34,66 @@ std::mutex& ConsoleMutex() {
   return mutex;
 }
 
-std::unique_ptr<FrameRenderer> Bound(const Timeline& timeline, EngineCache& engines) {
-  std::shared_ptr<const FaceEngine> engine = engines.For(timeline);
-  std::lock_guard lock(ConsoleMutex());
+// `shared_console`: other threads of this process may print meanwhile.
+std::unique_ptr<FrameRenderer> Bound(const Timeline& timeline,
+                                     std::shared_ptr<const FaceEngine> engine,
+                                     bool shared_console) {
+  std::unique_lock<std::mutex> lock;
+  if (shared_console) lock = std::unique_lock(ConsoleMutex());
   return std::make_unique<FrameRenderer>(timeline, std::move(engine));
 }
 
 // Renders one variation's video and data file; the status of RenderVideo.
-int RenderItem(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
-  const std::unique_ptr<FrameRenderer> bound = Bound(item.variation->timeline, engines);
+int RenderItem(const SweepItem& item, const SweepRun& run,
+               std::shared_ptr<const FaceEngine> engine, bool shared_console) {
+  const std::unique_ptr<FrameRenderer> bound =
+      Bound(item.variation->timeline, std::move(engine), shared_console);
   const FrameRenderer& frames = *bound;
   RenderJob job = item.job;
   job.first_frame = 0;
   job.end_frame = VideoLengthOf(frames).FrameCount();
   job.quiet = true;  // the sweep's progress counts variations, not frames
   for (const std::string& warning : TurnedAwayFrames(frames, job.first_frame, job.end_frame)) {
-    std::lock_guard lock(ConsoleMutex());
+    std::unique_lock<std::mutex> lock;
+    if (shared_console) lock = std::unique_lock(ConsoleMutex());
     Warn(Named(item) + ": " + warning);
   }
   const int status = RenderVideo(frames, job);
   if (status == 0) WriteFrameData(frames, job.first_frame, job.end_frame, item.data, run.truth);
   return status;
+}
+
+// Renders one variation in a child process forked for it, which shares the loaded actor
+// with this one; its exit status is RenderItem's, or 2 or 1 for an error it printed.
+// libx264 gave other bytes for the same frames when other videos had been encoded in
+// the same process before (the pictures alike, the bitstream not), so each video gets
+// an encoder in a process that has run none: the same bytes as `--variation K` alone.
+int RenderItemInChild(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
+  // Loaded here, before the fork, once; the child takes no lock another thread may hold.
+  std::shared_ptr<const FaceEngine> engine = engines.For(item.variation->timeline);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) throw Failure("cannot start a process for " + Named(item));
+  if (child == 0) {
+    int status = 1;
+    try {
+      EspeakAfterFork();
+      status = RenderItem(item, run, std::move(engine), false);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "omokage: error: %s\n", e.what());
+      status = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "omokage: error: %s\n", Printable(e.what()).c_str());
+      status = 1;
+    }
+    std::fflush(nullptr);
+    ::_exit(status);
+  }
+  int wait_status = 0;
+  while (::waitpid(child, &wait_status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(wait_status)) return WEXITSTATUS(wait_status);
+  return WIFSIGNALED(wait_status) ? 128 + WTERMSIG(wait_status) : 1;
 }
 
 /// Variations done, on stderr: in place on a terminal, a line each otherwise.
@@ -95,7 +141,7 @@ int RenderSweep(const std::vector<SweepItem>& items, const SweepRun& run, Engine
     try {
       for (size_t i = next++; i < items.size() && !stop; i = next++) {
         if (InterruptSignal() != 0) break;
-        const int s = RenderItem(items[i], run, engines);
+        const int s = RenderItemInChild(items[i], run, engines);
         if (s != 0) {
           status = s;
           stop = true;

@@ -326,6 +326,14 @@ bool ReadUtterance(int fd, int32_t& status, std::string& chatter, EspeakUtteranc
 
 }  // namespace
 
+void EspeakAfterFork() {
+  if (g_requests < 0) return;  // espeak-ng had not started: it starts here when needed
+  ::close(g_requests);
+  ::close(g_replies);
+  g_requests = g_replies = -1;
+  StartSpeechServer();
+}
+
 EspeakUtterance EspeakSpeak(const std::string& text, const std::string& voice,
                             std::optional<int> rate, std::optional<int> pitch) {
   std::lock_guard lock(EspeakMutex());

@@ -20,6 +20,10 @@ struct EspeakUtterance {
   std::vector<EspeakPhoneme> phonemes;  ///< sorted by start
 };
 
+/// In a process just forked from one that may have started espeak-ng: a speech server
+/// of its own (the one it inherited answers its parent). Call before any other thread.
+void EspeakAfterFork();
+
 /// The sample rate espeak-ng speaks at (Hz). Throws Failure when espeak-ng's data is missing.
 int EspeakSampleRate();
 
