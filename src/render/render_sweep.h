@@ -1,7 +1,9 @@
-// Rendering a sweep's variations (docs/sweeps.md) in one process: each actor is loaded
-// once for all of them, and `jobs` variations are rendered at once, so that one
-// video's start and end (speech, the encoder's set-up and flush) overlap another's
-// frames instead of leaving cores idle.
+// Rendering a sweep's variations (docs/sweeps.md): each actor is loaded once, by this
+// process, and every variation is rendered by a child forked from it (which shares the
+// loaded actor, and whose encoder is its first, so its bytes are those of the variation
+// rendered alone); `jobs` variations are rendered at once, so that one video's start and
+// end (speech, the encoder's set-up and flush) overlap another's frames instead of
+// leaving cores idle.
 #pragma once
 
 #include <string>
