@@ -124,8 +124,7 @@ YAML::Node Find(const YAML::Node& root, const SweepTarget& target) {
         for (const auto& entry : node) keys.push_back(entry.first.Scalar());
       }
       if (!node.IsMap() || !node[step.key]) {
-        std::string known;
-        for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
+        const std::string known = JoinedList(keys);
         throw InputError(target.loc,
                          "path '" + target.text + "': " + where + " has no '" + step.key + "'" +
                              DidYouMeanHint(step.key, keys) +
