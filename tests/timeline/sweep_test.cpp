@@ -7,6 +7,8 @@
 #include <set>
 #include <string>
 
+#include "../common/located_error.h"
+
 namespace omokage {
 namespace {
 
@@ -44,11 +46,7 @@ InputError ErrorOf(const std::string& text) {
 }
 
 void ExpectError(const std::string& text, int line, int column, const std::string& words) {
-  const InputError e = ErrorOf(text);
-  EXPECT_EQ(e.loc().file, "s.yaml") << e.what();
-  EXPECT_EQ(e.loc().line, line) << e.what();
-  EXPECT_EQ(e.loc().column, column) << e.what();
-  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  testing::ExpectLocated(ErrorOf(text), "s.yaml", line, column, words);
 }
 
 TEST(Sweep, VariationsTakeTheirValuesIntoTheTimeline) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../common/located_error.h"
 #include "timeline/timeline_sampler.h"
 #include "timeline/video_length.h"
 
@@ -30,12 +31,7 @@ InputError ErrorOf(const std::string& text) {
 }
 
 void ExpectError(const std::string& text, int line, int column, const std::string& words) {
-  const InputError e = ErrorOf(text);
-  EXPECT_EQ(e.loc().file, "t.yaml") << e.what();
-  EXPECT_EQ(e.loc().line, line) << e.what();
-  EXPECT_EQ(e.loc().column, column) << e.what();
-  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
-  EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
+  testing::ExpectLocated(ErrorOf(text), "t.yaml", line, column, words);
 }
 
 TEST(TimelineTest, ParsesTheContractExample) {
