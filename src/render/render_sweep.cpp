@@ -3,14 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <exception>
+#include <map>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "render/frame_data.h"
 #include "render/progress.h"
@@ -63,35 +61,38 @@ int RenderItem(const SweepItem& item, const SweepRun& run,
   return status;
 }
 
-// Renders one variation in a child process forked for it, which shares the loaded actor
-// with this one; its exit status is RenderItem's, or 2 or 1 for an error it printed.
-// libx264 gave other bytes for the same frames when other videos had been encoded in
-// the same process before (the pictures alike, the bitstream not), so each video gets
-// an encoder in a process that has run none: the same bytes as `--variation K` alone.
-int RenderItemInChild(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
-  // Loaded here, before the fork, once; the child takes no lock another thread may hold.
+// Starts one variation in a child process forked for it, which shares the loaded actor
+// with this one; the child's exit status is RenderItem's, or 2 or 1 for an error it
+// printed. libx264 gave other bytes for the same frames when other videos had been
+// encoded in the same process before (the pictures alike, the bitstream not), so each
+// video gets an encoder in a process that has run none: the same bytes as
+// `--variation K` alone. Only the main thread forks, while no other thread runs: a
+// child forked beside a running thread can inherit a lock that thread held (the
+// allocator's, under AddressSanitizer) and wait on it for ever.
+pid_t StartItemInChild(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
+  // Loaded here, before the fork, once.
   std::shared_ptr<const FaceEngine> engine = engines.For(item.variation->timeline);
   std::fflush(nullptr);
   const pid_t child = ::fork();
   if (child < 0) throw Failure("cannot start a process for " + Named(item));
-  if (child == 0) {
-    int status = 1;
-    try {
-      EspeakAfterFork();
-      status = RenderItem(item, run, std::move(engine), false);
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "omokage: error: %s\n", e.what());
-      status = 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "omokage: error: %s\n", Printable(e.what()).c_str());
-      status = 1;
-    }
-    std::fflush(nullptr);
-    ::_exit(status);
+  if (child > 0) return child;
+  int status = 1;
+  try {
+    EspeakAfterFork();
+    status = RenderItem(item, run, std::move(engine), false);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "omokage: error: %s\n", e.what());
+    status = 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "omokage: error: %s\n", Printable(e.what()).c_str());
+    status = 1;
   }
-  int wait_status = 0;
-  while (::waitpid(child, &wait_status, 0) < 0 && errno == EINTR) {
-  }
+  std::fflush(nullptr);
+  ::_exit(status);
+}
+
+// The exit status a child's wait status stands for.
+int ExitStatusOf(int wait_status) {
   if (WIFEXITED(wait_status)) return WEXITSTATUS(wait_status);
   return WIFSIGNALED(wait_status) ? 128 + WTERMSIG(wait_status) : 1;
 }
@@ -131,35 +132,31 @@ void CheckSweepItems(const std::vector<SweepItem>& items, EngineCache& engines) 
 int RenderSweep(const std::vector<SweepItem>& items, const SweepRun& run, EngineCache& engines) {
   // Signals are noticed between variations and frames; outputs in progress are removed.
   const InterruptPolling polling;
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::atomic<int> status{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
   SweepProgress progress(run.quiet, static_cast<int>(items.size()));
-  const auto work = [&] {
-    try {
-      for (size_t i = next++; i < items.size() && !stop; i = next++) {
-        if (InterruptSignal() != 0) break;
-        const int s = RenderItemInChild(items[i], run, engines);
-        if (s != 0) {
-          status = s;
-          stop = true;
-          break;
-        }
-        progress.Done(items[i]);
-      }
-    } catch (...) {
-      std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
+  std::map<pid_t, size_t> running;  // child -> its item
+  size_t next = 0;
+  int status = 0;
+  const auto may_start = [&] {
+    return next < items.size() && status == 0 && InterruptSignal() == 0 &&
+           static_cast<int>(running.size()) < run.jobs;
   };
-  std::vector<std::thread> workers;
-  for (int j = 1; j < run.jobs; ++j) workers.emplace_back(work);
-  work();
-  for (auto& t : workers) t.join();
-  if (error) std::rethrow_exception(error);
+  while (may_start() || !running.empty()) {
+    if (may_start()) {
+      running[StartItemInChild(items[next], run, engines)] = next;
+      ++next;
+      continue;
+    }
+    int wait_status = 0;
+    const pid_t done = ::waitpid(-1, &wait_status, 0);
+    if (done < 0 && errno == EINTR) continue;
+    if (done < 0) throw Failure("lost the processes rendering the sweep");
+    const auto it = running.find(done);
+    if (it == running.end()) continue;  // not a variation (the speech server)
+    const int s = ExitStatusOf(wait_status);
+    if (s == 0) progress.Done(items[it->second]);
+    if (s != 0 && status == 0) status = s;
+    running.erase(it);
+  }
   if (status != 0) return status;
   if (const int signal = InterruptSignal(); signal != 0) return 128 + signal;
   return 0;
