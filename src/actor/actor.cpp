@@ -14,6 +14,7 @@ GeometryInput GeometryInputOf(const Actor& actor) {
   input.expressions = actor.expressions;
   input.stable = actor.stable;
   input.reference = actor.reference;
+  input.silhouettes = actor.silhouettes;
   for (const ActorView& view : actor.views) {
     input.views.push_back(view.points);
     input.view_expression.push_back(view.expression);

@@ -31,6 +31,9 @@ struct Actor {
   std::optional<Eigen::MatrixX3d> reference;  ///< #S by 3, pixels, frontal frame
   std::vector<std::string> expressions;       ///< in order of first appearance
   std::vector<ActorView> views;
+  /// Outline points traced on each photo's matte (manifest `outline`): empty for an
+  /// actor whose points are all points of the person.
+  SilhouettePoints silhouettes;
   /// Where the manifest sets `stable` and `views`, for errors found after loading (the
   /// geometry engine's); empty for actors made in memory.
   FileLoc stable_loc;

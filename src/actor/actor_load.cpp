@@ -40,7 +40,7 @@ class ManifestLoader {
     }
     const std::map<std::string, YAML::Node> keys = yaml_.Keys(
         root, "the actor manifest",
-        {"format", "name", "points", "triangles", "stable", "reference", "views"});
+        {"format", "name", "points", "triangles", "stable", "reference", "outline", "views"});
     CheckFormat(yaml_.Required(root, keys, "format", "format: omokage-actor/1"));
     actor_.manifest_file = path_;
     actor_.name = keys.count("name") ? Text(keys.at("name"), "name") : DefaultName();
@@ -48,6 +48,7 @@ class ManifestLoader {
                              "points", 1, kMaxPoints);
     ReadStable(yaml_.Required(root, keys, "stable", "stable: [i, j, ...] (representative points)"));
     if (keys.count("reference")) ReadReference(keys.at("reference"));
+    if (keys.count("outline")) ReadOutline(keys.at("outline"));
     ReadTriangles(yaml_.Required(root, keys, "triangles", "triangles: mesh.tri"));
     ReadViews(yaml_.Required(root, keys, "views", "views: [{image: ..., points: ..., expression: ...}]"));
     CheckTrianglesHaveArea();
@@ -121,6 +122,30 @@ class ManifestLoader {
                      "in 3D (eye corners, nose tip, ear roots, chin tip)");
     }
     actor_.stable_loc = Loc(node);
+  }
+
+  // outline: {head: [i, ...], body: [j, ...]}: the silhouette points.
+  void ReadOutline(const YAML::Node& node) {
+    const auto keys = yaml_.Keys(node, "outline", {"head", "body"});
+    std::set<int> seen(actor_.stable.begin(), actor_.stable.end());
+    for (const char* part : {"head", "body"}) {
+      if (!keys.count(part)) continue;
+      const YAML::Node list = keys.at(part);
+      const std::string what = std::string("outline.") + part;
+      if (!list.IsSequence()) Fail(list, what + " must be a list of point indices, e.g. [83, 84]");
+      std::vector<int>& into = part == std::string("head") ? actor_.silhouettes.head
+                                                           : actor_.silhouettes.body;
+      for (size_t i = 0; i < list.size(); ++i) {
+        const int index =
+            Int(list[i], what + "[" + std::to_string(i) + "]", 0, actor_.point_count - 1);
+        if (!seen.insert(index).second) {
+          Fail(list[i], "point " + std::to_string(index) +
+                            " is listed twice among the stable and outline points; an outline "
+                            "point is in one list only and never a stable point");
+        }
+        into.push_back(index);
+      }
+    }
   }
 
   void ReadReference(const YAML::Node& node) {

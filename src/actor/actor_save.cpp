@@ -74,6 +74,12 @@ std::string ManifestText(const Actor& actor, const std::vector<ViewFiles>& files
     }
     out << YAML::EndMap;
   }
+  if (!actor.silhouettes.empty()) {
+    out << YAML::Key << "outline" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "head" << YAML::Value << YAML::Flow << actor.silhouettes.head;
+    out << YAML::Key << "body" << YAML::Value << YAML::Flow << actor.silhouettes.body;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "views" << YAML::Value << YAML::BeginSeq;
   for (size_t i = 0; i < actor.views.size(); ++i) {
     out << YAML::BeginMap << YAML::Key << "image" << YAML::Value << files[i].image;

@@ -58,13 +58,26 @@ cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
   return resized;
 }
 
+// Which triangles touch the person's outline (a vertex among the silhouette points).
+std::vector<bool> SilhouetteTriangles(const Actor& actor) {
+  std::vector<bool> outline(actor.point_count, false);
+  for (int i : actor.silhouettes.head) outline[i] = true;
+  for (int i : actor.silhouettes.body) outline[i] = true;
+  std::vector<bool> touches;
+  for (const Triangle& t : actor.triangles) {
+    touches.push_back(outline[t[0]] || outline[t[1]] || outline[t[2]]);
+  }
+  return touches;
+}
+
 }  // namespace
 
 FaceEngine::FaceEngine(const Actor& actor)
     : actor_(WithBlinkPhotos(actor)),
       geometry_(BuildFaceGeometry(actor_)),
       texture_(BuildTexture(actor_)),
-      eyelids_(EyelidsOf(actor_)) {}
+      eyelids_(EyelidsOf(actor_)),
+      silhouette_triangles_(SilhouetteTriangles(actor_)) {}
 
 Eigen::VectorXd FaceEngine::GeometryWeights(const FaceRequest& request) const {
   if (!(request.blink >= 0 && request.blink <= 1)) {
@@ -112,12 +125,20 @@ std::vector<bool> FaceEngine::PointsShown(const FaceRequest& request,
 }
 
 Eigen::VectorXd FaceEngine::TextureWeights(const FaceRequest& request) const {
+  return TextureWeightsAt(request, geometry_.TargetRotation(request.target));
+}
+
+Eigen::VectorXd FaceEngine::SilhouetteTextureWeights(const FaceRequest& request) const {
+  return TextureWeightsAt(request, geometry_.SilhouetteRotation(request.target));
+}
+
+Eigen::VectorXd FaceEngine::TextureWeightsAt(const FaceRequest& request,
+                                             const Eigen::Matrix3d& target) const {
   const int expressions = geometry_.expression_count();
   if (request.expression_weights.size() != expressions) {
     throw InputError("expected " + std::to_string(expressions) + " expression weights, got " +
                      std::to_string(request.expression_weights.size()));
   }
-  const Eigen::Matrix3d target = geometry_.TargetRotation(request.target);
   const auto& rotations = geometry_.view_rotations();
   Eigen::VectorXd angles(static_cast<Eigen::Index>(rotations.size()));
   for (size_t i = 0; i < rotations.size(); ++i) {
@@ -144,6 +165,13 @@ const FaceLayer& FaceEngine::DrawLayer(const FaceRequest& request, cv::Size size
   WarpRequest warp;
   warp.points = Points(request);
   warp.weights = TextureWeights(request);
+  if (!actor_.silhouettes.empty()) {
+    const Eigen::VectorXd silhouette = SilhouetteTextureWeights(request);
+    if (silhouette != warp.weights) {
+      warp.silhouette_triangles = silhouette_triangles_;
+      warp.silhouette_weights = silhouette;
+    }
+  }
   warp.depth = geometry_.RoughDepth(request.target);
   warp.canvas = size;
   warp.threads = request.threads;

@@ -105,11 +105,17 @@ class FaceEngine {
   /// The texture weight of every photo for a request (#V, sums to 1), before per-triangle
   /// visibility; exposed for tests and diagnostics.
   Eigen::VectorXd TextureWeights(const FaceRequest& request) const;
+  /// The same for the triangles of the person's outline, drawn from the nearest
+  /// direction the photos cover (FaceGeometry::SilhouetteRotation).
+  Eigen::VectorXd SilhouetteTextureWeights(const FaceRequest& request) const;
 
  private:
   /// The face layer of `request` on a `size` canvas (a per-thread buffer, valid until
   /// this thread draws again).
   const FaceLayer& DrawLayer(const FaceRequest& request, cv::Size size) const;
+  /// TextureWeights for a head whose cameraFromHead is `rotation`.
+  Eigen::VectorXd TextureWeightsAt(const FaceRequest& request,
+                                   const Eigen::Matrix3d& rotation) const;
   /// RenderInto, and with `matte` RenderMattedInto.
   cv::Rect Draw(const FaceRequest& request, const cv::Rect& stale, cv::Mat& canvas,
                 cv::Mat* matte) const;
@@ -118,6 +124,7 @@ class FaceEngine {
   FaceGeometry geometry_;
   TextureSource texture_;
   Eyelids eyelids_;
+  std::vector<bool> silhouette_triangles_;  // per triangle: a vertex on the outline
 };
 
 }  // namespace omokage

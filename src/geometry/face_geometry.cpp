@@ -79,6 +79,9 @@ std::string CoplanarMessage() {
 FaceGeometry::FaceGeometry(GeometryInput input) : input_(std::move(input)) {
   CheckGeometryInput(input_);
   EstimateDirections();
+  for (const Eigen::Matrix3d& rotation : view_rotations_) {
+    view_poses_.push_back(PoseFromRotation(rotation));
+  }
   for (int e = 0; e < expression_count(); ++e) bases_.push_back(BuildBasis(e));
   // Exact views (the synthetic actor's) leave nothing to add: skip the work per frame.
   double extent = 0, largest = 0;
@@ -270,6 +273,30 @@ Eigen::MatrixX2d FaceGeometry::Synthesize(const StableTarget& target,
         "weights with a nonzero, finite sum");
   }
   const Eigen::VectorXd b = expression_weights / sum;
+  Eigen::MatrixX2d points = SynthesizeDirect(target, b);
+  if (input_.silhouettes.empty()) return points;
+  const Pose pose = PoseFromRotation(TargetRotation(target));
+  const Pose covered = NearestCoveredPose(view_poses_, pose);
+  if (covered.yaw == pose.yaw && covered.pitch == pose.pitch) return points;
+  const Eigen::MatrixX2d at_covered = SynthesizeDirect(CoveredTarget(target, pose, covered), b);
+  return CarrySilhouettes(input_.silhouettes, at_covered, points);
+}
+
+StableTarget FaceGeometry::CoveredTarget(const StableTarget& target, const Pose& pose,
+                                         const Pose& covered) const {
+  // The affine map from the pose's own target to `target` is its frame (the identity
+  // for a target made by TargetFromPose); the covered direction's target goes through it.
+  const Eigen::VectorXi visible = VisibleRows(target);
+  const Eigen::Matrix<double, 2, 3> frame =
+      FitAffine2D(TargetFromPose(pose)(visible, Eigen::all), target(visible, Eigen::all));
+  StableTarget moved = TargetFromPose(covered) * frame.leftCols<2>().transpose();
+  moved.rowwise() += frame.col(2).transpose();
+  return moved;
+}
+
+Eigen::MatrixX2d FaceGeometry::SynthesizeDirect(const StableTarget& target,
+                                                const Eigen::VectorXd& b) const {
+  const Eigen::Index s = static_cast<Eigen::Index>(input_.stable.size());
   const Eigen::VectorXi visible = VisibleRows(target);
   if (visible.size() < 4) {
     throw InputError("only " + std::to_string(visible.size()) +
@@ -302,6 +329,15 @@ Eigen::MatrixX2d FaceGeometry::Synthesize(const StableTarget& target,
 
 Eigen::Matrix3d FaceGeometry::TargetRotation(const StableTarget& target) const {
   return NearestRotation(FitAffineCamera(reference_, target));
+}
+
+Eigen::Matrix3d FaceGeometry::SilhouetteRotation(const StableTarget& target) const {
+  const Eigen::Matrix3d rotation = TargetRotation(target);
+  if (input_.silhouettes.empty()) return rotation;
+  const Pose pose = PoseFromRotation(rotation);
+  const Pose covered = NearestCoveredPose(view_poses_, pose);
+  if (covered.yaw == pose.yaw && covered.pitch == pose.pitch) return rotation;
+  return CameraFromHead(covered);
 }
 
 Eigen::VectorXd FaceGeometry::RoughDepth(const StableTarget& target) const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/pose.h"
+#include "geometry/silhouette.h"
 
 namespace omokage {
 
@@ -19,6 +20,8 @@ struct GeometryInput {
   std::vector<int> view_expression;           ///< per photo: its expression id
   std::vector<int> stable;                    ///< #S indices of the representative points
   std::optional<Eigen::MatrixX3d> reference;  ///< #S by 3, pixels, frontal frame (optional)
+  /// Outline points traced on each photo (geometry/silhouette.h); none for exact points.
+  SilhouettePoints silhouettes;
 };
 
 /// The stable (representative) points as the wanted view shows them: #S by 2, pixels,
@@ -50,7 +53,9 @@ class FaceGeometry {
 
   /// All feature points (#P by 2, pixels) at the target with expression weights
   /// (#E, normalised here to sum 1; eq 14-15), plus the photos' residuals blended by
-  /// direction. Throws InputError when the weights sum to ~0.
+  /// direction. Beyond the directions the photos cover, the silhouette points are
+  /// those of the nearest covered direction, carried along (geometry/silhouette.h).
+  /// Throws InputError when the weights sum to ~0.
   Eigen::MatrixX2d Synthesize(const StableTarget& target,
                               const Eigen::VectorXd& expression_weights) const;
 
@@ -58,6 +63,9 @@ class FaceGeometry {
   const std::vector<Eigen::Matrix3d>& view_rotations() const { return view_rotations_; }
   /// cameraFromHead of a target, in the same frame as view_rotations().
   Eigen::Matrix3d TargetRotation(const StableTarget& target) const;
+  /// cameraFromHead of the direction the silhouette points are drawn from at a target:
+  /// the nearest one the photos cover (NearestCoveredPose), TargetRotation inside them.
+  Eigen::Matrix3d SilhouetteRotation(const StableTarget& target) const;
 
   /// A rough depth for every feature point at the target (#P, pixels, larger = farther
   /// from the camera), for ordering overlapping triangles; not exact geometry.
@@ -82,6 +90,12 @@ class FaceGeometry {
   /// Expression `expression`'s points (#P by 2) fitted to the target's `visible` rows.
   Eigen::MatrixX2d FitExpression(int expression, const StableTarget& target,
                                  const Eigen::VectorXi& visible) const;
+  /// Synthesize without the silhouettes' rule.
+  Eigen::MatrixX2d SynthesizeDirect(const StableTarget& target, const Eigen::VectorXd& b) const;
+  /// The stable points at the direction `covered`, in the frame (place, size, in-plane
+  /// turn) of `target`, whose direction is `pose`.
+  StableTarget CoveredTarget(const StableTarget& target, const Pose& pose,
+                             const Pose& covered) const;
   /// The largest angle (degrees) between two views of the expression.
   double DirectionSpread(int expression) const;
   /// Sets view_rotations_, reference_ (when estimated) and rough_shape_.
@@ -90,6 +104,7 @@ class FaceGeometry {
   GeometryInput input_;
   Eigen::MatrixX3d reference_;
   std::vector<Eigen::Matrix3d> view_rotations_;
+  std::vector<Pose> view_poses_;  // the same as poses, for NearestCoveredPose
   Eigen::MatrixX3d rough_shape_;  // #P by 3, pixels, reference frame
   std::vector<ExpressionBasis> bases_;
   bool has_residuals_ = false;  // whether any photo's points leave a residual

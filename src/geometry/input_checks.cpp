@@ -113,11 +113,39 @@ void CheckReference(const GeometryInput& input) {
   }
 }
 
+void CheckSilhouettes(const GeometryInput& input) {
+  const int points = static_cast<int>(input.views[0].rows());
+  const std::set<int> stable(input.stable.begin(), input.stable.end());
+  std::set<int> seen;
+  for (const std::vector<int>* list : {&input.silhouettes.head, &input.silhouettes.body}) {
+    for (int i : *list) {
+      if (i < 0 || i >= points) {
+        throw InputError("outline point " + Str(i) + " is out of range: the points are 0.." +
+                         Str(points - 1));
+      }
+      if (stable.count(i)) {
+        throw InputError("point " + Str(i) +
+                         " is both an outline point and a stable point; an outline is "
+                         "where the person's edge lies in each photo, not a fixed point: "
+                         "list it in one of them only");
+      }
+      if (!seen.insert(i).second) {
+        throw InputError("outline point " + Str(i) + " is listed twice; list each point once");
+      }
+    }
+  }
+  if (!seen.empty() && points - static_cast<int>(seen.size()) < 3) {
+    throw InputError("all but " + Str(points - static_cast<int>(seen.size())) +
+                     " points are outline points; the face needs at least 3 others");
+  }
+}
+
 }  // namespace
 
 void CheckGeometryInput(const GeometryInput& input) {
   CheckViews(input);
   CheckStable(input);
+  CheckSilhouettes(input);
   CheckReference(input);
 }
 

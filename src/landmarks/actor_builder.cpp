@@ -289,6 +289,9 @@ Actor BuildActorFromPhotos(const std::vector<PhotoInput>& photos, const BuildOpt
   NameViewFiles(photos, &actor);
   actor.triangles = ChooseMesh(found, options, log);
   actor.stable = ChosenStable(found, options);
+  if (found.front().shape.ibug && actor.point_count == kPersonPointCount) {
+    actor.silhouettes = PersonSilhouettes();
+  }
   if (draft) *draft = actor;  // from here on a refusal can still show what was found
 
   std::vector<PhotoShape> shapes;

@@ -237,6 +237,17 @@ Eigen::RowVector2d OutlineDirection(const FaceFrame& frame, int k) {
   return std::sin(a) * frame.right + std::cos(a) * frame.up;
 }
 
+SilhouettePoints PersonSilhouettes() {
+  constexpr double kBodyFromDegrees = 100;
+  SilhouettePoints silhouettes;
+  for (int k = 0; k < kOutlinePointCount; ++k) {
+    const double degrees = k * 360.0 / kOutlinePointCount;
+    const bool body = degrees > kBodyFromDegrees && degrees < 360 - kBodyFromDegrees;
+    (body ? silhouettes.body : silhouettes.head).push_back(kExtendedPointCount + k);
+  }
+  return silhouettes;
+}
+
 cv::Mat PersonMatte(const cv::Mat& image, const Eigen::MatrixX2d& extended) {
   if (image.empty() || image.type() != CV_8UC3) throw Failure("PersonMatte wants a BGR photo");
   const FaceFrame frame = FaceFrameOf(extended);

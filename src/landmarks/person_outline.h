@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "geometry/silhouette.h"
 #include "landmarks/head_outline.h"
 
 namespace omokage {
@@ -29,6 +30,11 @@ inline constexpr int kPersonPointCount = kExtendedPointCount + kOutlinePointCoun
 inline constexpr int kOutlineAnchors[kOutlinePointCount] = {
     75, 76, 77, 78, 79, 80, 81, 82, 16, 15, 14, 13, 12, 11, 10, 9,
     8,  7,  6,  5,  4,  3,  2,  1,  0,  68, 69, 70, 71, 72, 73, 74};
+
+/// The outline points as silhouettes (geometry/silhouette.h): those whose rays run down
+/// from the jaw (more than 100 degrees from "up": the neck and the shoulders) are the
+/// body's, the rest (crown, hair, ears) the head's.
+SilhouettePoints PersonSilhouettes();
 
 /// A photo's face frame, from points that neither an expression nor the outline moves
 /// (the eye corners and the nose's top): `right` runs from the subject's right eye to

@@ -163,7 +163,9 @@ void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
   for (int t = 0; t < static_cast<int>(mesh.size()); ++t) {
     const double a2 = SignedTriangleArea2(request.points, mesh[t]);
     if (!shown(a2, t)) continue;
-    ChooseContributions(source, request.weights, t, std::abs(a2) / 2 / scale2, groups, chosen);
+    const bool silhouette = !request.silhouette_triangles.empty() && request.silhouette_triangles[t];
+    ChooseContributions(source, silhouette ? request.silhouette_weights : request.weights, t,
+                        std::abs(a2) / 2 / scale2, groups, chosen);
     QuantiseShares(chosen, shares);
     if (chosen.empty()) continue;
     Eigen::Vector2d out[3];
@@ -425,6 +427,11 @@ cv::Rect LayerRoi(const Eigen::MatrixX2d& points, cv::Size canvas) {
 }
 
 void CheckRequest(const TextureSource& source, const WarpRequest& request) {
+  OMOKAGE_CHECK(request.silhouette_triangles.empty() ||
+                    (request.silhouette_triangles.size() == source.mesh().size() &&
+                     request.silhouette_weights.size() == source.view_count() &&
+                     request.silhouette_weights.allFinite()),
+                "silhouette weights need one flag per triangle and one weight per photo");
   OMOKAGE_CHECK(request.points.rows() == source.point_count() &&
                     request.weights.size() == source.view_count() &&
                     (request.depth.size() == 0 || request.depth.size() == source.point_count()),

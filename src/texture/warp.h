@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "texture/texture_source.h"
 
@@ -23,6 +24,11 @@ struct WarpRequest {
   /// photos that contribute (colour_match.h: exposure and white balance), so that the
   /// blend shows no seams where it changes photos. A photo alone keeps its own pixels.
   bool match_colours = true;
+  /// Triangles textured by `silhouette_weights` (#V) instead of `weights`: one flag per
+  /// mesh triangle, or empty for none (the outline beyond the photos' directions is drawn
+  /// as at the nearest covered one, geometry/silhouette.h, and so is its texture).
+  std::vector<bool> silhouette_triangles = {};
+  Eigen::VectorXd silhouette_weights = {};
 };
 
 /// The warped face: only the part of the canvas it can touch is stored.

@@ -255,6 +255,26 @@ TEST_F(ActorFileTest, InlineTrianglesAndRelativeFolders) {
   EXPECT_EQ(inline_mesh.triangles, (TriangleMesh{{0, 1, 2}, {2, 3, 4}}));
 }
 
+TEST_F(ActorFileTest, OutlineListsTheSilhouettePoints) {
+  const Actor actor =
+      ParseActor(Replaced("views:", "outline: {head: [5, 6], body: [7]}\nviews:"), actor_.manifest());
+  EXPECT_EQ(actor.silhouettes.head, (std::vector<int>{5, 6}));
+  EXPECT_EQ(actor.silhouettes.body, (std::vector<int>{7}));
+  EXPECT_TRUE(LoadActor(actor_.manifest()).silhouettes.empty());
+}
+
+TEST_F(ActorFileTest, OutlineErrors) {
+  const auto outline = [&](const std::string& value, const std::string& says) {
+    ErrorOf(Replaced("views:", "outline: " + value + "\nviews:"), 12, says);
+  };
+  outline("{head: [40]}", "outline.head[0] must be a whole number from 0 to 11");
+  outline("{body: [3]}", "point 3 is listed twice among the stable and outline points");
+  outline("{head: [6], body: [6]}", "point 6 is listed twice");
+  outline("{head: 6}", "outline.head must be a list of point indices");
+  outline("{hed: [6]}", "did you mean 'head'");
+  outline("[6, 7]", "outline");
+}
+
 TEST(ActorSave, SaveThenLoadGivesTheSameActor) {
   TempDir dir("actor-save");
   const ExactActor exact(ExactActorSpec{}, dir.path() / "in");
@@ -263,8 +283,11 @@ TEST(ActorSave, SaveThenLoadGivesTheSameActor) {
   actor.views[1].image_file = "";  // generated names for this one
   actor.views[1].points_file = "";
   actor.views[3].image_file = "../escape.png";  // never written outside the folder
+  actor.silhouettes = {{5, 6}, {7, 8, 9}};
   SaveActor(actor, (dir.path() / "out").string());
   const Actor back = LoadActor((dir.path() / "out" / "actor.yaml").string());
+  EXPECT_EQ(back.silhouettes.head, actor.silhouettes.head);
+  EXPECT_EQ(back.silhouettes.body, actor.silhouettes.body);
   EXPECT_EQ(back.name, actor.name);
   EXPECT_EQ(back.point_count, actor.point_count);
   EXPECT_EQ(back.triangles, actor.triangles);

@@ -193,6 +193,48 @@ TEST(PersonOutlineTest, OutlinePointsAreNeverStable) {
   }
 }
 
+// The astronaut and her mirror image are two photos a few degrees apart: a view 20 or
+// 40 degrees away extrapolated their outlines (the helmet beside one of them, the
+// matte's differences) several times over and sheared the body. Beyond the photos the
+// outline is drawn as at the nearest direction they cover: the shoulders stay put and
+// the hair moves with the face.
+TEST(PersonOutlineTest, BeyondThePhotosTheShouldersStayAndTheHairMovesWithTheFace) {
+  const cv::Mat photo = testing::AstronautPhoto();
+  ASSERT_FALSE(photo.empty());
+  TempDir dir;
+  WriteImageAtomically(dir / "astronaut.png", photo);
+  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  BuildLog log;
+  const Actor actor = BuildActorFromPhotos(
+      {{dir / "astronaut.png", "neutral"}, {dir / "mirrored.png", "neutral"}}, {}, &log);
+  const SilhouettePoints expected = PersonSilhouettes();
+  ASSERT_EQ(actor.silhouettes.head, expected.head);
+  ASSERT_EQ(actor.silhouettes.body, expected.body);
+  EXPECT_EQ(expected.head.size() + expected.body.size(), size_t{kOutlinePointCount});
+
+  const FaceGeometry geometry = BuildFaceGeometry(actor);
+  const Eigen::VectorXd neutral = Eigen::VectorXd::Ones(1);
+  const auto at = [&](double yaw) {
+    return geometry.Synthesize(geometry.TargetFromPose({yaw, 0, 0}), neutral);
+  };
+  const Eigen::MatrixX2d near = at(20), far = at(40);
+  const Eigen::MatrixX2d& front = actor.views[0].points;
+  const double eyes = (front.row(45) - front.row(36)).norm();
+  int far_from_face = 0;
+  for (int i : actor.silhouettes.body) {
+    const double below_chin = near(i, 1) - near(8, 1);
+    if (below_chin < 2.5 * eyes) continue;  // the neck follows the face a little
+    ++far_from_face;
+    EXPECT_LT((far.row(i) - near.row(i)).norm(), 1e-6 * eyes) << "point " << i;
+  }
+  EXPECT_GE(far_from_face, 5);
+  // The crown moves as the forehead does, not as a point extrapolated on its own.
+  const int crown = kExtendedPointCount;  // outline point 0, straight up
+  const double forehead_moved = far(75, 0) - near(75, 0);  // the arc's middle
+  EXPECT_GT(std::abs(forehead_moved), 0.05 * eyes);
+  EXPECT_NEAR(far(crown, 0) - near(crown, 0), forehead_moved, 0.5 * std::abs(forehead_moved));
+}
+
 // The picture's colour at `p`, as a vector.
 Eigen::Vector3d ColourAt(const cv::Mat& image, const Eigen::RowVector2d& p) {
   const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(std::lround(p[1])),
