@@ -5,6 +5,7 @@ actor: builtin:synthetic
 video: {width: 512, height: 512, fps: 30}
 output: fig3-pose-sweep.mp4
 ease: ease-in-out
+idle: off                     # the paper's poses exactly, without the head's idle sway
 keyframes:
   - {time: 0.0, yaw: -30, pitch: 20, expression: {neutral: 1}}
   - {time: 0.5, yaw: -30, pitch: 20}

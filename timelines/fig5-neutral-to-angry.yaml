@@ -8,6 +8,7 @@ actor: builtin:synthetic
 video: {width: 512, height: 512, fps: 30}
 output: fig5-neutral-to-angry.mp4
 duration: 9
+idle: off                     # the paper's poses exactly, without the head's idle sway
 keyframes:
   - {time: 0.0, yaw: -10, expression: {neutral: 1}, texture: neutral, scale: 1.3}
   - {time: 2.5, expression: {angry: 1}, ease: step}

@@ -5,6 +5,7 @@ actor: builtin:synthetic
 video: {width: 512, height: 512, fps: 30}
 output: fig7-expression-weights.mp4
 ease: ease-in-out
+idle: off                     # the paper's poses exactly, without the head's idle sway
 keyframes:
   - {time: 0.0, yaw: -25, pitch: 5, expression: {smiling: 1}}
   - {time: 1.0, yaw: -25, pitch: 5}

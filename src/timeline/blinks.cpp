@@ -3,22 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "timeline/seeded_random.h"
+
 namespace omokage {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// SplitMix64: the same numbers on every platform and standard library (the std::
-// distributions are not specified bit for bit), so a seed gives the same video anywhere.
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// Uniform in [0, 1) from 53 bits.
-double Uniform(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 // 0 -> 1 with zero speed at both ends: lids start and stop gently.
 double Ease(double u) { return 0.5 - 0.5 * std::cos(kPi * std::clamp(u, 0.0, 1.0)); }
@@ -37,8 +27,8 @@ AutoBlinks::AutoBlinks(std::uint64_t seed, double per_minute)
     : seed_(seed), slot_(60.0 / per_minute) {}
 
 Blink AutoBlinks::InSlot(std::int64_t slot) const {
-  std::uint64_t state = Mix(seed_ ^ Mix(static_cast<std::uint64_t>(slot)));
-  auto next = [&] { return Uniform(state = Mix(state)); };
+  std::uint64_t state = MixBits(seed_ ^ MixBits(static_cast<std::uint64_t>(slot)));
+  auto next = [&] { return UniformOf(state = MixBits(state)); };
   // Durations as measured on people: about 100 ms down, a moment shut, 150 ms up.
   Blink b;
   b.closing = 0.085 + 0.035 * next();

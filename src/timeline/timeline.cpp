@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "util/file_io.h"
+#include "timeline/idle_motion.h"
 #include "timeline/output_name.h"
 #include "util/yaml_read.h"
 #include "util/did_you_mean.h"
@@ -23,7 +24,8 @@ constexpr int kMaxSide = 8192;
 
 const std::vector<std::string> kTopKeys = {"format",    "actor",  "video", "output",
                                            "duration",  "smooth", "ease",  "background",
-                                           "keyframes", "speech", "blink"};
+                                           "keyframes", "speech", "blink",
+                                           "idle"};
 const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
 const std::vector<std::string> kKeyframeKeys = {"time",       "yaw",     "pitch", "roll",
                                                 "expression", "ease",    "scale", "offset",
@@ -199,6 +201,27 @@ BlinkSettings ReadBlink(const YamlReader& r, const YAML::Node& node) {
   return b;
 }
 
+// `idle: on`, `idle: off` (amount 0), or `idle: {amount: A, seed: N}`.
+IdleSettings ReadIdle(const YamlReader& r, const YAML::Node& node) {
+  IdleSettings idle;
+  idle.loc = r.Loc(node);
+  if (node.IsScalar() && (node.Scalar() == "on" || node.Scalar() == "off")) {
+    idle.amount = node.Scalar() == "on" ? 1 : 0;
+    return idle;
+  }
+  if (!node.IsMap()) {
+    r.Fail(node, "idle is `on`, `off` or `{amount: A, seed: N}` (head sway and breathing: "
+                 "amount 1 natural, 0 none, at most 5; seed a whole number), got " +
+                     YamlShown(node));
+  }
+  r.CheckMap(node, "idle", {"amount", "seed"});
+  if (node["amount"])
+    idle.amount = r.Number(node["amount"], "idle amount (1 natural, 0 none)", 0, kIdleMaxAmount);
+  if (node["seed"])
+    idle.seed = static_cast<std::uint64_t>(r.Integer(node["seed"], "idle seed", 0, 2147483647));
+  return idle;
+}
+
 // With `background: none` there is no colour channel for keyframes to move.
 void CheckNoKeyframeBackground(const YamlReader& r, const YAML::Node& keyframes,
                                const Timeline& t) {
@@ -323,6 +346,7 @@ Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file) {
     }
   }
   if (root["blink"]) t.blink = ReadBlink(r, root["blink"]);
+  if (root["idle"]) t.idle = ReadIdle(r, root["idle"]);
   if (root["speech"]) t.speech = ParseSpeechLines(root["speech"], file);
   CheckSpeechStartsBeforeTheEnd(t);
   return t;

@@ -59,6 +59,14 @@ struct BlinkSettings {
   FileLoc loc;
 };
 
+/// The top-level `idle:` (docs/contract.md, "Timeline"): head sway and breathing added
+/// on top of what keyframes set (timeline/idle_motion.h).
+struct IdleSettings {
+  double amount = 1;       ///< 0 (`off`: exactly the keyframes) .. kIdleMaxAmount
+  std::uint64_t seed = 0;  ///< another seed, other motion
+  FileLoc loc;
+};
+
 struct Timeline {
   std::string file;        ///< the timeline's path, for messages and relative paths
   std::string actor;       ///< "builtin:synthetic" or a manifest path (resolved)
@@ -75,6 +83,7 @@ struct Timeline {
   bool background_none = false;
   FileLoc background_none_loc;
   BlinkSettings blink;
+  IdleSettings idle;
   std::vector<Keyframe> keyframes;  ///< at least one, strictly increasing times
   std::vector<SpeechLine> speech;
 

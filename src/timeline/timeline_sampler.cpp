@@ -54,6 +54,15 @@ Eigen::VectorXd ValueOr(const Track& track, double seconds, const Eigen::VectorX
   return track.empty() ? fallback : track.At(seconds);
 }
 
+// Idle motion on top of the keyframed pose and framing. Not added at all when off, so
+// amount 0 gives the keyframes' values bit for bit.
+void AddIdleMotion(const IdleOffset& idle, int frame_height, FrameState& s) {
+  s.pose.yaw += idle.yaw;
+  s.pose.pitch += idle.pitch;
+  s.pose.roll += idle.roll;
+  s.offset.y() -= idle.rise * frame_height;  // output y points down
+}
+
 }  // namespace
 
 TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::string> expressions)
@@ -77,6 +86,7 @@ TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::stri
   blink_ = BuildTrack<double>(timeline, false, [](const Keyframe& k) { return k.blink; });
   if (timeline.blink.automatic)
     auto_blinks_.emplace(timeline.blink.seed, timeline.blink.per_minute);
+  if (timeline.idle.amount > 0) idle_.emplace(timeline.idle.seed, timeline.idle.amount);
   for (const Keyframe& k : timeline.keyframes) {
     if (k.texture) texture_.emplace_back(k.time, TextureOf(k));
   }
@@ -141,6 +151,10 @@ double TimelineSampler::BlinkAt(double seconds) const {
   return std::clamp(amount, 0.0, 1.0);  // an overshooting easing cannot open the lids wider
 }
 
+IdleOffset TimelineSampler::IdleAt(double seconds) const {
+  return idle_ ? idle_->At(seconds) : IdleOffset{};
+}
+
 FrameState TimelineSampler::At(double seconds) const {
   const Eigen::VectorXd zero1 = Eigen::VectorXd::Zero(1);
   FrameState s;
@@ -152,6 +166,7 @@ FrameState TimelineSampler::At(double seconds) const {
   s.offset = ValueOr(offset_, seconds, Eigen::VectorXd::Zero(2));
   s.background = ValueOr(background_, seconds, kDefaultBackground);
   s.blink = BlinkAt(seconds);
+  if (idle_) AddIdleMotion(idle_->At(seconds), timeline_.video.height, s);
   if (!texture_.empty()) {
     s.texture_expression = texture_.front().second;
     for (const auto& [time, texture] : texture_) {

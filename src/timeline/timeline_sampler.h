@@ -10,6 +10,7 @@
 
 #include "geometry/pose.h"
 #include "timeline/blinks.h"
+#include "timeline/idle_motion.h"
 #include "timeline/timeline.h"
 #include "timeline/track.h"
 
@@ -33,14 +34,17 @@ class TimelineSampler {
   /// expression or texture names are InputErrors at their file:line:col listing the
   /// known ones. Channels no keyframe sets: angles 0, the first expression at 1, blended
   /// texture, scale 1, offset 0, a dark grey background, open eyes (natural blinks
-  /// unless the timeline says `blink: off`).
+  /// unless the timeline says `blink: off`). Idle motion is added on top of the angles
+  /// and the offset unless the timeline's idle amount is 0.
   TimelineSampler(const Timeline& timeline, std::vector<std::string> expressions);
 
   const Timeline& timeline() const { return timeline_; }
   const std::vector<std::string>& expressions() const { return expressions_; }
 
-  /// The state at `seconds`.
+  /// The state at `seconds`: the keyframed channels, plus idle motion.
   FrameState At(double seconds) const;
+  /// What idle motion adds at `seconds` (all zero with amount 0).
+  IdleOffset IdleAt(double seconds) const;
   /// Expression weights at `seconds` (#E, sum 1): the one place per-frame weights come
   /// from, so that other sources (speech mouth shapes) can be mixed in here.
   Eigen::VectorXd ExpressionWeightsAt(double seconds) const;
@@ -59,6 +63,7 @@ class TimelineSampler {
   std::vector<std::string> expressions_;
   Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_, blink_;
   std::optional<AutoBlinks> auto_blinks_;
+  std::optional<IdleMotion> idle_;  // none with amount 0: the keyframes exactly
   std::vector<std::pair<double, int>> texture_;  // (time, texture_expression), step channel
 };
 
