@@ -1,5 +1,6 @@
 // The default framing: a whole-person actor as in a video call; the timeline's scale
-// zooms about the eyes' point and its offset moves it.
+// zooms about the eyes' point and its offset moves it. Without idle motion, whose
+// breathing would move the head by a pixel.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -14,6 +15,7 @@ namespace {
 const char kFront[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic
 video: {width: 640, height: 360, fps: 10}
+idle: off
 keyframes:
   - {time: 0, yaw: 0, scale: 1, offset: [0, 0]}
   - {time: 1, scale: 1.5, offset: [30, -10]}

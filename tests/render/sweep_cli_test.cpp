@@ -12,6 +12,7 @@
 
 #include "../video/mp4_probe.h"
 #include "render_cli.h"
+#include "timeline/idle_motion.h"
 
 namespace omokage {
 namespace {
@@ -85,10 +86,11 @@ TEST_F(SweepCliTest, EveryVariationGetsItsVideoAndDataAndTheManifestListsThem) {
     EXPECT_EQ(video.frames.size(), 5u);
     EXPECT_EQ(video.width, 64);
     EXPECT_EQ(video.streams, testing::kVideoVoiceAndSubtitles);
-    // The data's last frame, at the second keyframe, shows the variation's turn.
+    // The data's last frame, at the second keyframe, shows the variation's turn, with
+    // the default idle motion (seed 0, amount 1) on top.
     const std::vector<std::string> data = Lines(Path("s/" + name + ".jsonl"));
     ASSERT_EQ(data.size(), 6u) << "a header and five frames";
-    EXPECT_NEAR(JsonNumberAt(data.back(), "yaw"), turn, 1e-6);
+    EXPECT_NEAR(JsonNumberAt(data.back(), "yaw"), turn + IdleMotion(0, 1).At(0.4).yaw, 1e-6);
     const bool angry = row.find("\"mood\": {\"angry\": 1}") != std::string::npos;
     EXPECT_TRUE(angry || row.find("\"mood\": {\"surprised\": 1}") != std::string::npos) << row;
     EXPECT_GT(JsonNumberAt(data.back(), angry ? "angry" : "surprised"), 0.1) << data.back();

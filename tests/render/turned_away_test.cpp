@@ -23,9 +23,10 @@ TEST(TurnedAway, TheFaceLooksAwayPastNinetyDegrees) {
   EXPECT_FALSE(FacesAwayFromCamera({0, 0, 170}));         // roll turns the picture only
 }
 
+// Without idle motion: the frames and angles named are the easing's alone.
 std::string TimelineWithYawEasing(const std::string& ease) {
   return "format: omokage-timeline/1\nactor: builtin:synthetic\n"
-         "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
+         "video: {width: 64, height: 64, fps: 10}\nidle: off\nkeyframes:\n"
          "  - {time: 0, yaw: -30, ease: '" +
          ease + "'}\n  - {time: 2, yaw: 30}\n";
 }

@@ -64,15 +64,18 @@ keyframes:
   const TimelineSampler s(t, kExpressions);
   const Easing in_out = Easing::Parse("ease-in-out");
   const FrameState mid = s.At(0.5);
-  EXPECT_NEAR(mid.pose.yaw, -30 + 60 * in_out(0.25), 1e-9);
-  EXPECT_EQ(mid.pose.pitch, 10);  // only one keyframe sets pitch: held
+  // The example says nothing of idle motion, so it sways on top of the keyframes.
+  EXPECT_NEAR(mid.pose.yaw - s.IdleAt(0.5).yaw, -30 + 60 * in_out(0.25), 1e-9);
+  EXPECT_NEAR(mid.pose.pitch - s.IdleAt(0.5).pitch, 10, 1e-12);  // one keyframe sets pitch: held
   EXPECT_NEAR(mid.expression_weights.sum(), 1, 1e-12);
   EXPECT_NEAR(s.At(2).expression_weights[1], 0.5, 1e-12);
-  EXPECT_EQ(s.At(5).pose.yaw, 30);  // held after the last keyframe
+  EXPECT_NEAR(s.At(5).pose.yaw - s.IdleAt(5).yaw, 30, 1e-12);  // held after the last keyframe
 }
 
 TEST(TimelineTest, ChannelsInterpolateBetweenTheKeyframesThatSetThem) {
-  const Timeline t = ParseTimeline(Header() + R"(keyframes:
+  // Without idle motion, so that the angles are the keyframes' exactly.
+  const Timeline t = ParseTimeline(Header() + R"(idle: off
+keyframes:
   - {time: 0, yaw: 0, expression: {neutral: 1}}
   - {time: 1, pitch: 10}
   - {time: 2, yaw: 20, expression: {angry: 2}}
@@ -93,7 +96,9 @@ TEST(TimelineTest, DefaultsWhenNothingIsSet) {
   const Timeline t = ParseTimeline(Header() + "keyframes:\n  - {time: 0}\n", "t.yaml");
   const TimelineSampler s(t, kExpressions);
   const FrameState st = s.At(0);
-  EXPECT_EQ(st.pose.yaw, 0);
+  EXPECT_EQ(t.idle.amount, 1);
+  EXPECT_EQ(st.pose.yaw, s.IdleAt(0).yaw);  // angle 0, with idle motion on top
+  EXPECT_NE(st.pose.yaw, 0);
   EXPECT_EQ(st.expression_weights, Eigen::Vector3d(1, 0, 0));
   EXPECT_EQ(st.scale, 1);
   EXPECT_EQ(VideoLength(t, 0).FrameCount(), 1);
@@ -140,7 +145,9 @@ TEST(TimelineTest, SpeechStartingAfterAWrittenDurationIsAnError) {
 }
 
 TEST(TimelineTest, FramingAndBackground) {
+  // Without idle motion, whose breathing would move the offset.
   const Timeline t = ParseTimeline(Header() + R"(background: "#102030"
+idle: off
 keyframes:
   - {time: 0, scale: 1, offset: [0, 0]}
   - {time: 1, scale: 2, offset: [10, -20], background: [50, 60, 70]}

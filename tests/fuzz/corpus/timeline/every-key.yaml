@@ -4,6 +4,7 @@ video: {width: 320, height: 240, fps: 25, crf: 23, preset: veryfast}
 output: out/every-key.mp4
 duration: 6
 smooth: true
+idle: {amount: 1.5, seed: 3}
 ease: ease-out
 background: {image: backdrop.png, colour: "#123"}
 keyframes:
