@@ -65,8 +65,7 @@ IdleMotion::IdleMotion(std::uint64_t seed, double amount) {
 }
 
 IdleOffset IdleMotion::At(double seconds) const {
-  return {SumAt(yaw_, seconds), SumAt(pitch_, seconds), SumAt(roll_, seconds),
-          breath_.At(seconds)};
+  return {SumAt(yaw_, seconds), SumAt(pitch_, seconds), SumAt(roll_, seconds), breath_.At(seconds)};
 }
 
 }  // namespace omokage

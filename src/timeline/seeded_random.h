@@ -16,8 +16,6 @@ inline std::uint64_t MixBits(std::uint64_t x) {
 }
 
 /// Uniform in [0, 1) from the top 53 bits.
-inline double UniformOf(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+inline double UniformOf(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 }  // namespace omokage

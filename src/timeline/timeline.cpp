@@ -24,8 +24,7 @@ constexpr int kMaxSide = 8192;
 
 const std::vector<std::string> kTopKeys = {"format",    "actor",  "video", "output",
                                            "duration",  "smooth", "ease",  "background",
-                                           "keyframes", "speech", "blink",
-                                           "idle"};
+                                           "keyframes", "speech", "blink", "idle"};
 const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
 const std::vector<std::string> kKeyframeKeys = {"time",       "yaw",     "pitch", "roll",
                                                 "expression", "ease",    "scale", "offset",
@@ -210,9 +209,10 @@ IdleSettings ReadIdle(const YamlReader& r, const YAML::Node& node) {
     return idle;
   }
   if (!node.IsMap()) {
-    r.Fail(node, "idle is `on`, `off` or `{amount: A, seed: N}` (head sway and breathing: "
-                 "amount 1 natural, 0 none, at most 5; seed a whole number), got " +
-                     YamlShown(node));
+    r.Fail(node,
+           "idle is `on`, `off` or `{amount: A, seed: N}` (head sway and breathing: "
+           "amount 1 natural, 0 none, at most 5; seed a whole number), got " +
+               YamlShown(node));
   }
   r.CheckMap(node, "idle", {"amount", "seed"});
   if (node["amount"])

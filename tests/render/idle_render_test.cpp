@@ -65,7 +65,8 @@ Eigen::MatrixX2d JsonPoints(const std::string& line) {
     }
   }
   Eigen::MatrixX2d points(static_cast<Eigen::Index>(numbers.size() / 2), 2);
-  for (Eigen::Index i = 0; i < points.rows(); ++i) points.row(i) << numbers[2 * i], numbers[2 * i + 1];
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    points.row(i) << numbers[2 * i], numbers[2 * i + 1];
   return points;
 }
 

@@ -88,9 +88,11 @@ TEST(IdleMotionTest, OffAndAmountZeroGiveExactlyTheKeyframes) {
     }
   }
   // A moving timeline: the idle motion is exactly the difference from `idle: off`.
-  const std::string turning = "keyframes:\n  - {time: 0, yaw: -30, ease: ease-in-out}\n"
-                              "  - {time: 4, yaw: 30, pitch: 10, offset: [0, 20]}\n";
-  const Timeline on_t = Parse("idle: {seed: 4}\n" + turning), off_t = Parse("idle: off\n" + turning);
+  const std::string turning =
+      "keyframes:\n  - {time: 0, yaw: -30, ease: ease-in-out}\n"
+      "  - {time: 4, yaw: 30, pitch: 10, offset: [0, 20]}\n";
+  const Timeline on_t = Parse("idle: {seed: 4}\n" + turning),
+                 off_t = Parse("idle: off\n" + turning);
   const TimelineSampler on(on_t, kExpressions), off(off_t, kExpressions);
   for (int i = 0; i <= 150; ++i) {
     const double time = i / kFps;
@@ -130,9 +132,10 @@ TEST(IdleMotionTest, AMinuteStaysWithinTheStatedBoundsAndComesNearThem) {
   for (std::uint64_t seed : {0, 1, 7, 12345, 2147483647}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const Peaks p = PeaksOf(IdleMotion(seed, 1));
-    std::printf("seed %10llu: peak yaw %.3f, pitch %.3f, roll %.3f degrees, rise %.5f of the "
-                "height\n",
-                static_cast<unsigned long long>(seed), p.yaw, p.pitch, p.roll, p.rise);
+    std::printf(
+        "seed %10llu: peak yaw %.3f, pitch %.3f, roll %.3f degrees, rise %.5f of the "
+        "height\n",
+        static_cast<unsigned long long>(seed), p.yaw, p.pitch, p.roll, p.rise);
     EXPECT_LE(p.yaw, kIdleYawPeak + 1e-9);
     EXPECT_LE(p.pitch, kIdlePitchPeak + 1e-9);
     EXPECT_LE(p.roll, kIdleRollPeak + 1e-9);
@@ -168,9 +171,10 @@ TEST(IdleMotionTest, MotionIsSmoothWithoutJumpsAndBreathesAboutEveryFourSeconds)
       before = last;
       last = now;
     }
-    std::printf("amount %.0f: fastest %.3f degrees/s, sharpest %.3f degrees/s^2, %d breaths a "
-                "minute\n",
-                amount, fastest, sharpest, breaths);
+    std::printf(
+        "amount %.0f: fastest %.3f degrees/s, sharpest %.3f degrees/s^2, %d breaths a "
+        "minute\n",
+        amount, fastest, sharpest, breaths);
     EXPECT_LE(fastest, amount * kIdleMaxDegreesPerSecond);
     EXPECT_LE(sharpest, amount * 2.0) << "no jolts: the speed changes gently";
     EXPECT_GE(breaths, 13);
@@ -185,7 +189,8 @@ TEST(IdleMotionTest, BadIdleValuesAreRefusedWhereTheyAreWritten) {
     int column;
     std::string words;
   } cases[] = {
-      {"idle: {amount: -1}", 16, "idle amount (1 natural, 0 none) is -1; it must be between 0 and 5"},
+      {"idle: {amount: -1}", 16,
+       "idle amount (1 natural, 0 none) is -1; it must be between 0 and 5"},
       {"idle: {amount: 6}", 16, "between 0 and 5"},
       {"idle: {amount: .nan}", 16, "idle amount (1 natural, 0 none) is NaN"},
       {"idle: {amount: lots}", 16, "must be a number, got 'lots'"},
