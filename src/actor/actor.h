@@ -17,7 +17,11 @@ namespace omokage {
 struct ActorView {
   std::string image_file;   ///< as written in the manifest (relative to it), for messages
   std::string points_file;  ///< likewise
+  std::string matte_file;   ///< likewise; empty without a matte
   cv::Mat image;            ///< CV_8UC3, BGR
+  /// CV_8U, image-sized: where the photo shows the person (255) and where its
+  /// background (0); empty: the person everywhere inside the mesh.
+  cv::Mat matte;
   Eigen::MatrixX2d points;  ///< #P by 2, pixels
   int expression = 0;       ///< index into Actor::expressions
 };

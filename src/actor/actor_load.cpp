@@ -226,7 +226,7 @@ class ManifestLoader {
       const std::string where = "views[" + std::to_string(i) + "].";
       if (!item.IsMap()) Fail(item, "views[" + std::to_string(i) + "] must be a map {image, points, expression}");
       const auto keys = yaml_.Keys(item, "views[" + std::to_string(i) + "]",
-                                   {"image", "points", "expression"});
+                                   {"image", "points", "expression", "matte"});
       ActorView view;
       const YAML::Node expression = yaml_.Required(item, keys, "expression", "expression: neutral");
       const std::string name = Text(expression, where + "expression");
@@ -240,6 +240,7 @@ class ManifestLoader {
       ++counts[view.expression];
       ReadViewPoints(yaml_.Required(item, keys, "points", "points: FILE.pts"), where, view);
       ReadViewImage(yaml_.Required(item, keys, "image", "image: FILE.png"), where, view);
+      if (keys.count("matte")) ReadViewMatte(keys.at("matte"), where, view);
       actor_.views.push_back(std::move(view));
     }
     DecodeImages();
@@ -270,6 +271,15 @@ class ManifestLoader {
     if (options_.load_images) images_.push_back({node, file});
   }
 
+  void ReadViewMatte(const YAML::Node& node, const std::string& where, ActorView& view) {
+    const std::string file = ExistingFile(node, where + "matte");
+    view.matte_file = node.Scalar();
+    if (options_.load_images) {
+      mattes_.push_back({node, file});
+      matte_views_.push_back(actor_.views.size());
+    }
+  }
+
   // The photos, decoded in parallel (PNG decoding dominated an actor's loading time);
   // the first unreadable one in manifest order is the error.
   void DecodeImages() {
@@ -281,6 +291,28 @@ class ManifestLoader {
         Fail(images_[i].node, "cannot read the image '" + actor_.views[i].image_file + "' (" +
                                   images_[i].file + "); give a PNG or JPEG photo");
       }
+    }
+    DecodeMattes();
+  }
+
+  // The mattes, grey (a colour one is made grey), each the size of its photo.
+  void DecodeMattes() {
+    std::vector<cv::Mat> decoded(mattes_.size());
+    ParallelFor(mattes_.size(), [&](size_t i) { decoded[i] = ReadImageFile(mattes_[i].file); });
+    for (size_t i = 0; i < mattes_.size(); ++i) {
+      ActorView& view = actor_.views[matte_views_[i]];
+      if (decoded[i].empty()) {
+        Fail(mattes_[i].node, "cannot read the matte '" + view.matte_file + "' (" +
+                                  mattes_[i].file + "); give a PNG (white on the person)");
+      }
+      if (decoded[i].size() != view.image.size()) {
+        Fail(mattes_[i].node, "the matte '" + view.matte_file + "' is " +
+                                  std::to_string(decoded[i].cols) + "x" +
+                                  std::to_string(decoded[i].rows) + " but its photo is " +
+                                  std::to_string(view.image.cols) + "x" +
+                                  std::to_string(view.image.rows) + "; give one the photo's size");
+      }
+      cv::transform(decoded[i], view.matte, cv::Matx13f(0.114f, 0.587f, 0.299f));  // grey
     }
   }
 
@@ -316,6 +348,8 @@ class ManifestLoader {
     std::string file;  // its path
   };
   std::vector<PendingImage> images_;  // one per view, in order, when images are loaded
+  std::vector<PendingImage> mattes_;  // the views' that have one, in order
+  std::vector<size_t> matte_views_;   // which view each of mattes_ is
 };
 
 }  // namespace

@@ -31,7 +31,7 @@ std::string InsideName(const std::string& wanted, const std::string& fallback) {
 }
 
 struct ViewFiles {
-  std::string image, points;
+  std::string image, points, matte;
 };
 
 std::vector<ViewFiles> ViewFileNames(const Actor& actor) {
@@ -44,8 +44,10 @@ std::vector<ViewFiles> ViewFileNames(const Actor& actor) {
             ? actor.expressions[view.expression]
             : "view";
     const std::string stem = SafeStem(expression) + "-" + std::to_string(k);
-    names.push_back({InsideName(view.image_file, stem + ".png"),
-                     InsideName(view.points_file, stem + ".pts")});
+    const std::string image = InsideName(view.image_file, stem + ".png");
+    const std::string matte = fs::path(image).replace_extension(".matte.png").generic_string();
+    names.push_back({image, InsideName(view.points_file, stem + ".pts"),
+                     view.matte.empty() ? "" : InsideName(view.matte_file, matte)});
   }
   return names;
 }
@@ -85,6 +87,7 @@ std::string ManifestText(const Actor& actor, const std::vector<ViewFiles>& files
     out << YAML::BeginMap << YAML::Key << "image" << YAML::Value << files[i].image;
     out << YAML::Key << "points" << YAML::Value << files[i].points;
     out << YAML::Key << "expression" << YAML::Value << actor.expressions.at(actor.views[i].expression);
+    if (!files[i].matte.empty()) out << YAML::Key << "matte" << YAML::Value << files[i].matte;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -108,6 +111,7 @@ void SaveActor(const Actor& actor, const std::string& dir) {
     if (view.image.empty()) throw Failure("view " + std::to_string(i) + " has no image to save");
     WriteInside(dir, files[i].image, EncodeImage(view.image, ".png"));
     WriteInside(dir, files[i].points, FormatPts(view.points));
+    if (!files[i].matte.empty()) WriteInside(dir, files[i].matte, EncodeImage(view.matte, ".png"));
   }
   WriteInside(dir, "mesh.tri", FormatMesh(actor.triangles));
   WriteInside(dir, "actor.yaml", ManifestText(actor, files));

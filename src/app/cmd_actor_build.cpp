@@ -39,6 +39,9 @@ constexpr const char* kUsage =
     "  --mesh FILE         use this mesh file (one 'a b c' per line) instead of Delaunay\n"
     "  --stable I,J,...    representative points (default for 68 points: the nose 27,30,31,33,35\n"
     "                      and the eye corners 36,39,42,45)\n"
+    "  --mattes            keep each photo's traced matte (NAME.matte.png, white on the person)\n"
+    "                      and cut the photos' backgrounds out with it in every frame; check\n"
+    "                      them first: where a matte misses the person, frames miss it too\n"
     "  --model FILE        dlib shape model (default: "
     "/usr/share/dlib/"
     "shape_predictor_68_face_landmarks.dat)\n";
@@ -126,7 +129,7 @@ InputError RefusedWithDraft(const InputError& refusal, const Actor& draft,
 int RunActorBuild(const Args& args) {
   const ParsedArgs parsed =
       ParseArgs("actor build", args, {"output", "expression", "name", "mesh", "stable", "model"},
-                {"help", "force"});
+                {"help", "force", "mattes"});
   if (parsed.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -153,6 +156,7 @@ int RunActorBuild(const Args& args) {
   if (auto model = parsed.Get("model")) options.model_path = *model;
   options.mesh_file = parsed.Get("mesh");
   if (auto stable = parsed.Get("stable")) options.stable = ParseStable(*stable);
+  options.keep_mattes = parsed.Has("mattes");
   std::vector<std::string> inputs;
   for (const PhotoInput& photo : photos) inputs.push_back(photo.path);
   if (options.mesh_file) inputs.push_back(*options.mesh_file);

@@ -10,6 +10,7 @@
 #include "texture/composite.h"
 #include "texture/texture_weights.h"
 #include "texture/warp.h"
+#include "util/check.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -58,6 +59,39 @@ cv::Mat BackgroundImage(const Background& background, cv::Size canvas) {
   return resized;
 }
 
+// The photos' mattes as 3-channel pictures (a photo without one is the person all over);
+// none when no photo has a matte.
+std::optional<TextureSource> BuildMattes(const Actor& actor) {
+  bool any = false;
+  for (const ActorView& view : actor.views) any = any || !view.matte.empty();
+  if (!any) return std::nullopt;
+  std::vector<cv::Mat> mattes;
+  std::vector<Eigen::MatrixX2d> points;
+  std::vector<int> expressions;
+  for (const ActorView& view : actor.views) {
+    cv::Mat matte(view.image.size(), CV_8UC3, cv::Scalar::all(255));
+    if (!view.matte.empty()) cv::cvtColor(view.matte, matte, cv::COLOR_GRAY2BGR);
+    mattes.push_back(matte);
+    points.push_back(view.points);
+    expressions.push_back(view.expression);
+  }
+  return TextureSource(mattes, points, actor.triangles, expressions);
+}
+
+// Pixels of `layer` where the mattes, warped and blended as the photos were (`matte`),
+// show less than half the person are not drawn: the photos' backgrounds inside the mesh
+// (between the outline's points) are left out, and the seam antialiases the matte's edge.
+void CutByMatte(const FaceLayer& matte, FaceLayer& layer) {
+  OMOKAGE_CHECK(matte.roi == layer.roi, "the matte is warped where the face is");
+  for (int y = 0; y < layer.roi.height; ++y) {
+    const uint8_t* person = matte.colour.ptr<uint8_t>(y);
+    uint8_t* cover = layer.coverage.ptr<uint8_t>(y);
+    for (int x = 0; x < layer.roi.width; ++x) {
+      if (cover[x] && person[4 * x] < 128) cover[x] = 0;
+    }
+  }
+}
+
 // Which triangles touch the person's outline (a vertex among the silhouette points).
 std::vector<bool> SilhouetteTriangles(const Actor& actor) {
   std::vector<bool> outline(actor.point_count, false);
@@ -77,7 +111,8 @@ FaceEngine::FaceEngine(const Actor& actor)
       geometry_(BuildFaceGeometry(actor_)),
       texture_(BuildTexture(actor_)),
       eyelids_(EyelidsOf(actor_)),
-      silhouette_triangles_(SilhouetteTriangles(actor_)) {}
+      silhouette_triangles_(SilhouetteTriangles(actor_)),
+      mattes_(BuildMattes(actor_)) {}
 
 Eigen::VectorXd FaceEngine::GeometryWeights(const FaceRequest& request) const {
   if (!(request.blink >= 0 && request.blink <= 1)) {
@@ -178,6 +213,12 @@ const FaceLayer& FaceEngine::DrawLayer(const FaceRequest& request, cv::Size size
   warp.match_colours = request.match_colours;
   thread_local FaceLayer layer;  // reused: its buffers are as large as a face gets
   WarpFace(texture_, warp, layer);
+  if (mattes_) {
+    warp.match_colours = false;  // a matte is not a colour
+    thread_local FaceLayer matte;
+    WarpFace(*mattes_, warp, matte);
+    CutByMatte(matte, layer);
+  }
   return layer;
 }
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "actor/actor.h"
@@ -125,6 +126,9 @@ class FaceEngine {
   TextureSource texture_;
   Eyelids eyelids_;
   std::vector<bool> silhouette_triangles_;  // per triangle: a vertex on the outline
+  /// The photos' mattes as texture (white on the person), when any photo has one: warped
+  /// like the photos, they cut the photos' backgrounds out of the face layer.
+  std::optional<TextureSource> mattes_;
 };
 
 }  // namespace omokage

@@ -74,6 +74,13 @@ std::string CoplanarMessage() {
          "direction; add a representative point off their plane (such as the nose tip)";
 }
 
+// Whether `pose` is (to rounding) the covered direction NearestCoveredPose gave for it.
+bool IsCovered(const Pose& pose, const Pose& covered) {
+  constexpr double kSameDegrees = 1e-9;
+  return std::abs(covered.yaw - pose.yaw) < kSameDegrees &&
+         std::abs(covered.pitch - pose.pitch) < kSameDegrees;
+}
+
 }  // namespace
 
 FaceGeometry::FaceGeometry(GeometryInput input) : input_(std::move(input)) {
@@ -277,9 +284,13 @@ Eigen::MatrixX2d FaceGeometry::Synthesize(const StableTarget& target,
   if (input_.silhouettes.empty()) return points;
   const Pose pose = PoseFromRotation(TargetRotation(target));
   const Pose covered = NearestCoveredPose(view_poses_, pose);
-  if (covered.yaw == pose.yaw && covered.pitch == pose.pitch) return points;
+  if (IsCovered(pose, covered)) return points;
+  // The turn from the covered direction to the wanted one, between two syntheses from
+  // targets of the head's rigid shape (the target itself may carry marking noise, which
+  // the outline must keep), added to the silhouette points.
   const Eigen::MatrixX2d at_covered = SynthesizeDirect(CoveredTarget(target, pose, covered), b);
-  return CarrySilhouettes(input_.silhouettes, at_covered, points);
+  const Eigen::MatrixX2d at_pose = SynthesizeDirect(CoveredTarget(target, pose, pose), b);
+  return points + CarrySilhouettes(input_.silhouettes, at_covered, at_pose) - at_pose;
 }
 
 StableTarget FaceGeometry::CoveredTarget(const StableTarget& target, const Pose& pose,
@@ -336,7 +347,7 @@ Eigen::Matrix3d FaceGeometry::SilhouetteRotation(const StableTarget& target) con
   if (input_.silhouettes.empty()) return rotation;
   const Pose pose = PoseFromRotation(rotation);
   const Pose covered = NearestCoveredPose(view_poses_, pose);
-  if (covered.yaw == pose.yaw && covered.pitch == pose.pitch) return rotation;
+  if (IsCovered(pose, covered)) return rotation;
   return CameraFromHead(covered);
 }
 

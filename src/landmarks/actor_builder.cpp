@@ -31,6 +31,7 @@ struct FoundPhoto {
   cv::Mat image;
   PhotoShape shape;         ///< the face's points: the extended scheme, or the .pts's scheme
   Eigen::MatrixX2d points;  ///< every point: the face's, then (iBUG) the person's outline
+  cv::Mat matte;            ///< the person's matte the outline was traced on, or empty
 };
 
 // 68 points (dlib's scheme), 83 (with the forehead arc, as 'omokage actor points' writes
@@ -69,7 +70,7 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
   }
   if (found.points.rows() == kIbugPointCount) found.points = ExtendIbugPoints(found.points);
   if (found.shape.ibug && found.points.rows() == kExtendedPointCount) {
-    found.points = AddPersonOutline(found.image, found.points);
+    found.points = AddPersonOutline(found.image, found.points, &found.matte);
     how += ", the person's outline traced";
   }
   found.shape.points = found.shape.ibug ? Eigen::MatrixX2d(found.points.topRows(kExtendedPointCount))
@@ -262,6 +263,7 @@ void NameViewFiles(const std::vector<PhotoInput>& photos, Actor* actor) {
     for (int k = 2; !used.insert(name).second; ++k) name = stem + "-" + std::to_string(k);
     actor->views[i].image_file = name + ".png";
     actor->views[i].points_file = name + ".pts";
+    if (!actor->views[i].matte.empty()) actor->views[i].matte_file = name + ".matte.png";
   }
 }
 
@@ -283,6 +285,7 @@ Actor BuildActorFromPhotos(const std::vector<PhotoInput>& photos, const BuildOpt
     ActorView view;
     view.image = f.image;
     view.points = f.points;
+    if (options.keep_mattes) view.matte = f.matte;
     actor.views.push_back(std::move(view));
   }
   SetExpressions(photos, &actor);

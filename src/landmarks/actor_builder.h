@@ -23,6 +23,10 @@ struct BuildOptions {
   std::string model_path = kDefaultShapeModel;
   std::optional<std::string> mesh_file;    ///< a mesh file (actor/mesh_file.h) to use as is
   std::optional<std::vector<int>> stable;  ///< representative points; default by scheme
+  /// Keep each photo's traced matte in the actor (ActorView::matte), so that frames cut
+  /// the photos' backgrounds out with it. Off by default: where the matte misses part of
+  /// the person (a collar the colour of the wall), every frame would miss it too.
+  bool keep_mattes = false;
 };
 
 /// What the builder did with each photo, and what it warns about.

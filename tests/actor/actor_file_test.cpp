@@ -275,6 +275,41 @@ TEST_F(ActorFileTest, OutlineErrors) {
   outline("[6, 7]", "outline");
 }
 
+TEST_F(ActorFileTest, MattesAreReadGreyAndMustMatchTheirPhoto) {
+  cv::Mat matte(8, 8, CV_8U, cv::Scalar(0));
+  matte(cv::Rect(0, 0, 4, 8)).setTo(255);
+  WriteImageAtomically(dir_.File("neutral-0.matte.png"), matte);
+  const std::string with_matte = Replaced("expression: neutral\n", "expression: neutral\n    matte: neutral-0.matte.png\n");
+  const Actor actor = ParseActor(with_matte, actor_.manifest());
+  EXPECT_EQ(actor.views[0].matte_file, "neutral-0.matte.png");
+  ASSERT_EQ(actor.views[0].matte.type(), CV_8U);
+  EXPECT_EQ(cv::norm(actor.views[0].matte, matte, cv::NORM_INF), 0);
+  EXPECT_TRUE(actor.views[1].matte.empty());
+
+  ErrorOf(Replaced("expression: neutral\n", "expression: neutral\n    matte: nope.png\n"), 16,
+          "views[0].matte: file 'nope.png' not found");
+  WriteImageAtomically(dir_.File("small.png"), cv::Mat(4, 4, CV_8U, cv::Scalar(255)));
+  ErrorOf(Replaced("expression: neutral\n", "expression: neutral\n    matte: small.png\n"), 16,
+          "the matte 'small.png' is 4x4 but its photo is 8x8");
+  WriteText(dir_.File("broken.png"), "not an image");
+  ErrorOf(Replaced("expression: neutral\n", "expression: neutral\n    matte: broken.png\n"), 16,
+          "cannot read the matte 'broken.png'");
+}
+
+TEST(ActorSave, MattesAreSavedBesideTheirPhotos) {
+  TempDir dir("actor-save");
+  const ExactActor exact(ExactActorSpec{}, dir.path() / "in");
+  Actor actor = LoadActor(exact.manifest());
+  actor.views[2].matte = cv::Mat(8, 8, CV_8U, cv::Scalar(0));
+  actor.views[2].matte(cv::Rect(2, 2, 3, 3)).setTo(255);
+  SaveActor(actor, (dir.path() / "out").string());
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "smiling-0.matte.png"));
+  const Actor back = LoadActor((dir.path() / "out" / "actor.yaml").string());
+  ASSERT_FALSE(back.views[2].matte.empty());
+  EXPECT_EQ(cv::norm(back.views[2].matte, actor.views[2].matte, cv::NORM_INF), 0);
+  EXPECT_TRUE(back.views[0].matte.empty());
+}
+
 TEST(ActorSave, SaveThenLoadGivesTheSameActor) {
   TempDir dir("actor-save");
   const ExactActor exact(ExactActorSpec{}, dir.path() / "in");

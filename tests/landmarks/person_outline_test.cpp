@@ -235,6 +235,78 @@ TEST(PersonOutlineTest, BeyondThePhotosTheShouldersStayAndTheHairMovesWithTheFac
   EXPECT_NEAR(far(crown, 0) - near(crown, 0), forehead_moved, 0.5 * std::abs(forehead_moved));
 }
 
+// With --mattes the photos' traced mattes are kept and cut their backgrounds out: over
+// green, a frame at a photo's own pose shows the person where its matte does and green
+// where it does not (a pixel's width of seam aside), and over the photo itself it gives
+// the photo back.
+TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
+  const cv::Mat photo = testing::AstronautPhoto();
+  ASSERT_FALSE(photo.empty());
+  TempDir dir;
+  WriteImageAtomically(dir / "astronaut.png", photo);
+  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  const std::string omokage = OMOKAGE_BINARY;
+  std::string err;
+  ASSERT_EQ(testing::RunShell(omokage + " actor build " + (dir / "astronaut.png") + " " +
+                                  (dir / "mirrored.png") + " --mattes -o " + (dir / "actor"),
+                              &err),
+            0)
+      << err;
+  const Actor actor = LoadActor(dir / "actor/actor.yaml");
+  ASSERT_EQ(actor.views[0].matte_file, "astronaut.matte.png");
+  cv::Mat matte = actor.views[0].matte;
+  ASSERT_EQ(matte.size(), photo.size());
+  const std::string own_pose = " --sample " + (dir / "actor/astronaut.pts");
+  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "actor") + own_pose +
+                                  " --background '#00ff00' -o " + (dir / "green.png"),
+                              &err),
+            0)
+      << err;
+  const cv::Mat made = ReadImageFile(dir / "green.png");
+  ASSERT_EQ(made.size(), photo.size());
+  cv::Mat green;
+  cv::inRange(made, cv::Scalar(0, 250, 0), cv::Scalar(5, 255, 5), green);
+  const cv::Mat ring = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
+  cv::Mat inside, outside;
+  cv::erode(matte, inside, ring);
+  cv::dilate(matte, outside, ring);
+  outside = outside == 0;
+  // The mesh ends at the outline, so part of the matte may be left undrawn; none of
+  // the background inside the mesh is drawn.
+  const int background_drawn = cv::countNonZero(outside & (green == 0));
+  const double person_drawn = cv::countNonZero(inside & (green == 0)) /
+                              static_cast<double>(cv::countNonZero(inside));
+  std::printf("  background pixels drawn: %d; the matte's person drawn: %.3f\n",
+              background_drawn, person_drawn);
+  EXPECT_EQ(background_drawn, 0);
+  EXPECT_GT(person_drawn, 0.97);
+
+  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "actor") + own_pose + " --background " +
+                                  (dir / "actor/astronaut.png") + " -o " + (dir / "own.png"),
+                              &err),
+            0)
+      << err;
+  const cv::Mat own = ReadImageFile(dir / "own.png");
+  EXPECT_GE(cv::PSNR(own, photo), 45.0);
+
+  // Without --mattes nothing is cut: the same frame draws background between the points.
+  ASSERT_EQ(testing::RunShell(omokage + " actor build " + (dir / "astronaut.png") + " " +
+                                  (dir / "mirrored.png") + " -o " + (dir / "plain"),
+                              &err),
+            0)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "plain/astronaut.matte.png"));
+  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "plain") + " --sample " +
+                                  (dir / "plain/astronaut.pts") +
+                                  " --background '#00ff00' -o " + (dir / "plain.png"),
+                              &err),
+            0)
+      << err;
+  cv::inRange(ReadImageFile(dir / "plain.png"), cv::Scalar(0, 250, 0), cv::Scalar(5, 255, 5),
+              green);
+  EXPECT_GT(cv::countNonZero(outside & (green == 0)), 100);
+}
+
 // The picture's colour at `p`, as a vector.
 Eigen::Vector3d ColourAt(const cv::Mat& image, const Eigen::RowVector2d& p) {
   const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(std::lround(p[1])),
