@@ -15,6 +15,7 @@ int RunStill(const Args& args);        // cmd_still.cpp
 int RunFrame(const Args& args);        // cmd_frame.cpp
 int RunPoints(const Args& args);       // cmd_points.cpp
 int RunCheck(const Args& args);        // cmd_check.cpp
+int RunCues(const Args& args);         // cmd_cues.cpp
 int RunActorSynth(const Args& args);   // cmd_actor_synth.cpp
 int RunActorBuild(const Args& args);   // cmd_actor_build.cpp
 int RunActorPoints(const Args& args);  // cmd_actor_points.cpp

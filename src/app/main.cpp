@@ -31,6 +31,8 @@ const Command kCommands[] = {
     {"points", "ACTOR.yaml|DIR POSE [EXPR]", "the synthesized feature points as JSON", RunPoints},
     {"check", "FILE.yaml|DIR", "validate a timeline or an actor; list its photos' directions",
      RunCheck},
+    {"cues", "TIMELINE.yaml -o CUES.tsv|CUES.json|CUES.dat",
+     "the speech's mouth cues for Rhubarb, Moho or Papagayo users", RunCues},
     {"actor synth", "--out DIR | --truth POSE [EXPR] -o OUT.png", "the built-in synthetic actor",
      RunActorSynth},
     {"actor build", "PHOTOS... -o DIR", "an actor from photos (automatic feature points)",

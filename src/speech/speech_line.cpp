@@ -1,6 +1,7 @@
 // The `speech:` list of a timeline. Rules beyond the contract:
 //   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
-//     {time, audio: FILE.wav, timing: FILE} (see timing_file.h for its format);
+//     {time, audio: FILE.wav, timing: FILE, timing_fps: FPS} (see timing_file.h and
+//     cue_files.h for its formats; timing_fps only for a Moho switch file);
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
@@ -28,7 +29,7 @@ namespace {
 constexpr double kAnyNumber = 1e300;
 
 const std::vector<std::string> kKeys = {"time",  "text",  "voice", "rate",
-                                        "pitch", "audio", "timing"};
+                                        "pitch", "audio", "timing", "timing_fps"};
 
 std::string Resolved(const std::string& path, const std::string& timeline_file) {
   const std::filesystem::path p(path);
@@ -98,11 +99,20 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
     throw InputError(yaml.Loc(entry["audio"]),
                      "the WAV file " + line.audio_file + " is empty; record some speech");
   }
+  if (entry["timing_fps"]) {
+    line.timing_fps = yaml.Number(entry["timing_fps"], "timing_fps (frames per second)", 1, 1000);
+  }
+  TimingFormat format = TimingFormat::kSymbols;
   try {
-    ReadTimingFile(line.timing_file, info.Duration());
+    ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps, &format);
   } catch (const InputError& e) {
     if (!e.loc().file.empty()) throw;
     throw InputError(yaml.Loc(entry["timing"]), e.detail());
+  }
+  if (entry["timing_fps"] && format != TimingFormat::kMohoSwitch) {
+    throw InputError(yaml.Loc(entry["timing_fps"]),
+                     "timing_fps counts the frames of a Moho switch file (.dat), and " +
+                         line.timing_file + " is not one; remove timing_fps");
   }
   *seconds = info.Duration();
   *rate = info.sample_rate;
@@ -151,6 +161,13 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
                        "this text has " + std::to_string(line.text.size()) + " bytes, more than " +
                            std::to_string(kMaxLineTextBytes) +
                            " (about 10 minutes of speech); split it into several lines");
+    }
+    for (const char* key : {"timing", "timing_fps"}) {
+      if (entry[key]) {
+        throw InputError(yaml.Loc(entry[key]), std::string(key) +
+                                                   " applies to recorded (audio:) lines only; "
+                                                   "remove it from this text line");
+      }
     }
     ReadVoice(entry, yaml, line);
   } else {

@@ -61,7 +61,7 @@ Utterance Recorded(const SpeechLine& line) {
   Utterance u;
   WavInfo info;
   u.samples = ReadWavMono(line.audio_file, &info);
-  u.phonemes = ReadTimingFile(line.timing_file, info.Duration());
+  u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
   return u;
 }
 

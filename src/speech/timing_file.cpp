@@ -29,16 +29,9 @@ std::string WithoutComment(const std::string& line) {
   return line;
 }
 
-}  // namespace
-
-std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_seconds) {
-  std::string text;
-  try {
-    text =
-        ReadInputFile(path, kMaxTextFileBytes, "check the timing: path (relative to the timeline)");
-  } catch (const InputError& e) {
-    throw InputError(std::string("the timing file ") + e.what());
-  }
+// The hand-made SECONDS SYMBOL format (timing_file.h).
+std::vector<PhonemeEvent> ParseSymbolTiming(const std::string& text, const std::string& path,
+                                            double wav_seconds) {
   std::istringstream in(text);
   std::vector<PhonemeEvent> events;
   std::string line;
@@ -86,6 +79,32 @@ std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_sec
                      "\"0.25 mouth_a\"");
   }
   return events;
+}
+
+}  // namespace
+
+std::vector<PhonemeEvent> ReadTimingFile(const std::string& path, double wav_seconds,
+                                         double moho_fps, TimingFormat* format) {
+  std::string text;
+  try {
+    text =
+        ReadInputFile(path, kMaxTextFileBytes, "check the timing: path (relative to the timeline)");
+  } catch (const InputError& e) {
+    throw InputError(std::string("the timing file ") + e.what());
+  }
+  const TimingFormat read = TimingFormatOf(path, text);
+  if (format != nullptr) *format = read;
+  switch (read) {
+    case TimingFormat::kRhubarbTsv:
+      return ParseRhubarbTsv(text, path, wav_seconds);
+    case TimingFormat::kRhubarbJson:
+      return ParseRhubarbJson(text, path, wav_seconds);
+    case TimingFormat::kMohoSwitch:
+      return ParseMohoSwitch(text, path, wav_seconds, moho_fps);
+    case TimingFormat::kSymbols:
+      break;
+  }
+  return ParseSymbolTiming(text, path, wav_seconds);
 }
 
 }  // namespace omokage

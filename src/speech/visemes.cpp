@@ -12,10 +12,16 @@
 //   mouth_l   tongue up behind the teeth   l L T D (th)
 //   rest      none (the keyframed mouth)   _ _: _! ; (pauses) and empty names
 //
+// Animators' mouth shapes (docs/mouth-cues.md) map to the same visemes: Rhubarb's B and
+// Preston Blair's "etc" (teeth near together, most consonants) are mouth_e at half
+// strength, as espeak-ng's n, s, t and d are here.
+//
 // A mnemonic not in the table falls back by its first character (vowel letters by
 // their shape, labials closed, ...), so every espeak-ng language gets a mouth.
 #include "speech/visemes.h"
 
+#include <cctype>
+#include <cmath>
 #include <unordered_map>
 
 namespace omokage {
@@ -164,10 +170,90 @@ bool IsVisemeName(const std::string& name) {
   return false;
 }
 
+struct CueShape {
+  const char* name;
+  VisemeTarget target;
+};
+
+// The tables of docs/mouth-cues.md, in the order the tools list their shapes.
+const std::vector<CueShape>& CueShapeTable(CueShapes set) {
+  static const auto* rhubarb = new std::vector<CueShape>{
+      {"A", {"mouth_m", 1.0}}, {"B", {"mouth_e", 0.5}}, {"C", {"mouth_e", 1.0}},
+      {"D", {"mouth_a", 1.0}}, {"E", {"mouth_o", 1.0}}, {"F", {"mouth_u", 1.0}},
+      {"G", {"mouth_f", 1.0}}, {"H", {"mouth_l", 1.0}}, {"X", {"rest", 0.0}},
+  };
+  static const auto* blair = new std::vector<CueShape>{
+      {"AI", {"mouth_a", 1.0}}, {"E", {"mouth_e", 1.0}},  {"O", {"mouth_o", 1.0}},
+      {"U", {"mouth_u", 1.0}},  {"etc", {"mouth_e", 0.5}}, {"L", {"mouth_l", 1.0}},
+      {"WQ", {"mouth_u", 1.0}}, {"MBP", {"mouth_m", 1.0}}, {"FV", {"mouth_f", 1.0}},
+      {"rest", {"rest", 0.0}},
+  };
+  return set == CueShapes::kRhubarb ? *rhubarb : *blair;
+}
+
+bool SameIgnoringCase(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
+  }
+  return true;
+}
+
+constexpr const char* kRhubarbPrefix = "rhubarb:";
+constexpr const char* kBlairPrefix = "blair:";
+
 }  // namespace
+
+const std::vector<std::string>& CueShapeNames(CueShapes set) {
+  const auto names_of = [](CueShapes of) {
+    auto* names = new std::vector<std::string>;
+    for (const CueShape& shape : CueShapeTable(of)) names->push_back(shape.name);
+    return names;
+  };
+  static const auto* rhubarb = names_of(CueShapes::kRhubarb);
+  static const auto* blair = names_of(CueShapes::kPrestonBlair);
+  return set == CueShapes::kRhubarb ? *rhubarb : *blair;
+}
+
+std::optional<VisemeTarget> CueShapeTarget(CueShapes set, const std::string& name) {
+  for (const CueShape& shape : CueShapeTable(set)) {
+    const bool match = set == CueShapes::kRhubarb ? name == shape.name
+                                                  : SameIgnoringCase(name, shape.name);
+    if (match) return shape.target;
+  }
+  return std::nullopt;
+}
+
+std::string CueShapeOf(CueShapes set, const VisemeTarget& target) {
+  const std::vector<CueShape>& table = CueShapeTable(set);
+  const bool silent = target.viseme == "rest" || !(target.strength > 0);
+  const CueShape* best = &table.back();  // X or rest
+  double best_distance = INFINITY;
+  for (const CueShape& shape : table) {
+    if (silent || shape.target.viseme != target.viseme) continue;
+    const double distance = std::abs(shape.target.strength - target.strength);
+    if (distance < best_distance) {
+      best = &shape;
+      best_distance = distance;
+    }
+  }
+  return best->name;
+}
+
+std::string CueShapeSymbol(CueShapes set, const std::string& name) {
+  return (set == CueShapes::kRhubarb ? kRhubarbPrefix : kBlairPrefix) + name;
+}
 
 VisemeTarget VisemeOf(const std::string& phoneme) {
   if (phoneme == "rest") return {"rest", 0.0};
+  for (const auto& [prefix, set] : {std::pair{kRhubarbPrefix, CueShapes::kRhubarb},
+                                    std::pair{kBlairPrefix, CueShapes::kPrestonBlair}}) {
+    const std::string p = prefix;
+    if (phoneme.rfind(p, 0) != 0) continue;
+    if (auto target = CueShapeTarget(set, phoneme.substr(p.size()))) return *target;
+  }
   if (IsVisemeName(phoneme)) return {phoneme, 1.0};
   const auto& table = EnglishTable();
   if (auto it = table.find(phoneme); it != table.end()) return it->second;
