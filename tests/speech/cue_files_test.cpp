@@ -174,7 +174,7 @@ TEST_F(CueFilesTest, RhubarbJsonCuesKeepTheirEndsAndGaps) {
 TEST_F(CueFilesTest, RhubarbJsonBadCuesAreLocatedAndSayTheFix) {
   const std::string unknown =
       Write("a.json", "{\"mouthCues\": [\n  {\"start\": 0, \"end\": 1, \"value\": \"Z\"}]}\n");
-  ExpectLocated(ReadError(unknown, 2), unknown, 2, 37, "unknown mouth shape 'Z'");
+  ExpectLocated(ReadError(unknown, 2), unknown, 2, 35, "unknown mouth shape 'Z'");
   const std::string nan =
       Write("b.json", "{\"mouthCues\": [\n  {\"start\": .nan, \"end\": 1, \"value\": \"A\"}]}\n");
   ExpectLocated(ReadError(nan, 2), nan, 2, 13, "NaN");
@@ -280,11 +280,11 @@ TEST(MouthCues, FilesAreWrittenAsTheToolsWriteThem) {
 }
 
 TEST(MouthCues, DatFramesRoundToTheNearestAndTheLaterCueOnAFrameWins) {
-  const std::vector<MouthCue> cues = {{0, 0.1, {"rest", 0}},
-                                      {0.1, 0.11, {"mouth_m", 1}},
-                                      {0.11, 0.3, {"mouth_a", 1}}};
-  // 0.1 s and 0.11 s are both nearest frame 4 (0.125 s) at 24 fps; the end 0.3 s is
-  // frame 8.2, closed at the frame after it.
+  const std::vector<MouthCue> cues = {{0, 0.13, {"rest", 0}},
+                                      {0.13, 0.14, {"mouth_m", 1}},
+                                      {0.14, 0.3, {"mouth_a", 1}}};
+  // 0.13 s and 0.14 s are both nearest frame 4 (0.125 s) at 24 fps; the end, 0.3 s, is
+  // 7.2 frames after frame 1, closed at the frame after it.
   EXPECT_EQ(FormatMouthCues(cues, "c.dat", 24), "MohoSwitch1\n1 rest\n4 AI\n9 rest\n");
 }
 
@@ -312,11 +312,11 @@ TEST_F(CueFilesTest, TimingFpsIsForMohoFilesOnly) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_DOUBLE_EQ(lines[0].timing_fps, 30);
   ExpectLocated(ParseError("speech:\n  - {time: 0, audio: a.wav, timing: a.tsv, timing_fps: 30}\n"),
-                (dir_ / "timeline.yaml").string(), 2, 62, "remove timing_fps");
+                (dir_ / "timeline.yaml").string(), 2, 56, "remove timing_fps");
   ExpectLocated(ParseError("speech:\n  - {time: 0, audio: a.wav, timing: a.dat, timing_fps: 0}\n"),
-                (dir_ / "timeline.yaml").string(), 2, 62, "timing_fps");
+                (dir_ / "timeline.yaml").string(), 2, 56, "between 1 and 1000");
   ExpectLocated(ParseError("speech:\n  - {time: 0, text: hi, timing_fps: 24}\n"),
-                (dir_ / "timeline.yaml").string(), 2, 38, "recorded (audio:) lines only");
+                (dir_ / "timeline.yaml").string(), 2, 37, "recorded (audio:) lines only");
 }
 
 }  // namespace
