@@ -321,3 +321,26 @@ TEST_F(CueFilesTest, TimingFpsIsForMohoFilesOnly) {
 
 }  // namespace
 }  // namespace omokage
+
+namespace omokage {
+namespace {
+
+// The fuzz harness's seeds (tests/fuzz/corpus/timing) are good files of each format, and
+// their sizes choose their own extension in the harness (size % 4: .txt .tsv .json .dat).
+TEST(TimingFuzzSeeds, EverySeedReadsAsItsFormat) {
+  const std::filesystem::path folder =
+      std::filesystem::path(OMOKAGE_SOURCE_DIR) / "tests/fuzz/corpus/timing";
+  const std::vector<std::string> by_size = {".txt", ".tsv", ".json", ".dat"};
+  int seeds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string path = entry.path().string();
+    EXPECT_NO_THROW(ReadTimingFile(path, 30)) << path;
+    EXPECT_EQ(by_size[std::filesystem::file_size(entry.path()) % 4], entry.path().extension())
+        << path;
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 5);
+}
+
+}  // namespace
+}  // namespace omokage
