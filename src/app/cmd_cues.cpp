@@ -1,6 +1,7 @@
-// omokage cues TIMELINE -o cues.tsv|cues.json|cues.dat [--fps N]: the mouth cues of a
-// timeline's speech, for animating another character (Blender, Moho, Live2D) to the same
-// voice (docs/mouth-cues.md).
+// omokage cues TIMELINE -o cues.tsv|cues.json|cues.dat [--fps N] [--line N]: the mouth
+// cues of a timeline's speech, for animating another character (Blender, Moho, Live2D) to
+// the same voice (docs/mouth-cues.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -8,6 +9,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "speech/cue_files.h"
+#include "speech/speech_line.h"
 #include "speech/speech_track.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
@@ -19,7 +21,7 @@ namespace omokage {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: omokage cues TIMELINE.yaml -o CUES.tsv|CUES.json|CUES.dat [--fps N]\n"
+    "usage: omokage cues TIMELINE.yaml -o CUES.tsv|CUES.json|CUES.dat [--fps N] [--line N]\n"
     "\n"
     "Writes the mouth cues omokage animates the timeline's speech with: every line, text\n"
     "(spoken by espeak-ng) or recorded, on the video's clock, as the shapes animators'\n"
@@ -32,11 +34,14 @@ constexpr const char* kUsage =
     "closing X or rest at the end of the last line. Times are those of the sounds: omokage\n"
     "shows each shape 20 ms ahead of its sound and glides between shapes; the tools that\n"
     "read these files add their own lead. A file written here reads back as a recorded\n"
-    "line's timing: (for a line at 0 s with the same recording) and drives the same mouth.\n"
+    "line's timing: (for a line at 0 s with the same recording, or any line's cues taken\n"
+    "with --line) and drives the same mouth.\n"
     "\n"
     "  -o, --output FILE   the cue file to write (its extension chooses the format)\n"
     "  --fps N             the frame rate a .dat file counts frames in (default 24; frame 1\n"
-    "                      is 0 s, times are rounded to the nearest frame)\n";
+    "                      is 0 s, times are rounded to the nearest frame)\n"
+    "  --line N            the cues of the Nth speech line alone (1 = the earliest), on the\n"
+    "                      line's own clock: 0 s is where it starts, as in its timing file\n";
 
 constexpr const char* kFormats = ".tsv (Rhubarb TSV), .json (Rhubarb JSON) or .dat (Moho switch)";
 
@@ -69,10 +74,29 @@ double FpsOption(const ParsedArgs& parsed, const std::string& output) {
   return *fps;
 }
 
+// The speech lines the cues are of: all of them, or with --line N the Nth in time order
+// alone, moved to 0 s so that its cues are on its own clock.
+std::vector<SpeechLine> LinesOfCues(const ParsedArgs& parsed, const Timeline& timeline) {
+  const auto number = parsed.GetInt("line");
+  if (!number) return timeline.speech;
+  const int count = static_cast<int>(timeline.speech.size());
+  if (*number < 1 || *number > count) {
+    throw InputError("cues: --line " + *parsed.Get("line") + " is not a line of " +
+                     timeline.file + ", which has " + std::to_string(count) +
+                     " speech line(s); give --line 1 to " + std::to_string(count));
+  }
+  std::vector<SpeechLine> by_time = timeline.speech;
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [](const SpeechLine& a, const SpeechLine& b) { return a.time < b.time; });
+  SpeechLine line = by_time[*number - 1];
+  line.time = 0;
+  return {line};
+}
+
 }  // namespace
 
 int RunCues(const Args& args) {
-  const ParsedArgs parsed = ParseArgs("cues", args, {"output", "fps"}, {"help"});
+  const ParsedArgs parsed = ParseArgs("cues", args, {"output", "fps", "line"}, {"help"});
   if (parsed.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -89,7 +113,7 @@ int RunCues(const Args& args) {
     throw InputError(FileLoc{timeline.file},
                      "the timeline has no speech, so no mouth cues; add a speech: line");
   }
-  const SpeechTrack track = SynthesizeSpeech(timeline.speech);
+  const SpeechTrack track = SynthesizeSpeech(LinesOfCues(parsed, timeline));
   const std::vector<MouthCue> cues = MouthCuesOf(track.phonemes, track.end_time);
   WriteOutputFile(*output, FormatMouthCues(cues, *output, fps));
   std::cerr << "omokage: wrote " << *output << ": " << cues.size() << " cues over "

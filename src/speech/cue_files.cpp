@@ -196,10 +196,27 @@ std::vector<PhonemeEvent> ParseRhubarbTsv(const std::string& text, const std::st
   return EventsOf(cues, path, wav_seconds, kTsvExample);
 }
 
+namespace {
+
+// JSON is YAML 1.2 flow: the YAML reader parses it, and its errors are named as JSON's.
+YAML::Node ParsedJson(const std::string& text, const std::string& path) {
+  try {
+    return ParseYaml(text, path);
+  } catch (const InputError& e) {
+    std::string detail = e.detail();
+    if (const size_t at = detail.find("valid YAML"); at != std::string::npos) {
+      detail.replace(at, 10, "valid JSON");
+    }
+    throw InputError(e.loc(), detail);
+  }
+}
+
+}  // namespace
+
 std::vector<PhonemeEvent> ParseRhubarbJson(const std::string& text, const std::string& path,
                                            double wav_seconds) {
   const YamlReader yaml(path);
-  const YAML::Node root = ParseYaml(text, path);
+  const YAML::Node root = ParsedJson(text, path);
   if (!root.IsMap()) {
     throw InputError(FileLoc{path, 1, 1},
                      "a Rhubarb JSON file is an object {\"mouthCues\": [...]}, got " +

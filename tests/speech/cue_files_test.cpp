@@ -195,7 +195,7 @@ TEST_F(CueFilesTest, RhubarbJsonBadCuesAreLocatedAndSayTheFix) {
   const std::string list = Write("h.json", "[1, 2]\n");
   ExpectLocated(ReadError(list, 2), list, 1, 1, "is an object");
   const std::string broken = Write("i.json", "{\"mouthCues\": [\n  {\"start\": 0,\n");
-  EXPECT_EQ(ReadError(broken, 2).loc().file, broken);
+  ExpectLocated(ReadError(broken, 2), broken, 3, 1, "not valid JSON");
 }
 
 // --- Moho switch files ---

@@ -226,3 +226,38 @@ TEST_F(CuesCliTest, MohoAtAnotherRateReadsBackWithTimingFps) {
 
 }  // namespace
 }  // namespace omokage
+
+namespace omokage {
+namespace {
+
+class CuesLineTest : public SpeechTest {};
+
+// --line N: the Nth line alone on its own clock reads back as that line's timing, even
+// for a line that starts late in the video.
+TEST_F(CuesLineTest, ALinesCuesOnItsOwnClockReadBackAsItsTiming) {
+  WriteRecording((dir_ / "take.wav").string());
+  const std::string timing = Write("take.txt", kTiming);
+  const std::string timeline = Write(
+      "t.yaml", std::string(kHead) +
+                    "speech:\n  - {time: 2.25, audio: take.wav, timing: take.txt}\n"
+                    "  - {time: 0.1, text: \"Hello.\"}\n");
+  const std::string cues = (dir_ / "second.json").string();
+  const CommandResult run = Omokage("cues " + timeline + " -o " + cues + " --line 2", dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto expected = ReadTimingFile(timing, 1.5);
+  const auto read = ReadTimingFile(cues, 1.5);
+  ASSERT_EQ(read.size(), expected.size());
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].start, expected[i].start) << i;
+    EXPECT_EQ(read[i].end, expected[i].end) << i;
+    EXPECT_EQ(VisemeOf(read[i].phoneme).viseme, VisemeOf(expected[i].phoneme).viseme) << i;
+    EXPECT_EQ(VisemeOf(read[i].phoneme).strength, VisemeOf(expected[i].phoneme).strength) << i;
+  }
+  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line 3", dir_),
+                     "give --line 1 to 2");
+  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line first", dir_),
+                     "--line");
+}
+
+}  // namespace
+}  // namespace omokage
