@@ -140,14 +140,18 @@ bool IsCommentOrBlank(const std::vector<std::pair<std::string, int>>& words) {
   return words.empty() || words[0].first[0] == '#';
 }
 
-// The first entry's symbol of a SECONDS SYMBOL file, "" when it has none.
-std::string FirstSymbol(const std::string& text) {
+// Whether every entry of a SECONDS SYMBOL file names one of Rhubarb's letters, and it
+// has one at least: a hand-made file that merely starts with espeak-ng's E or D keeps
+// its meaning.
+bool AllRhubarbLetters(const std::string& text) {
+  bool any = false;
   for (const std::string& line : Lines(text)) {
     const auto words = Words(line);
     if (IsCommentOrBlank(words)) continue;
-    return words.size() >= 2 ? words[1].first : "";
+    if (words.size() < 2 || !CueShapeTarget(CueShapes::kRhubarb, words[1].first)) return false;
+    any = true;
   }
-  return "";
+  return any;
 }
 
 bool StartsWith(const std::string& text, const std::string& head) {
@@ -167,7 +171,7 @@ TimingFormat TimingFormatOf(const std::string& path, const std::string& text) {
   if (ext == ".tsv") return TimingFormat::kRhubarbTsv;
   if (StartsWith(text, "MohoSwitch1")) return TimingFormat::kMohoSwitch;
   if (StartsWith(text, "{")) return TimingFormat::kRhubarbJson;
-  if (CueShapeTarget(CueShapes::kRhubarb, FirstSymbol(text))) return TimingFormat::kRhubarbTsv;
+  if (AllRhubarbLetters(text)) return TimingFormat::kRhubarbTsv;
   return TimingFormat::kSymbols;
 }
 

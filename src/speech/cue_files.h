@@ -27,8 +27,8 @@ inline constexpr double kDefaultMohoFps = 24;
 enum class TimingFormat { kSymbols, kRhubarbTsv, kRhubarbJson, kMohoSwitch };
 
 /// The format of the timing file `path` holding `text`: by extension (.json, .dat, .tsv),
-/// else by content: "MohoSwitch1" first, '{' first, or a first entry whose symbol is one
-/// of Rhubarb's letters (A-H, X) is that format; anything else is the hand-made
+/// else by content: "MohoSwitch1" first, '{' first, or entries whose symbols are all
+/// Rhubarb's letters (A-H, X) are that format; anything else is the hand-made
 /// SECONDS SYMBOL format (timing_file.h).
 TimingFormat TimingFormatOf(const std::string& path, const std::string& text);
 

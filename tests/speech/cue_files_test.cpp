@@ -101,9 +101,9 @@ TEST_F(CueFilesTest, RhubarbTsvIsFoundInATxtByItsLettersAndHandMadeFilesStayAsTh
   const auto rhubarb = ReadTimingFile(Write("take.txt", "0.00\tX\n0.10\tE\n"), 1.0);
   ASSERT_EQ(rhubarb.size(), 2u);
   EXPECT_EQ(TargetOf(rhubarb[1]).viseme, "mouth_o");  // Rhubarb's E: slightly rounded
-  const auto hand = ReadTimingFile(Write("hand.txt", "0 rest\n0.10 E\n"), 1.0);
+  const auto hand = ReadTimingFile(Write("hand.txt", "0 E\n0.10 mouth_a\n"), 1.0);
   ASSERT_EQ(hand.size(), 2u);
-  EXPECT_EQ(TargetOf(hand[1]).viseme, "mouth_e");  // espeak-ng's E
+  EXPECT_EQ(TargetOf(hand[0]).viseme, "mouth_e");  // espeak-ng's E: not all are letters
   TimingFormat format{};
   ReadTimingFile(Write("more.txt", "0 X\n"), 1.0, 24, &format);
   EXPECT_EQ(format, TimingFormat::kRhubarbTsv);
