@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "util/did_you_mean.h"
 #include "util/error.h"
 #include "util/file_name.h"
 #include "util/yaml_read.h"
@@ -33,19 +34,13 @@ std::string Number(double value) {
   return ec == std::errc() ? std::string(text, end) : std::to_string(value);
 }
 
-std::string ShapeList(CueShapes set) {
-  std::string list;
-  for (const std::string& name : CueShapeNames(set)) list += (list.empty() ? "" : ", ") + name;
-  return list;
-}
-
 // The shape `name` of `set` as a cue at `loc`; InputError naming the set's shapes.
 ReadCue ShapeCue(CueShapes set, const std::string& name, const FileLoc& loc,
                  const std::string& where) {
   const auto target = CueShapeTarget(set, name);
   if (!target) {
     throw InputError(loc, "unknown mouth shape '" + name + "'; " + where + " uses " +
-                              ShapeList(set));
+                              JoinedList(CueShapeNames(set)) + DidYouMeanHint(name, CueShapeNames(set)));
   }
   ReadCue cue;
   cue.shape = name;

@@ -228,6 +228,10 @@ TEST_F(CueFilesTest, MohoBadLinesAreLocatedAndSayTheFix) {
   ExpectLocated(ReadError(unknown, 1), unknown, 3, 3, "unknown mouth shape 'OO'");
   const std::string mixed = Write("c.dat", "MohoSwitch1\n1 MBP\n5 B\n");
   ExpectLocated(ReadError(mixed, 1), mixed, 2, 3, "a Moho file of Rhubarb letters uses A, B");
+  const std::string typo = Write("i.dat", "MohoSwitch1\n1 rest\n5 MPB\n");
+  ExpectLocated(ReadError(typo, 1), typo, 3, 3, "unknown mouth shape 'MPB'");
+  EXPECT_NE(std::string(ReadError(typo, 1).what()).find("did you mean 'MBP'?"), std::string::npos)
+      << ReadError(typo, 1).what();
   const std::string order = Write("d.dat", "MohoSwitch1\n5 rest\n5 AI\n");
   ExpectLocated(ReadError(order, 1), order, 3, 1, "not after the previous line's");
   const std::string zero = Write("e.dat", "MohoSwitch1\n0 rest\n");
