@@ -81,9 +81,9 @@ std::vector<SpeechLine> LinesOfCues(const ParsedArgs& parsed, const Timeline& ti
   if (!number) return timeline.speech;
   const int count = static_cast<int>(timeline.speech.size());
   if (*number < 1 || *number > count) {
-    throw InputError("cues: --line " + *parsed.Get("line") + " is not a line of " +
-                     timeline.file + ", which has " + std::to_string(count) +
-                     " speech line(s); give --line 1 to " + std::to_string(count));
+    throw InputError("cues: --line " + *parsed.Get("line") + " is not a line of " + timeline.file +
+                     ", which has " + std::to_string(count) + " speech line(s); give --line 1 to " +
+                     std::to_string(count));
   }
   std::vector<SpeechLine> by_time = timeline.speech;
   std::stable_sort(by_time.begin(), by_time.end(),
@@ -105,7 +105,8 @@ int RunCues(const Args& args) {
     throw InputError("cues: give exactly one timeline (see 'omokage cues --help')");
   }
   const auto output = parsed.Get("output");
-  if (!output) throw InputError("cues: -o CUES.tsv|CUES.json|CUES.dat is missing (see 'omokage cues --help')");
+  if (!output)
+    throw InputError("cues: -o CUES.tsv|CUES.json|CUES.dat is missing (see 'omokage cues --help')");
   CheckCueOutput(*output);
   const double fps = FpsOption(parsed, *output);
   const Timeline timeline = LoadTimeline(parsed.positional[0]);

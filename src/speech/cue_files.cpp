@@ -21,10 +21,10 @@ constexpr double kAnyNumber = 1e300;
 // One cue as read, before the rules of the whole file are applied.
 struct ReadCue {
   double start = 0;
-  double end = NAN;    // NaN: until the next cue (or the end of the WAV)
-  std::string shape;   // as written, for messages
-  std::string symbol;  // the event's symbol (CueShapeSymbol)
-  bool closes = false; // X or rest
+  double end = NAN;     // NaN: until the next cue (or the end of the WAV)
+  std::string shape;    // as written, for messages
+  std::string symbol;   // the event's symbol (CueShapeSymbol)
+  bool closes = false;  // X or rest
   FileLoc loc;
 };
 
@@ -40,7 +40,8 @@ ReadCue ShapeCue(CueShapes set, const std::string& name, const FileLoc& loc,
   const auto target = CueShapeTarget(set, name);
   if (!target) {
     throw InputError(loc, "unknown mouth shape '" + name + "'; " + where + " uses " +
-                              JoinedList(CueShapeNames(set)) + DidYouMeanHint(name, CueShapeNames(set)));
+                              JoinedList(CueShapeNames(set)) +
+                              DidYouMeanHint(name, CueShapeNames(set)));
   }
   ReadCue cue;
   cue.shape = name;
@@ -80,8 +81,8 @@ std::vector<PhonemeEvent> EventsOf(const std::vector<ReadCue>& cues, const std::
     }
     if (cue.start >= wav_seconds) {
       if (cue.closes) continue;  // the tools close the mouth when the recording ends
-      throw InputError(cue.loc, "time " + Number(cue.start) + " is at or after the end of the WAV (" +
-                                    Number(wav_seconds) +
+      throw InputError(cue.loc, "time " + Number(cue.start) +
+                                    " is at or after the end of the WAV (" + Number(wav_seconds) +
                                     " s); remove it or use a longer recording");
     }
     if (!events.empty() && std::isnan(cues[i - 1].end)) events.back().end = cue.start;
@@ -89,8 +90,10 @@ std::vector<PhonemeEvent> EventsOf(const std::vector<ReadCue>& cues, const std::
     events.push_back({cue.start, end, cue.symbol});
   }
   if (events.empty()) {
-    throw InputError(FileLoc{path}, "the timing file has no mouth cues before the end of the WAV; "
-                                    "write at least one, e.g. " + example);
+    throw InputError(FileLoc{path},
+                     "the timing file has no mouth cues before the end of the WAV; "
+                     "write at least one, e.g. " +
+                         example);
   }
   return events;
 }
@@ -236,10 +239,10 @@ std::vector<PhonemeEvent> ParseRhubarbJson(const std::string& text, const std::s
     const YAML::Node value = yaml.Required(entry, cue_keys, "value", example);
     ReadCue cue = ShapeCue(CueShapes::kRhubarb, yaml.String(value, "value"), yaml.Loc(value),
                            "Rhubarb's JSON");
-    cue.start = yaml.Number(yaml.Required(entry, cue_keys, "start", example), "start",
-                            -kAnyNumber, kAnyNumber);
-    cue.end = yaml.Number(yaml.Required(entry, cue_keys, "end", example), "end", -kAnyNumber,
-                          kAnyNumber);
+    cue.start = yaml.Number(yaml.Required(entry, cue_keys, "start", example), "start", -kAnyNumber,
+                            kAnyNumber);
+    cue.end =
+        yaml.Number(yaml.Required(entry, cue_keys, "end", example), "end", -kAnyNumber, kAnyNumber);
     cue.loc = yaml.Loc(entry);
     cues.push_back(cue);
   }
@@ -283,12 +286,13 @@ long long MohoFrame(const std::string& word, const FileLoc& loc) {
   errno = 0;
   const long long frame = std::strtoll(word.c_str(), &end, 10);
   if (*end != 0 || word.empty() || errno != 0) {
-    throw InputError(loc, "'" + word + "' is not a frame number; write \"" + kMohoForm +
-                              "\", e.g. \"1 rest\"");
+    throw InputError(
+        loc, "'" + word + "' is not a frame number; write \"" + kMohoForm + "\", e.g. \"1 rest\"");
   }
   if (frame < 1) {
-    throw InputError(loc, "frame " + word + " is before the first; Moho counts frames from 1 "
-                                            "(the start of the WAV)");
+    throw InputError(loc, "frame " + word +
+                              " is before the first; Moho counts frames from 1 "
+                              "(the start of the WAV)");
   }
   return frame;
 }

@@ -65,7 +65,6 @@ bool IsCueFileName(const std::string& path);
 /// file's frames. Times are written in the fewest digits that read back as the same
 /// numbers; a .dat's are rounded to the nearest frame (a later cue on the same frame
 /// wins), its closing rest to the frame at or after the end.
-std::string FormatMouthCues(const std::vector<MouthCue>& cues, const std::string& path,
-                            double fps);
+std::string FormatMouthCues(const std::vector<MouthCue>& cues, const std::string& path, double fps);
 
 }  // namespace omokage

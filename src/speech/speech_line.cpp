@@ -28,7 +28,7 @@ namespace {
 // Any finite time is read; the limits below say what is wrong with it.
 constexpr double kAnyNumber = 1e300;
 
-const std::vector<std::string> kKeys = {"time",  "text",  "voice", "rate",
+const std::vector<std::string> kKeys = {"time",  "text",  "voice",  "rate",
                                         "pitch", "audio", "timing", "timing_fps"};
 
 std::string Resolved(const std::string& path, const std::string& timeline_file) {

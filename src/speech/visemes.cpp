@@ -183,7 +183,7 @@ const std::vector<CueShape>& CueShapeTable(CueShapes set) {
       {"G", {"mouth_f", 1.0}}, {"H", {"mouth_l", 1.0}}, {"X", {"rest", 0.0}},
   };
   static const auto* blair = new std::vector<CueShape>{
-      {"AI", {"mouth_a", 1.0}}, {"E", {"mouth_e", 1.0}},  {"O", {"mouth_o", 1.0}},
+      {"AI", {"mouth_a", 1.0}}, {"E", {"mouth_e", 1.0}},   {"O", {"mouth_o", 1.0}},
       {"U", {"mouth_u", 1.0}},  {"etc", {"mouth_e", 0.5}}, {"L", {"mouth_l", 1.0}},
       {"WQ", {"mouth_u", 1.0}}, {"MBP", {"mouth_m", 1.0}}, {"FV", {"mouth_f", 1.0}},
       {"rest", {"rest", 0.0}},
@@ -219,8 +219,8 @@ const std::vector<std::string>& CueShapeNames(CueShapes set) {
 
 std::optional<VisemeTarget> CueShapeTarget(CueShapes set, const std::string& name) {
   for (const CueShape& shape : CueShapeTable(set)) {
-    const bool match = set == CueShapes::kRhubarb ? name == shape.name
-                                                  : SameIgnoringCase(name, shape.name);
+    const bool match =
+        set == CueShapes::kRhubarb ? name == shape.name : SameIgnoringCase(name, shape.name);
     if (match) return shape.target;
   }
   return std::nullopt;

@@ -1,5 +1,7 @@
 // Animators' mouth-cue files as a recorded line's timing: Rhubarb Lip Sync's TSV and JSON,
 // Moho switch files (docs/mouth-cues.md); and the same files as `omokage cues` writes them.
+#include "speech/cue_files.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "../common/located_error.h"
-#include "speech/cue_files.h"
 #include "speech/timing_file.h"
 #include "speech/visemes.h"
 #include "speech/wav_file.h"
@@ -111,7 +112,8 @@ TEST_F(CueFilesTest, RhubarbTsvIsFoundInATxtByItsLettersAndHandMadeFilesStayAsTh
 
 TEST_F(CueFilesTest, RhubarbTsvBadEntriesAreLocatedAndSayTheFix) {
   const std::string unknown = Write("a.tsv", "0.00\tX\n0.10\tQ\n");
-  ExpectLocated(ReadError(unknown, 1), unknown, 2, 6, "unknown mouth shape 'Q'; Rhubarb's TSV uses A, B");
+  ExpectLocated(ReadError(unknown, 1), unknown, 2, 6,
+                "unknown mouth shape 'Q'; Rhubarb's TSV uses A, B");
   const std::string order = Write("b.tsv", "0.00\tX\n0.30\tA\n0.20\tB\n");
   ExpectLocated(ReadError(order, 1), order, 3, 1, "is not after the previous cue's");
   const std::string same = Write("c.tsv", "0.10\tA\n0.10\tB\n");
@@ -178,10 +180,10 @@ TEST_F(CueFilesTest, RhubarbJsonBadCuesAreLocatedAndSayTheFix) {
   const std::string nan =
       Write("b.json", "{\"mouthCues\": [\n  {\"start\": .nan, \"end\": 1, \"value\": \"A\"}]}\n");
   ExpectLocated(ReadError(nan, 2), nan, 2, 13, "NaN");
-  const std::string overlap = Write(
-      "c.json",
-      "{\"mouthCues\": [\n  {\"start\": 0, \"end\": 0.5, \"value\": \"A\"},\n"
-      "  {\"start\": 0.25, \"end\": 1, \"value\": \"B\"}]}\n");
+  const std::string overlap =
+      Write("c.json",
+            "{\"mouthCues\": [\n  {\"start\": 0, \"end\": 0.5, \"value\": \"A\"},\n"
+            "  {\"start\": 0.25, \"end\": 1, \"value\": \"B\"}]}\n");
   ExpectLocated(ReadError(overlap, 2), overlap, 3, 3, "cues may not overlap");
   const std::string backwards =
       Write("d.json", "{\"mouthCues\": [\n  {\"start\": 0.5, \"end\": 0.2, \"value\": \"A\"}]}\n");
@@ -248,7 +250,7 @@ TEST_F(CueFilesTest, MohoBadLinesAreLocatedAndSayTheFix) {
 
 // Events of a recording whose every shape is one of the tables' (times on 1/8 s).
 std::vector<PhonemeEvent> TableEvents() {
-  const char* symbols[] = {"rest", "mouth_a", "n", "mouth_e", "mouth_o",
+  const char* symbols[] = {"rest",    "mouth_a", "n",       "mouth_e", "mouth_o",
                            "mouth_m", "mouth_u", "mouth_f", "mouth_l"};
   std::vector<PhonemeEvent> events;
   for (int i = 0; i < 9; ++i) events.push_back({i * 0.125, (i + 1) * 0.125, symbols[i]});
@@ -284,9 +286,8 @@ TEST(MouthCues, FilesAreWrittenAsTheToolsWriteThem) {
 }
 
 TEST(MouthCues, DatFramesRoundToTheNearestAndTheLaterCueOnAFrameWins) {
-  const std::vector<MouthCue> cues = {{0, 0.13, {"rest", 0}},
-                                      {0.13, 0.14, {"mouth_m", 1}},
-                                      {0.14, 0.3, {"mouth_a", 1}}};
+  const std::vector<MouthCue> cues = {
+      {0, 0.13, {"rest", 0}}, {0.13, 0.14, {"mouth_m", 1}}, {0.14, 0.3, {"mouth_a", 1}}};
   // 0.13 s and 0.14 s are both nearest frame 4 (0.125 s) at 24 fps; the end, 0.3 s, is
   // 7.2 frames after frame 1, closed at the frame after it.
   EXPECT_EQ(FormatMouthCues(cues, "c.dat", 24), "MohoSwitch1\n1 rest\n4 AI\n9 rest\n");

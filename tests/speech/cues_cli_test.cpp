@@ -86,15 +86,15 @@ class CuesCliTest : public SpeechTest {
   void ExpectRoundTrip(const std::string& name, const std::string& cues_options) {
     const std::filesystem::path& dir = dir_;
     SCOPED_TRACE(name);
-    const std::string original = Write(
-        "original.yaml",
-        std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
+    const std::string original =
+        Write("original.yaml",
+              std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
     const std::string cues = (dir / name).string();
     const CommandResult wrote = Omokage("cues " + original + " -o " + cues + cues_options, dir);
     ASSERT_EQ(wrote.status, 0) << wrote.err;
-    const std::string again = Write(
-        "again.yaml",
-        std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: " + name + "}\n");
+    const std::string again =
+        Write("again.yaml", std::string(kHead) +
+                                "speech:\n  - {time: 0, audio: take.wav, timing: " + name + "}\n");
     for (const auto& [timeline, stem] : {std::pair{original, "a"}, std::pair{again, "b"}}) {
       const CommandResult r = Omokage("render " + timeline + " -o " + (dir / stem).string() +
                                           ".mp4 --data " + (dir / stem).string() + ".jsonl --quiet",
@@ -125,7 +125,8 @@ TEST_F(CuesCliTest, HelpNamesTheFormatsAndExitsZero) {
 TEST_F(CuesCliTest, BadUsageExitsTwoWithOneLineAndWritesNothing) {
   const std::string timeline =
       Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0.2, text: hello}\n");
-  ExpectOneLineError(Omokage("cues " + timeline, dir_), "-o CUES.tsv|CUES.json|CUES.dat is missing");
+  ExpectOneLineError(Omokage("cues " + timeline, dir_),
+                     "-o CUES.tsv|CUES.json|CUES.dat is missing");
   ExpectOneLineError(Omokage("cues " + timeline + " -o " + (dir_ / "c.txt").string(), dir_),
                      "cues writes .tsv (Rhubarb TSV), .json (Rhubarb JSON) or .dat (Moho switch)");
   ExpectOneLineError(Omokage("cues -o " + (dir_ / "c.tsv").string(), dir_),
@@ -151,16 +152,15 @@ TEST_F(CuesCliTest, BadUsageExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "c.tsv"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "c.dat"));
   for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
-    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos)
-        << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
   }
 }
 
 TEST_F(CuesCliTest, SpokenLinesBecomeCuesOnTheVideosClock) {
-  const std::string timeline = Write(
-      "t.yaml", std::string(kHead) +
-                    "speech:\n  - {time: 0.3, text: \"Mama made muffins.\"}\n"
-                    "  - {time: 2.5, text: \"Oh, you.\"}\n");
+  const std::string timeline =
+      Write("t.yaml", std::string(kHead) +
+                          "speech:\n  - {time: 0.3, text: \"Mama made muffins.\"}\n"
+                          "  - {time: 2.5, text: \"Oh, you.\"}\n");
   const std::string out = (dir_ / "c.tsv").string();
   const CommandResult run = Omokage("cues " + timeline + " -o " + out, dir_);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -212,9 +212,9 @@ TEST_F(CuesCliTest, MohoSwitchReadBackDrivesTheSameVideo) {
 TEST_F(CuesCliTest, MohoAtAnotherRateReadsBackWithTimingFps) {
   WriteRecording((dir_ / "take.wav").string());
   Write("take.txt", "0 rest\n0.1 mouth_a\n0.4 mouth_m\n0.7 rest\n");
-  const std::string original = Write(
-      "original.yaml",
-      std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
+  const std::string original =
+      Write("original.yaml",
+            std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
   const std::string cues = (dir_ / "cues.dat").string();
   ASSERT_EQ(Omokage("cues " + original + " -o " + cues + " --fps 30", dir_).status, 0);
   EXPECT_EQ(Bytes(cues), "MohoSwitch1\n1 rest\n4 AI\n13 MBP\n22 rest\n46 rest\n");
@@ -237,10 +237,10 @@ class CuesLineTest : public SpeechTest {};
 TEST_F(CuesLineTest, ALinesCuesOnItsOwnClockReadBackAsItsTiming) {
   WriteRecording((dir_ / "take.wav").string());
   const std::string timing = Write("take.txt", kTiming);
-  const std::string timeline = Write(
-      "t.yaml", std::string(kHead) +
-                    "speech:\n  - {time: 2.25, audio: take.wav, timing: take.txt}\n"
-                    "  - {time: 0.1, text: \"Hello.\"}\n");
+  const std::string timeline =
+      Write("t.yaml", std::string(kHead) +
+                          "speech:\n  - {time: 2.25, audio: take.wav, timing: take.txt}\n"
+                          "  - {time: 0.1, text: \"Hello.\"}\n");
   const std::string cues = (dir_ / "second.json").string();
   const CommandResult run = Omokage("cues " + timeline + " -o " + cues + " --line 2", dir_);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -255,8 +255,37 @@ TEST_F(CuesLineTest, ALinesCuesOnItsOwnClockReadBackAsItsTiming) {
   }
   ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line 3", dir_),
                      "give --line 1 to 2");
-  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line first", dir_),
-                     "--line");
+  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line first", dir_), "--line");
+}
+
+}  // namespace
+}  // namespace omokage
+
+namespace omokage {
+namespace {
+
+class CueTimingCliTest : public SpeechTest {};
+
+// A bad cue file named by a timeline: `check` and `render` refuse it with its own
+// file:line:col, one line, exit 2.
+TEST_F(CueTimingCliTest, BadCueFilesAreRefusedWithTheirLocation) {
+  WriteRecording((dir_ / "take.wav").string());
+  const std::string dat = Write("take.dat", "MohoSwitch1\n1 rest\n5 OO\n");
+  const std::string json = Write(
+      "take.json", "{\"mouthCues\": [\n  {\"start\": 0, \"end\": .nan, \"value\": \"A\"}]}\n");
+  const std::string tsv = Write("take.tsv", "0.00\tX\n0.50\tD\n0.40\tA\n");
+  const std::string bad[][2] = {{dat, ":3:3: unknown mouth shape 'OO'"},
+                                {json, ":2:23: end is NaN"},
+                                {tsv, ":3:1: time 0.4 is not after the previous cue's"}};
+  for (const auto& [file, says] : bad) {
+    const std::string timeline =
+        Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: " +
+                            std::filesystem::path(file).filename().string() + "}\n");
+    ExpectOneLineError(Omokage("check " + timeline, dir_), file + says);
+    ExpectOneLineError(Omokage("render " + timeline + " -o " + (dir_ / "v.mp4").string(), dir_),
+                       file + says);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "v.mp4"));
 }
 
 }  // namespace
