@@ -95,10 +95,15 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
 std::pair<int, int> ParseSize(const std::string& option, const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 1 || h < 1 || w > 16384 || h > 16384) {
-    throw InputError("--" + option + " wants WIDTHxHEIGHT with each in 1..16384, e.g. 512x512; got '" +
-                     text + "'");
+  const int read = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra);
+  const bool square = read == 1 && !text.empty() &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  if (square) h = w;
+  if (!(square || (read == 3 && (x == 'x' || x == 'X'))) || w < 1 || h < 1 || w > 16384 ||
+      h > 16384) {
+    throw InputError("--" + option +
+                     " wants WIDTHxHEIGHT (or N for N by N) with each in 1..16384, e.g. 512x512; "
+                     "got '" + text + "'");
   }
   return {w, h};
 }

@@ -32,7 +32,7 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
                      const std::set<std::string>& value_options,
                      const std::set<std::string>& flag_options);
 
-/// "WxH" -> {W, H}; both in [1, 16384], else InputError.
+/// "WxH" -> {W, H}, "N" -> {N, N}; each in [1, 16384], else InputError.
 std::pair<int, int> ParseSize(const std::string& option, const std::string& text);
 
 /// Value options of POSE and EXPR (docs/contract.md, "POSE and EXPR"): yaw, pitch, roll,

@@ -35,7 +35,7 @@ constexpr char kUsage[] =
     "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
     "                          and --blink B: the eyelids, 0 open (default) .. 1 closed\n"
     "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
-    "  --size WxH              canvas size (default: the actor's first photo's size)\n"
+    "  --size WxH|N            canvas size, N for N by N (default: the actor's first photo's size)\n"
     "  --background COLOR|IMAGE|none  black (default), white, grey, #RRGGBB, R,G,B, an\n"
     "                          image file (resized to the canvas), e.g. the sample photo, or\n"
     "                          none: an RGBA PNG whose alpha is the person's matte\n"

@@ -100,6 +100,36 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
   EXPECT_LT(count(photo, cyan_lo, cyan_hi), 20);
   EXPECT_GT(count(image, magenta_lo, magenta_hi), 5 * kOutlinePointCount);
   EXPECT_GT(count(image, cyan_lo, cyan_hi), 5 * 300);  // an edge round each of 5 people
+
+  // Below the photos, the actor as frames draw it at five yaws over grey; --turns none
+  // leaves that row out and the rest as it was.
+  const std::string bare = dir / "bare.png";
+  ASSERT_EQ(RunShell(kBinary + " actor sheet " + (dir / "actor") + " -o " + bare +
+                         " --tile 300 --turns none",
+                     &err),
+            0)
+      << err;
+  const cv::Mat without = ReadImageFile(bare);
+  ASSERT_EQ(without.cols, image.cols);
+  ASSERT_GT(image.rows, without.rows + 50);
+  EXPECT_EQ(cv::norm(image(cv::Rect(0, 0, without.cols, without.rows)), without, cv::NORM_INF), 0);
+  const cv::Mat row = image(cv::Rect(0, without.rows, image.cols, image.rows - without.rows));
+  for (int k = 0; k < 5; ++k) {
+    const cv::Mat view = row(cv::Rect(k * row.cols / 5, 0, row.cols / 5, row.rows));
+    cv::Mat grey;
+    cv::inRange(view, cv::Scalar::all(127), cv::Scalar::all(129), grey);
+    const double person = 1 - cv::countNonZero(grey) / static_cast<double>(view.total());
+    EXPECT_GT(person, 0.1) << "view " << k;
+    EXPECT_LT(person, 0.9) << "view " << k;
+  }
+  for (const char* bad : {"100", "a", "0,,10", ""}) {
+    EXPECT_EQ(RunShell(kBinary + " actor sheet " + (dir / "actor") + " -o " + (dir / "bad.png") +
+                           " --turns '" + bad + "'",
+                       &err),
+              2)
+        << bad;
+    EXPECT_NE(err.find("--turns"), std::string::npos) << err;
+  }
 }
 
 // Ordinary photo sets build without a single warning, and the build tells each photo's
