@@ -2,9 +2,9 @@
 
 namespace omokage {
 
-int Actor::ExpressionIndex(const std::string& name) const {
+int Actor::ExpressionIndex(const std::string& expression) const {
   for (size_t i = 0; i < expressions.size(); ++i) {
-    if (expressions[i] == name) return static_cast<int>(i);
+    if (expressions[i] == expression) return static_cast<int>(i);
   }
   return -1;
 }

@@ -44,7 +44,7 @@ struct Actor {
   FileLoc views_loc;
 
   /// Index of an expression by name, or -1.
-  int ExpressionIndex(const std::string& name) const;
+  int ExpressionIndex(const std::string& expression) const;
 };
 
 /// The geometry engine's view of an actor (points only).

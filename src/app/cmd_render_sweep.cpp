@@ -96,13 +96,13 @@ int JobsOf(const ParsedArgs& args) {
 // The variations to render: all, or the one --variation names.
 std::vector<int> Selected(const ParsedArgs& args, const Sweep& sweep) {
   std::vector<int> indices;
-  if (const auto k = args.GetInt("variation")) {
-    if (*k < 0 || *k >= sweep.count) {
-      throw InputError("--variation " + std::to_string(*k) + " is not one of the sweep's " +
+  if (const auto variation = args.GetInt("variation")) {
+    if (*variation < 0 || *variation >= sweep.count) {
+      throw InputError("--variation " + std::to_string(*variation) + " is not one of the sweep's " +
                        std::to_string(sweep.count) + " variations; give 0.." +
                        std::to_string(sweep.count - 1));
     }
-    indices.push_back(*k);
+    indices.push_back(*variation);
   } else {
     for (int k = 0; k < sweep.count; ++k) indices.push_back(k);
   }

@@ -168,7 +168,7 @@ TEST_P(VectorPath, SamplersMarkedInsideGiveTheSamePixelsUnclamped) {
 
 INSTANTIATE_TEST_SUITE_P(SpanKernel, VectorPath,
                          ::testing::Values(span::Path::kAvx2, span::Path::kAvx512),
-                         [](const auto& info) { return NameOf(info.param); });
+                         [](const auto& param_info) { return NameOf(param_info.param); });
 
 TEST(SpanKernel, AWholeTexelStepCopiesTheTexels) {
   const cv::Mat photo = testing::MakePhoto(cv::Size(50, 10), 34);
