@@ -28,20 +28,33 @@ struct Amounts {
   double nostril = 0;          // nostrils flare
   double tongue_up = 0;        // tongue tip up behind the upper teeth
   double lids_closed = 0;      // upper lids down onto the lower lids (1: shut)
+  // The basic emotions' own fields (docs/method.md, "The synthetic actor's expressions"):
+  // broader than the visemes' mouth fields, so that a strong pull stretches the skin
+  // around it instead of folding it.
+  double corner_pull = 0;      // AU12: mouth corners up, out and back along the cheek
+  double corner_down = 0;      // AU15: mouth corners down
+  double lip_stretch = 0;      // AU20: mouth corners outward, the lips drawn thin
+  double inner_brow_up = 0;    // AU1: inner brow ends up
+  double nose_wrinkle = 0;     // AU9: the skin beside the nose and the nose wings up
+  double upper_lip_raise = 0;  // AU10: the upper lip up, baring the upper teeth
 };
 
-const std::array<Amounts, 12>& ExpressionAmounts() {
-  static const std::array<Amounts, 12> kAmounts = [] {
-    std::array<Amounts, 12> a{};
-    // smiling
-    a[1].corner_out = 0.03, a[1].corner_up = 0.045, a[1].corner_back = 0.025;
-    a[1].cheek_up = 0.028, a[1].lower_lid_up = 0.011, a[1].upper_lip = 0.008, a[1].jaw = 0.014;
-    // angry
-    a[2].brow_up = -0.028, a[2].brow_in = 0.022, a[2].inner_brow_down = 0.02;
-    a[2].lip_press = 0.007, a[2].nostril = 0.01, a[2].lower_lid_up = 0.007;
-    a[2].corner_up = -0.012;
-    // surprised
-    a[3].brow_up = 0.05, a[3].upper_lid_up = 0.018, a[3].jaw = 0.075, a[3].corner_out = -0.015;
+constexpr size_t kExpressionCount = 15;
+
+const std::array<Amounts, kExpressionCount>& ExpressionAmounts() {
+  static const std::array<Amounts, kExpressionCount> kAmounts = [] {
+    std::array<Amounts, kExpressionCount> a{};
+    // smiling (happiness): cheeks raised, lower lids pushed up (AU6), the corners pulled
+    // up and back (AU12), the lips a little parted.
+    a[1].corner_pull = 0.075, a[1].cheek_up = 0.04, a[1].lower_lid_up = 0.016;
+    a[1].upper_lip = 0.006, a[1].jaw = 0.012;
+    // angry: brows lowered and drawn together (AU4), lids tightened (AU7), lips pressed
+    // (AU24), nostrils flared.
+    a[2].brow_up = -0.03, a[2].brow_in = 0.03, a[2].inner_brow_down = 0.05;
+    a[2].lower_lid_up = 0.013, a[2].upper_lid_up = -0.006, a[2].lip_press = 0.011;
+    a[2].nostril = 0.012, a[2].corner_up = -0.012;
+    // surprised: brows up (AU1+2), upper lids up (AU5), jaw dropped (AU26).
+    a[3].brow_up = 0.065, a[3].upper_lid_up = 0.024, a[3].jaw = 0.085, a[3].corner_out = -0.015;
     // mouth_a
     a[4].jaw = 0.11, a[4].upper_lip = 0.012, a[4].corner_out = -0.01;
     // mouth_e
@@ -59,6 +72,19 @@ const std::array<Amounts, 12>& ExpressionAmounts() {
     a[10].jaw = 0.05, a[10].tongue_up = 1, a[10].upper_lip = 0.006;
     // blink
     a[11].lids_closed = 1;
+    // sad: inner brows up and drawn together (AU1+4), upper lids drooping, mouth corners
+    // down (AU15).
+    a[12].inner_brow_up = 0.06, a[12].brow_in = 0.014, a[12].brow_up = -0.008;
+    a[12].upper_lid_up = -0.008, a[12].corner_down = 0.05;
+    // afraid: brows up and drawn together (AU1+2+4), upper lids up (AU5), lips stretched
+    // (AU20), the jaw a little dropped.
+    a[13].brow_up = 0.04, a[13].inner_brow_up = 0.028, a[13].brow_in = 0.022;
+    a[13].upper_lid_up = 0.022, a[13].lip_stretch = 0.06, a[13].jaw = 0.02;
+    // disgusted: nose wrinkled (AU9), upper lip raised (AU10), brows a little lowered,
+    // cheeks and lower lids pushed up.
+    a[14].nose_wrinkle = 0.03, a[14].upper_lip_raise = 0.06, a[14].cheek_up = 0.015;
+    a[14].inner_brow_down = 0.02, a[14].brow_up = -0.01, a[14].lower_lid_up = 0.01;
+    a[14].corner_down = 0.01;
     return a;
   }();
   return kAmounts;
@@ -133,6 +159,30 @@ Eigen::Vector3d LidClosing(double amount, const Eigen::Vector3d& n, const Eigen:
   return amount * Eigen::Vector3d(0, drop, z - n.z());
 }
 
+// The emotions' mouth fields (AU10, 12, 15, 20). Each reaches about as far as it pulls
+// twice over, so that the skin it drags stretches without folding.
+Eigen::Vector3d EmotionMouthDisplacement(const Amounts& a, const Eigen::Vector2d& d, double jaw) {
+  const double x = d.x(), y = d.y();
+  const int side = x < 0 ? -1 : 1;
+  const double corner_y = MouthLineY(kMouthHalfWidth);
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  // The zygomatic pull: up, out and into the face, along the cheek.
+  out += a.corner_pull * Gauss(x, y, side * kMouthHalfWidth, corner_y, 0.09, 0.1) *
+         Eigen::Vector3d(side * 0.5, -1, 0.4);
+  out += a.corner_down * Gauss(x, y, side * kMouthHalfWidth, corner_y + 0.01, 0.085, 0.09) *
+         Eigen::Vector3d(side * 0.15, 1, 0);
+  out += a.lip_stretch * Gauss(x, y, side * kMouthHalfWidth, corner_y, 0.1, 0.08) *
+         Eigen::Vector3d(side, 0.1, 0.2);
+  // The upper lip lifts as a whole (above the mouth line, as the jaw weight ramps across
+  // the lip band), the skin up to the nose following less and less.
+  const double above = y >= UpperLipBorderY(x)
+                           ? 1.0
+                           : std::exp(-std::pow((UpperLipBorderY(x) - y) / 0.1, 2));
+  out += a.upper_lip_raise * (1 - jaw) * above * (1 - SmoothStep(0.1, 0.26, std::abs(x))) *
+         Eigen::Vector3d(0, -1, -0.2);
+  return out;
+}
+
 Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
                                  const Eigen::Vector2d& d) {
   const double x = d.x(), y = d.y();
@@ -154,13 +204,17 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
   out.y() -= along * (a.lower_lid_up * lower + a.upper_lid_up * upper);
   const double brow = Gauss(x, y, side * 0.27, -0.27, 0.17, 0.09);
   out += brow * Eigen::Vector3d(-side * a.brow_in, -a.brow_up, 0);
-  out.y() += a.inner_brow_down * Gauss(x, y, side * 0.11, -0.25, 0.07, 0.06);
+  out.y() += a.inner_brow_down * Gauss(x, y, side * 0.12, -0.27, 0.09, 0.09);
+  out.y() -= a.inner_brow_up * Gauss(x, y, side * 0.13, -0.28, 0.08, 0.1);
   // Lips thin toward the mouth line (never across it).
   const double lip_band = std::abs(e) < MouthGapAt(x) ? 0 : LipWeight(d, 0.03);
   out += a.lip_press * lip_band * Eigen::Vector3d(0, e > 0 ? -1 : 1, 0.5);
   out += a.lip_tuck * LipWeight(d, 0.05) * jaw * Eigen::Vector3d(0, -1, 1.3);
   out.x() += side * a.nostril * Gauss(x, y, side * 0.08, 0.23, 0.04, 0.04);
   if (a.lids_closed != 0) out += LidClosing(a.lids_closed, n, d);
+  out += EmotionMouthDisplacement(a, d, jaw);
+  out.y() -= a.nose_wrinkle * (Gauss(x, y, side * 0.06, 0.12, 0.05, 0.07) +
+                               Gauss(x, y, side * 0.1, 0.23, 0.05, 0.05));
   return out;
 }
 
@@ -169,7 +223,8 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
 const std::vector<std::string>& ExpressionNames() {
   static const std::vector<std::string> kNames = {"neutral", "smiling", "angry",   "surprised",
                                                   "mouth_a", "mouth_e", "mouth_o", "mouth_u",
-                                                  "mouth_m", "mouth_f", "mouth_l", "blink"};
+                                                  "mouth_m", "mouth_f", "mouth_l", "blink",
+                                                  "sad",     "afraid",  "disgusted"};
   return kNames;
 }
 
