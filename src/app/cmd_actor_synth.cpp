@@ -42,7 +42,7 @@ constexpr const char* kUsage =
     "  --points FILE  its true feature points (.pts)\n"
     "  --mask FILE    the person's matte: white where the view shows the person\n"
     "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
-    "mouth_m, mouth_f, mouth_l, blink (the eyes closed).\n";
+    "mouth_m, mouth_f, mouth_l, blink (the eyes closed), sad, afraid, disgusted.\n";
 
 std::string EncodePng(const cv::Mat& image) { return EncodeImage(image, ".png"); }
 
@@ -120,7 +120,10 @@ int RunSheet(const std::string& path) {
                  {{0, 0, 0}, {{"mouth_o", 1}}, "O"},
                  {{-45, 0, 0}, {}, "yaw -45"},
                  {{0, 0, 0}, {{"mouth_f", 1}}, "F"},
-                 {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"}};
+                 {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"},
+                 {{0, 0, 0}, {{"sad", 1}}, "sad"},
+                 {{10, 5, 0}, {{"afraid", 1}}, "afraid"},
+                 {{-10, 0, 0}, {{"disgusted", 1}}, "disgusted"}};
   int col = 0;
   for (const auto& t : kTruths) {
     if (col >= columns) break;

@@ -294,7 +294,18 @@ std::vector<Crease> Creases(int expression) {
     } else if (name == "angry") {
       curve({side * 0.028, -0.31}, kPi / 2 - side * 0.12, 0, 0.13, 0.0035, 0.6, 5);
       curve({side * 0.06, -0.29}, kPi / 2 - side * 0.25, 0, 0.08, 0.003, 0.35, 4);
+    } else if (name == "disgusted") {
+      curve({side * 0.1, 0.27}, side > 0 ? 1.15 : kPi - 1.15, -side * 0.35, 0.17, 0.005, 0.4, 6);
     }
+  }
+  if (name == "disgusted") {  // across the root of the nose
+    for (double y : {-0.07, -0.035, 0.0}) curve({-0.055, y}, 0.1, -0.2, 0.11, 0.0025, 0.45, 5);
+  }
+  if (name == "sad") {  // the middle of the forehead, above the raised inner brows
+    for (double y : {-0.37, -0.42}) curve({-0.13, y + 0.01}, -0.08, 0.16, 0.26, 0.003, 0.4, 8);
+  }
+  if (name == "afraid") {
+    for (double y : {-0.4, -0.47, -0.54}) curve({-0.22, y + 0.02}, -0.1, 0.2, 0.44, 0.003, 0.4, 10);
   }
   if (name == "angry") curve({-0.045, -0.15}, 0, 0, 0.09, 0.003, 0.35, 4);
   if (name == "surprised") {

@@ -122,7 +122,7 @@ TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   ASSERT_EQ(synth.status, 0) << synth.err;
   const auto run = RunOmokage({"check", dir.File("synthetic")}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 26 views, 12 expressions, 437 points");
+  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 32 views, 15 expressions, 437 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
   ASSERT_EQ(listed.size(), 26u) << run.out;
   const std::vector<Pose> directions = {{-30, 5, 0}, {30, -5, 0}, {0, -25, 0}, {0, 25, 0}};

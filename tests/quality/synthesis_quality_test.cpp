@@ -13,12 +13,13 @@ namespace omokage {
 namespace {
 
 constexpr double kMeanPsnrTarget = 30.0;
-// Measured mean: 33.08 dB with the neutral photos tipped forward and back (30.94 from the
-// side photos alone, 30.65 before the weights counted foreshortening); the floor keeps
-// that gain.
-constexpr double kMeanPsnrFloor = 32.8;
+// Measured mean: 32.87 dB (33.01 before the six photos of sad, afraid and disgusted: the
+// rough depth from factorization is fitted over every photo, so even neutral shifts a
+// little); 30.94 from the side photos alone, 30.65 before the weights counted
+// foreshortening. The floor keeps that gain.
+constexpr double kMeanPsnrFloor = 32.6;
 // Floors a little under what this code measures (see the printed table).
-constexpr double kWorstPsnrFloor = 29.2;  // measured worst: 29.53 dB (28.16 from the side photos)
+constexpr double kWorstPsnrFloor = 28.8;  // measured worst: 29.05 dB (29.37 with 26 photos)
 constexpr double kWorstSsimFloor = 0.91;  // measured worst: 0.920 (0.903 from the side photos)
 
 struct Case {

@@ -40,7 +40,8 @@ Eigen::MatrixX2d Project(const Eigen::MatrixX3d& q, const std::vector<int>& stab
 TEST(SyntheticActor, ExpressionNamesInContractOrder) {
   const std::vector<std::string> expected = {"neutral", "smiling", "angry",   "surprised",
                                              "mouth_a", "mouth_e", "mouth_o", "mouth_u",
-                                             "mouth_m", "mouth_f", "mouth_l", "blink"};
+                                             "mouth_m", "mouth_f", "mouth_l", "blink",
+                                             "sad",     "afraid",  "disgusted"};
   EXPECT_EQ(SyntheticExpressionNames(), expected);
 }
 
