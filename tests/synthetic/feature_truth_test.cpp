@@ -244,7 +244,9 @@ INSTANTIATE_TEST_SUITE_P(Photos, FeatureTruth,
                          ::testing::Values(Case{{-30, 5, 0}, 0}, Case{{30, -5, 0}, 0},
                                            Case{{-30, 5, 0}, 1}, Case{{30, -5, 0}, 3},
                                            Case{{0, 0, 0}, 2}, Case{{30, -5, 0}, 4},
-                                           Case{{10, -3, 0}, 1}, Case{{-12, 4, 0}, 0}));
+                                           Case{{10, -3, 0}, 1}, Case{{-12, 4, 0}, 0},
+                                           Case{{-30, 5, 0}, 12}, Case{{30, -5, 0}, 13},
+                                           Case{{10, -3, 0}, 14}, Case{{0, 0, 0}, 12}));
 
 }  // namespace
 }  // namespace omokage::synthetic

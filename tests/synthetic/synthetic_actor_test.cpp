@@ -45,6 +45,36 @@ TEST(SyntheticActor, ExpressionNamesInContractOrder) {
   EXPECT_EQ(SyntheticExpressionNames(), expected);
 }
 
+TEST(SyntheticActor, EveryEmotionHasItsTwoPhotosAndTheyAreItsTrueViews) {
+  const Actor& actor = BuiltinSyntheticActor();
+  const std::vector<SyntheticView> views = DefaultSyntheticViews();
+  ASSERT_EQ(actor.views.size(), views.size());
+  for (const char* name : {"sad", "afraid", "disgusted"}) {
+    const int e = actor.ExpressionIndex(name);
+    ASSERT_GE(e, 0) << name;
+    std::vector<const ActorView*> photos;
+    for (const ActorView& v : actor.views) {
+      if (v.expression == e) photos.push_back(&v);
+    }
+    std::vector<Pose> poses;
+    for (const SyntheticView& v : views) {
+      if (v.expression.front().first == name) poses.push_back(v.pose);
+    }
+    ASSERT_EQ(photos.size(), 2u) << name;
+    ASSERT_EQ(poses.size(), 2u) << name;
+    EXPECT_NE(poses[0].yaw, poses[1].yaw) << name;
+    for (size_t k = 0; k < 2; ++k) {
+      const TrueView truth = RenderTrueView(poses[k], {{name, 1.0}});
+      EXPECT_EQ(cv::norm(photos[k]->image, truth.image, cv::NORM_INF), 0) << name << " " << k;
+      EXPECT_LT((photos[k]->points - truth.points).cwiseAbs().maxCoeff(), 1e-6) << name << " " << k;
+    }
+    // Each looks unlike neutral from the same direction.
+    const TrueView neutral = RenderTrueView(poses[0], {});
+    EXPECT_GT(cv::norm(photos[0]->image, neutral.image, cv::NORM_L1) / neutral.image.total(), 0.5)
+        << name;
+  }
+}
+
 TEST(SyntheticActor, TruePointsAreExactProjectionsAtNovelPoses) {
   const std::vector<int>& stable = Head().stable;
   const struct {
