@@ -124,7 +124,7 @@ TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 32 views, 15 expressions, 437 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
-  ASSERT_EQ(listed.size(), 26u) << run.out;
+  ASSERT_EQ(listed.size(), 32u) << run.out;
   const std::vector<Pose> directions = {{-30, 5, 0}, {30, -5, 0}, {0, -25, 0}, {0, 25, 0}};
   std::vector<Pose> truth;
   for (const ListedView& v : listed) {
