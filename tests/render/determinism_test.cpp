@@ -12,13 +12,9 @@
 namespace omokage {
 namespace {
 
+using testing::Bytes;
 using DeterminismTest = testing::RenderCliFixture;
 using testing::Result;
-
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 const char kTalking[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic

@@ -19,6 +19,7 @@
 namespace omokage {
 namespace {
 
+using testing::Lines;
 using FrameDataCli = testing::RenderCliFixture;
 using testing::Result;
 
@@ -32,13 +33,6 @@ keyframes:
 speech:
   - {time: 0.2, text: "Say \"hello\", world.", voice: en}
 )";
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 // CSV fields, with "quoted, fields" and "" for a quote.
 std::vector<std::string> CsvFields(const std::string& line) {

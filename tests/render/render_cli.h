@@ -9,11 +9,38 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace omokage::testing {
+
+/// A file's bytes (empty when it cannot be read).
+inline std::string Bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// A text file's lines, without their line ends.
+inline std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// The number after `"key": ` in a JSON line (a failure of the calling test, and 0,
+/// when the key is missing).
+inline double JsonNumberAt(const std::string& line, const std::string& key) {
+  const size_t at = line.find("\"" + key + "\": ");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << line;
+    return 0;
+  }
+  return std::stod(line.substr(at + key.size() + 4));
+}
+
 
 struct Result {
   int status = -1;  ///< exit status, -1 when the program did not exit normally

@@ -19,6 +19,7 @@
 namespace omokage {
 namespace {
 
+using testing::Bytes;
 namespace fs = std::filesystem;
 
 using RenderHostileTest = testing::RenderCliFixture;
@@ -28,13 +29,6 @@ const char kHead[] = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
 const char kTiny[] =
     "video: {width: 64, height: 64, fps: 10}\nduration: 0.5\n"
     "keyframes:\n  - {time: 0, yaw: -20}\n  - {time: 0.5, yaw: 20}\n";
-
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int OneLineCount(const std::string& err) { return int(std::count(err.begin(), err.end(), '\n')); }
 

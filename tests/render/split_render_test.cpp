@@ -15,6 +15,7 @@
 namespace omokage {
 namespace {
 
+using testing::Bytes;
 using SplitRenderTest = testing::RenderCliFixture;
 using testing::Result;
 
@@ -29,11 +30,6 @@ keyframes:
 speech:
   - {time: 0.1, text: "One, two, three.", voice: en}
 )";
-
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Runs a tool script in the test's folder with OMOKAGE set to the program under test.
 int RunTool(const std::string& dir, const std::string& command) {

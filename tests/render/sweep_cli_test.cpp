@@ -17,30 +17,11 @@
 namespace omokage {
 namespace {
 
+using testing::Bytes;
+using testing::Lines;
+using testing::JsonNumberAt;
 using SweepCliTest = testing::RenderCliFixture;
 using testing::Result;
-
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-// The number after `"key": ` in a JSON line.
-double JsonNumberAt(const std::string& line, const std::string& key) {
-  const size_t at = line.find("\"" + key + "\": ");
-  if (at == std::string::npos) {
-    ADD_FAILURE() << "no " << key << " in " << line;
-    return 0;
-  }
-  return std::stod(line.substr(at + key.size() + 4));
-}
 
 // The timeline of every variation; the sweep varies where the head turns to, the
 // expression it turns with and the line it speaks.
