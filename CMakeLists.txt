@@ -20,7 +20,9 @@ option(OMOKAGE_BENCHMARKS "Build the benchmark executables" ON)
 option(OMOKAGE_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 option(OMOKAGE_WERROR "Treat warnings as errors (the test command's normal build)" OFF)
 
-add_compile_options(-Wall -Wextra)
+# -Wshadow: an inner name hiding an outer one (local, parameter, member) makes
+# code read one thing and do another.
+add_compile_options(-Wall -Wextra -Wshadow)
 if(OMOKAGE_WERROR)
   add_compile_options(-Werror)
 endif()
