@@ -35,6 +35,16 @@ Eigen::MatrixX2d ExtendedPoints(const cv::Mat& photo) {
   return ExtendIbugPoints(Detector().Detect(photo, "photo").points);
 }
 
+// The astronaut photo, written with its mirror image as dir/astronaut.png and
+// dir/mirrored.png; empty (and a failure) when the photo is missing.
+cv::Mat WriteAstronautAndMirror(const TempDir& dir) {
+  const cv::Mat photo = testing::AstronautPhoto();
+  if (photo.empty()) return photo;
+  WriteImageAtomically(dir / "astronaut.png", photo);
+  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  return photo;
+}
+
 // The share of `region`'s pixels (inside the image) that `matte` marks as the person.
 double Covered(const cv::Mat& matte, cv::Rect region) {
   region &= cv::Rect(0, 0, matte.cols, matte.rows);
@@ -175,11 +185,9 @@ TEST(PersonOutlineTest, AstronautMeshHasAreaInEveryPhoto) {
 
 // An outline point is a silhouette, not a fixed spot: it cannot be a stable point.
 TEST(PersonOutlineTest, OutlinePointsAreNeverStable) {
-  const cv::Mat photo = testing::AstronautPhoto();
-  ASSERT_FALSE(photo.empty());
   TempDir dir;
-  WriteImageAtomically(dir / "astronaut.png", photo);
-  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  const cv::Mat photo = WriteAstronautAndMirror(dir);
+  ASSERT_FALSE(photo.empty());
   BuildOptions options;
   options.stable = {27, 30, 33, 36, 39, 42, 45, kExtendedPointCount + 3};
   BuildLog log;
@@ -199,11 +207,9 @@ TEST(PersonOutlineTest, OutlinePointsAreNeverStable) {
 // outline is drawn as at the nearest direction they cover: the shoulders stay put and
 // the hair moves with the face.
 TEST(PersonOutlineTest, BeyondThePhotosTheShouldersStayAndTheHairMovesWithTheFace) {
-  const cv::Mat photo = testing::AstronautPhoto();
-  ASSERT_FALSE(photo.empty());
   TempDir dir;
-  WriteImageAtomically(dir / "astronaut.png", photo);
-  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  const cv::Mat photo = WriteAstronautAndMirror(dir);
+  ASSERT_FALSE(photo.empty());
   BuildLog log;
   const Actor actor = BuildActorFromPhotos(
       {{dir / "astronaut.png", "neutral"}, {dir / "mirrored.png", "neutral"}}, {}, &log);
@@ -240,11 +246,9 @@ TEST(PersonOutlineTest, BeyondThePhotosTheShouldersStayAndTheHairMovesWithTheFac
 // where it does not (a pixel's width of seam aside), and over the photo itself it gives
 // the photo back.
 TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
-  const cv::Mat photo = testing::AstronautPhoto();
-  ASSERT_FALSE(photo.empty());
   TempDir dir;
-  WriteImageAtomically(dir / "astronaut.png", photo);
-  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  const cv::Mat photo = WriteAstronautAndMirror(dir);
+  ASSERT_FALSE(photo.empty());
   const std::string omokage = OMOKAGE_BINARY;
   std::string err;
   ASSERT_EQ(testing::RunShell(omokage + " actor build " + (dir / "astronaut.png") + " " +
@@ -318,11 +322,9 @@ Eigen::Vector3d ColourAt(const cv::Mat& image, const Eigen::RowVector2d& p) {
 // green that neither photo has near the person: the hair above the forehead and the
 // shoulders below the chin are drawn, in the colours of the photo there.
 TEST(PersonOutlineTest, AstronautFrameShowsTheHairAndTheShoulders) {
-  const cv::Mat photo = testing::AstronautPhoto();
-  ASSERT_FALSE(photo.empty());
   TempDir dir;
-  WriteImageAtomically(dir / "astronaut.png", photo);
-  WriteImageAtomically(dir / "mirrored.png", testing::Mirrored(photo));
+  const cv::Mat photo = WriteAstronautAndMirror(dir);
+  ASSERT_FALSE(photo.empty());
   std::string err;
   ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor build " + (dir / "astronaut.png") +
                                   " " + (dir / "mirrored.png") + " -o " + (dir / "actor"),
