@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include "util/error.h"
+#include "util/printable.h"
 
 namespace omokage {
 
@@ -106,6 +109,38 @@ std::pair<int, int> ParseSize(const std::string& option, const std::string& text
                      "got '" + text + "'");
   }
   return {w, h};
+}
+
+namespace {
+
+// 90 as "90", 0.5 as "0.5": numbers in messages as people write them.
+std::string Shortest(double number) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", number);
+  return text;
+}
+
+}  // namespace
+
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text,
+                                    double low, double high, size_t max_count,
+                                    const std::string& example) {
+  std::vector<double> numbers;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double number = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(number >= low && number <= high) ||
+        numbers.size() >= max_count) {
+      throw InputError("--" + option + " wants up to " + std::to_string(max_count) +
+                       " numbers within " + Shortest(low) + ".." + Shortest(high) +
+                       " like " + example + "; got '" + Printable(text) + "'");
+    }
+    numbers.push_back(number);
+  }
+  if (numbers.empty()) throw InputError("--" + option + " wants numbers like " + example);
+  return numbers;
 }
 
 }  // namespace omokage

@@ -35,6 +35,12 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
 /// "WxH" -> {W, H}, "N" -> {N, N}; each in [1, 16384], else InputError.
 std::pair<int, int> ParseSize(const std::string& option, const std::string& text);
 
+/// "A,B,C" -> {A, B, C}: finite numbers within [low, high], at most `max_count` of them,
+/// else InputError naming --`option` and showing `example`.
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text,
+                                    double low, double high, size_t max_count,
+                                    const std::string& example);
+
 /// Value options of POSE and EXPR (docs/contract.md, "POSE and EXPR"): yaw, pitch, roll,
 /// sample, expression, blink.
 extern const std::set<std::string> kPoseAndExpressionOptions;

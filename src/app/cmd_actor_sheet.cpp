@@ -7,7 +7,6 @@
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "actor/actor_file.h"
 #include "engine/face_engine.h"
@@ -36,21 +35,8 @@ constexpr const char* kUsage =
     "                      -30,-15,0,15,30; 'none' for no row)\n";
 
 std::vector<double> ParseTurns(const std::string& text) {
-  std::vector<double> turns;
-  if (text == "none") return turns;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double yaw = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(yaw >= -90 && yaw <= 90) || turns.size() >= 12) {
-      throw InputError("--turns wants up to 12 yaws in degrees within -90..90 like -30,0,30, or "
-                       "'none'; got '" + text + "'");
-    }
-    turns.push_back(yaw);
-  }
-  if (turns.empty()) throw InputError("--turns wants yaws like -30,0,30, or 'none'");
-  return turns;
+  if (text == "none") return {};
+  return ParseNumberList("turns", text, -90, 90, 12, "-30,0,30 (or 'none')");
 }
 
 // The actor drawn at each yaw (pitch 0, its first expression) over grey, side by side,

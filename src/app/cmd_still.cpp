@@ -1,6 +1,9 @@
 // omokage still TIMELINE.yaml --time SEC -o OUT.png [--background none]
+// omokage still TIMELINE.yaml --times SEC,... -o STRIP.png [--tile PIXELS]
 #include <cstdio>
 #include <thread>
+
+#include <opencv2/imgproc.hpp>
 
 #include "util/file_io.h"
 #include "app/cli_args.h"
@@ -19,13 +22,20 @@ namespace omokage {
 namespace {
 
 const char kUsage[] =
-    "usage: omokage still TIMELINE.yaml --time SEC -o OUT.png [--background none]\n\n"
+    "usage: omokage still TIMELINE.yaml --time SEC -o OUT.png [--background none]\n"
+    "       omokage still TIMELINE.yaml --times SEC,... -o STRIP.png [--tile PIXELS]\n\n"
     "Writes the frame 'render' encodes at SEC seconds, before encoding: frame\n"
     "round(SEC * fps) of the video. SEC runs from 0 to the end of the video: the\n"
     "timeline's duration, or else the later of its last keyframe and the end of its speech.\n"
     "  -o OUT.png         the picture (.png or .jpg)\n"
     "  --background none  an RGBA PNG: the person, with its matte as alpha, and nothing\n"
-    "                     behind (also what a timeline with `background: none` gives)\n";
+    "                     behind (also what a timeline with `background: none` gives)\n"
+    "  --times SEC,...    a strip instead: the frames at each time (up to 24), side by\n"
+    "                     side, each labelled with its time\n"
+    "  --tile PIXELS      the height of each frame in the strip (16..2048; default the\n"
+    "                     video's height, at most 320)\n";
+
+constexpr size_t kMaxStripFrames = 24;
 
 // Whether the still is an RGBA picture of the person alone.
 bool WantsMatte(const ParsedArgs& args, const Timeline& timeline) {
@@ -39,10 +49,66 @@ bool WantsMatte(const ParsedArgs& args, const Timeline& timeline) {
   return timeline.background_none;
 }
 
+// `frame` scaled to `height` pixels high with its time written in its corner.
+cv::Mat StripTile(const cv::Mat& frame, int height, double seconds) {
+  cv::Mat tile;
+  const int width = std::max(1, frame.cols * height / frame.rows);
+  cv::resize(frame, tile, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  char label[32];
+  std::snprintf(label, sizeof label, "%.2f s", seconds);
+  const double scale = std::max(0.35, height / 400.0);
+  const cv::Point corner(6, height - 8);
+  cv::putText(tile, label, corner, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar::all(0), 3,
+              cv::LINE_AA);  // a dark rim keeps the label readable on light backgrounds
+  cv::putText(tile, label, corner, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar::all(255), 1,
+              cv::LINE_AA);
+  return tile;
+}
+
+// The frame index of each of `times`, errors naming --times.
+std::vector<int> StripFrames(const FrameRenderer& frames, const std::vector<double>& times) {
+  std::vector<int> indices;
+  for (double seconds : times) {
+    try {
+      indices.push_back(VideoLengthOf(frames).FrameAtTime(seconds));
+    } catch (const InputError& e) {
+      throw InputError("--times: " + e.detail());
+    }
+  }
+  return indices;
+}
+
+// Writes the strip of --times; the frames are those 'render' encodes.
+int WriteStrip(const ParsedArgs& args, const Timeline& timeline, const std::string& output) {
+  const std::vector<double> times =
+      ParseNumberList("times", *args.Get("times"), 0, 1e6, kMaxStripFrames, "0,1.5,3");
+  const int tile_height = args.GetInt("tile").value_or(std::min(timeline.video.height, 320));
+  if (tile_height < 16 || tile_height > 2048) {
+    throw InputError("--tile wants the strip's height in pixels, 16..2048; got " +
+                     std::to_string(tile_height));
+  }
+  const FrameRenderer frames(timeline);
+  CheckNotAnInput(output);
+  const std::vector<int> indices = StripFrames(frames, times);
+  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<cv::Mat> tiles;
+  for (size_t i = 0; i < indices.size(); ++i) {
+    for (const std::string& warning : TurnedAwayFrames(frames, indices[i], indices[i] + 1)) {
+      Warn(args.positional[0] + ": " + warning);
+    }
+    tiles.push_back(StripTile(frames.Render(indices[i], threads), tile_height, times[i]));
+  }
+  cv::Mat strip;
+  cv::hconcat(tiles, strip);
+  WriteImageAtomically(output, strip);
+  return 0;
+}
+
 }  // namespace
 
 int RunStill(const Args& argv) {
-  const ParsedArgs args = ParseArgs("still", argv, {"output", "time", "background"}, {"help"});
+  const ParsedArgs args =
+      ParseArgs("still", argv, {"output", "time", "times", "tile", "background"}, {"help"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -50,8 +116,17 @@ int RunStill(const Args& argv) {
   if (args.positional.size() != 1) {
     throw InputError("still wants one TIMELINE.yaml (see 'omokage still --help')");
   }
+  const bool strip = args.Has("times");
+  if (strip && args.Has("time")) {
+    throw InputError("still takes --time SEC for one frame or --times SEC,... for a strip, "
+                     "not both");
+  }
+  if (!strip && args.Has("tile")) throw InputError("--tile sets a strip's height: give --times");
   const auto seconds = args.GetDouble("time");
-  if (!seconds) throw InputError("still needs --time SEC, the time of the frame in seconds");
+  if (!seconds && !strip) {
+    throw InputError("still needs --time SEC, the time of the frame in seconds (or --times "
+                     "SEC,... for a strip)");
+  }
   const auto output = args.Get("output");
   if (!output) throw InputError("still needs -o OUT.png, the image to write");
   CheckOutputPath(*output);
@@ -62,6 +137,13 @@ int RunStill(const Args& argv) {
   InstallInterruptHandlers();  // a signal then removes the temporary picture too
   Timeline timeline = LoadTimeline(args.positional[0]);
   const bool matte = WantsMatte(args, timeline);
+  if (strip) {
+    if (args.Has("background")) {
+      throw InputError("--background none makes one transparent frame; a strip is opaque "
+                       "(drop --background, or use --time)");
+    }
+    return WriteStrip(args, timeline, *output);
+  }
   if (matte && OutputImageFormat(*output) != ".png") {
     throw InputError(FileLoc{*output}, "a picture with a transparent background is a PNG (JPEG "
                                        "has no alpha); give a .png name");

@@ -80,6 +80,56 @@ TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
   }
 }
 
+// A strip is the stills side by side, each labelled at its foot with its time.
+TEST_F(RenderCliTest, StripIsTheStillsSideBySide) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string strip_png = Path("strip.png");
+  const Result r = Run("still " + timeline + " --times 0.52,1.2 --tile 128 -o " + strip_png);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat strip = ReadImageFile(strip_png);
+  ASSERT_EQ(strip.cols, 256);
+  ASSERT_EQ(strip.rows, 128);
+  for (const auto& [time, left] : std::vector<std::pair<std::string, int>>{{"0.52", 0},
+                                                                           {"1.2", 128}}) {
+    ASSERT_EQ(Run("still " + timeline + " --time " + time + " -o " + Path("one.png")).status, 0);
+    const cv::Mat one = ReadImageFile(Path("one.png"));
+    const cv::Rect above_label(0, 0, 128, 100);
+    EXPECT_EQ(cv::norm(strip(above_label + cv::Point(left, 0)), one(above_label), cv::NORM_INF), 0)
+        << "the strip's frame at " << time;
+    // The label is drawn below that.
+    EXPECT_GT(cv::norm(strip(cv::Rect(left, 100, 128, 28)), one(cv::Rect(0, 100, 128, 28)),
+                       cv::NORM_INF), 100);
+  }
+  const Result small = Run("still " + timeline + " --times 0,0.6,1.2 -o " + Path("s.png"));
+  ASSERT_EQ(small.status, 0) << small.err;
+  EXPECT_EQ(ReadImageFile(Path("s.png")).size(), cv::Size(384, 128));  // the video's height
+}
+
+TEST_F(RenderCliTest, StripRefusesBadTimesAndSizes) {
+  const std::string timeline = Write("t.yaml", kSmall);
+  const std::string out = Path("strip.png");
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--times 0,x", "--times wants up to 24 numbers"},
+           {"--times 0,nan", "--times wants"},
+           {"--times -1", "--times wants"},
+           {"--times ''", "--times wants"},
+           {"--times 0,5", "--times:"},  // past the end of the 1.2 s video
+           {"--times 0 --time 0", "not both"},
+           {"--times 0 --tile 5", "--tile wants"},
+           {"--times 0 --tile 99999", "--tile wants"},
+           {"--time 0 --tile 64", "--tile sets a strip's height"},
+           {"--times 0 --background none", "a strip is opaque"},
+       }) {
+    const Result r = Run("still " + timeline + " " + args + " -o " + out);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  std::string many = "0";
+  for (int k = 1; k <= 24; ++k) many += ",0";
+  EXPECT_EQ(Run("still " + timeline + " --times " + many + " -o " + out).status, 2);
+}
+
 TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string whole = (dir_ / "whole.mp4").string();
