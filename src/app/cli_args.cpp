@@ -11,8 +11,8 @@
 
 namespace omokage {
 
-const std::set<std::string> kPoseAndExpressionOptions = {"yaw",    "pitch",      "roll",
-                                                         "sample", "expression", "blink"};
+const std::set<std::string> kPoseAndExpressionOptions = {
+    "yaw", "pitch", "roll", "sample", "expression", "blink", "gaze"};
 
 bool ParsedArgs::Has(const std::string& name) const {
   return values.count(name) > 0 || flags.count(name) > 0;

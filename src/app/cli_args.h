@@ -42,7 +42,7 @@ std::vector<double> ParseNumberList(const std::string& option, const std::string
                                     const std::string& example);
 
 /// Value options of POSE and EXPR (docs/contract.md, "POSE and EXPR"): yaw, pitch, roll,
-/// sample, expression, blink.
+/// sample, expression, blink, gaze.
 extern const std::set<std::string> kPoseAndExpressionOptions;
 
 }  // namespace omokage

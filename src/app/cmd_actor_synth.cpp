@@ -37,12 +37,14 @@ constexpr const char* kUsage =
     "                 neutral:-30:5,neutral:30:-5,smiling:-30:5,smiling:30:-5\n"
     "                 (default: every expression at yaw -30 pitch 5 and yaw 30 pitch -5;\n"
     "                 neutral views come first)\n"
-    "  --truth        render the true view at POSE and EXPR (--blink B too) instead\n"
+    "  --truth        render the true view at POSE and EXPR (--blink B, --gaze YAW,PITCH\n"
+    "                 too) instead\n"
     "  -o FILE.png    the true view (with --truth)\n"
     "  --points FILE  its true feature points (.pts)\n"
     "  --mask FILE    the person's matte: white where the view shows the person\n"
     "Expressions: neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u,\n"
-    "mouth_m, mouth_f, mouth_l, blink (the eyes closed), sad, afraid, disgusted.\n";
+    "mouth_m, mouth_f, mouth_l, blink (the eyes closed), sad, afraid, disgusted, eyes_left,\n"
+    "eyes_right, eyes_up, eyes_down (the eyes turned 15 degrees in the picture).\n";
 
 std::string EncodePng(const cv::Mat& image) { return EncodeImage(image, ".png"); }
 
@@ -70,8 +72,15 @@ int RunTruth(const ParsedArgs& args, int size) {
   Eyelids lids;  // the blink is the synthetic actor's blink expression, as drawn
   lids.blink_expression =
       static_cast<int>(std::find(names.begin(), names.end(), kBlinkExpression) - names.begin());
-  const Eigen::VectorXd weights =
-      BlinkGeometryWeights(lids, ExpressionWeightsFromArgs(args, names), BlinkFromArgs(args));
+  GazeExpressions eyes;  // the gaze too: the eyes_* expressions turn the eyeballs exactly
+  const auto index_of = [&](const char* name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  eyes.left = index_of("eyes_left"), eyes.right = index_of("eyes_right");
+  eyes.up = index_of("eyes_up"), eyes.down = index_of("eyes_down");
+  const Eigen::VectorXd weights = BlinkGeometryWeights(
+      lids, GazeGeometryWeights(eyes, ExpressionWeightsFromArgs(args, names), GazeFromArgs(args)),
+      BlinkFromArgs(args));
   ExpressionMix mix;
   for (Eigen::Index e = 0; e < weights.size(); ++e) {
     if (weights[e] != 0) mix.emplace_back(names[e], weights[e]);
@@ -222,7 +231,8 @@ int RunActorSynth(const Args& raw) {
     throw InputError("actor synth needs --out DIR (the actor) or --truth (a true view); see --help");
   }
   for (const char* name :
-       {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "blink", "sample"}) {
+       {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "blink", "gaze",
+        "sample"}) {
     if (args.Has(name)) {
       throw InputError(std::string("actor synth: --") + name + " belongs with --truth, not --out");
     }

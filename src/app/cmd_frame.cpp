@@ -34,6 +34,7 @@ constexpr char kUsage[] =
     "                          (a photo's points: 'omokage actor points PHOTO -o SAMPLE.pts')\n"
     "  EXPR                    --expression NAME=W[,NAME=W...] (default: the first expression)\n"
     "                          and --blink B: the eyelids, 0 open (default) .. 1 closed\n"
+    "                          and --gaze YAW,PITCH: where the eyes look, degrees\n"
     "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
     "  --size WxH|N            canvas size, N for N by N (default: the actor's first photo's size)\n"
     "  --background COLOR|IMAGE|none  black (default), white, grey, #RRGGBB, R,G,B, an\n"
@@ -157,6 +158,10 @@ int RunFrame(const Args& args) {
   request.target = TargetFromArgs(parsed, engine.geometry());
   request.expression_weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
   request.blink = BlinkFromArgs(parsed);
+  request.gaze = GazeFromArgs(parsed);
+  if (!request.gaze.isZero() && !engine.gaze_expressions().can_look()) {
+    Warn(kNoGazeWarning);
+  }
   if (const auto pose = PoseFromArgs(parsed); pose && FacesAwayFromCamera(*pose)) {
     Warn("the head is turned " + std::to_string(std::lround(TurnFromCamera(*pose))) +
          " degrees from the camera, so the face looks away: the image shows at most its edge; "

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/pose_args.h"
 #include "engine/eyelids.h"
+#include "engine/gaze.h"
 #include "util/error.h"
 
 namespace omokage {
@@ -25,7 +26,8 @@ constexpr const char* kUsage =
     "      'omokage actor points PHOTO -o SAMPLE.pts' finds them in a photo)\n"
     "EXPR  --expression NAME=W[,NAME=W...]      (default: the actor's first expression at 1;\n"
     "      weights are normalised to sum 1, weights outside [0, 1] extrapolate)\n"
-    "      and --blink B: the eyelids, 0 open (default) .. 1 closed\n";
+    "      and --blink B: the eyelids, 0 open (default) .. 1 closed\n"
+    "      and --gaze YAW,PITCH: where the eyes look relative to the head, degrees\n";
 
 // The shortest text that reads back as exactly `value` (valid JSON for finite values).
 std::string JsonNumber(double value) {
@@ -54,10 +56,14 @@ int RunPoints(const Args& args) {
   const Actor actor = WithBlinkPhotos(LoadActor(ActorManifestPath(parsed.positional[0]), options));
   const Eigen::VectorXd weights = ExpressionWeightsFromArgs(parsed, actor.expressions);
   const double blink = BlinkFromArgs(parsed);
+  const Eigen::Vector2d gaze = GazeFromArgs(parsed);
   const FaceGeometry geometry = BuildFaceGeometry(actor);
   const StableTarget target = TargetFromArgs(parsed, geometry);
   const Eigen::MatrixX2d points =
-      geometry.Synthesize(target, BlinkGeometryWeights(EyelidsOf(actor), weights, blink));
+      geometry.Synthesize(target, BlinkGeometryWeights(EyelidsOf(actor),
+                                                       GazeGeometryWeights(GazeExpressionsOf(actor),
+                                                                           weights, gaze),
+                                                       blink));
   if (!points.allFinite()) {
     throw Failure("the synthesized points are not finite; the actor's views may be nearly "
                   "identical in direction");

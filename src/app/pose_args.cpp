@@ -1,5 +1,7 @@
 #include "app/pose_args.h"
 
+#include "engine/gaze.h"
+
 #include <charconv>
 #include <cmath>
 
@@ -115,6 +117,20 @@ double BlinkFromArgs(const ParsedArgs& args) {
     throw InputError("--blink wants 0 (eyes open) .. 1 (closed), got " + *args.Get("blink"));
   }
   return blink;
+}
+
+Eigen::Vector2d GazeFromArgs(const ParsedArgs& args) {
+  const auto text = args.Get("gaze");
+  if (!text) return Eigen::Vector2d::Zero();
+  const std::vector<double> angles = ParseNumberList("gaze", *text, -90, 90, 2, "10,-5");
+  if (angles.size() != 2) throw InputError("--gaze wants YAW,PITCH in degrees, e.g. 10,-5");
+  const Eigen::Vector2d gaze(angles[0], angles[1]);
+  try {
+    CheckGaze(gaze);
+  } catch (const InputError& e) {
+    throw InputError("--gaze: " + e.detail());
+  }
+  return gaze;
 }
 
 }  // namespace omokage

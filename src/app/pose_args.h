@@ -1,6 +1,7 @@
 // POSE and EXPR of the contract, read from a subcommand's parsed arguments.
 //   POSE: --yaw DEG --pitch DEG [--roll DEG], or --sample SAMPLE.pts
-//   EXPR: --expression NAME=W[,NAME=W...] [--blink B]; default: the first expression at 1
+//   EXPR: --expression NAME=W[,NAME=W...] [--blink B] [--gaze YAW,PITCH]; default: the
+//         first expression at 1, eyes open and straight ahead
 #pragma once
 
 #include <Eigen/Core>
@@ -29,5 +30,8 @@ Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
 
 /// --blink B: how closed the eyelids are, 0 (open, the default) .. 1; InputError outside.
 double BlinkFromArgs(const ParsedArgs& args);
+/// --gaze YAW,PITCH: where the eyes look relative to the head, degrees (default 0,0);
+/// InputError beyond the range the eyes turn (engine/gaze.h).
+Eigen::Vector2d GazeFromArgs(const ParsedArgs& args);
 
 }  // namespace omokage

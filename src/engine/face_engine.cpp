@@ -111,6 +111,7 @@ FaceEngine::FaceEngine(const Actor& actor)
       geometry_(BuildFaceGeometry(actor_)),
       texture_(BuildTexture(actor_)),
       eyelids_(EyelidsOf(actor_)),
+      gaze_expressions_(GazeExpressionsOf(actor_)),
       silhouette_triangles_(SilhouetteTriangles(actor_)),
       mattes_(BuildMattes(actor_)) {}
 
@@ -118,10 +119,13 @@ Eigen::VectorXd FaceEngine::GeometryWeights(const FaceRequest& request) const {
   if (!(request.blink >= 0 && request.blink <= 1)) {
     throw InputError("blink must lie in 0..1 (0 open, 1 closed)");
   }
+  CheckGaze(request.gaze);
   if (request.expression_weights.size() != geometry_.expression_count()) {
     return request.expression_weights;  // Synthesize and TextureWeights say what is wrong
   }
-  return BlinkGeometryWeights(eyelids_, request.expression_weights, request.blink);
+  return BlinkGeometryWeights(
+      eyelids_, GazeGeometryWeights(gaze_expressions_, request.expression_weights, request.gaze),
+      request.blink);
 }
 
 Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
@@ -179,8 +183,10 @@ Eigen::VectorXd FaceEngine::TextureWeightsAt(const FaceRequest& request,
   for (size_t i = 0; i < rotations.size(); ++i) {
     angles[i] = ViewingAngleDegrees(rotations[i], target);
   }
-  Eigen::VectorXd b = BlinkTextureWeights(eyelids_, request.expression_weights,
-                                          std::clamp(request.blink, 0.0, 1.0));
+  // The lids close over the turned eyes: the blink photos are mixed in last.
+  Eigen::VectorXd b = BlinkTextureWeights(
+      eyelids_, GazeTextureWeights(gaze_expressions_, request.expression_weights, request.gaze),
+      std::clamp(request.blink, 0.0, 1.0));
   const double sum = b.sum();
   if (std::abs(sum) > 1e-12) b /= sum;  // negative totals flip to the intended signs
   if (request.texture == TextureMode::kSingleExpression) {

@@ -9,6 +9,7 @@
 
 #include "actor/actor.h"
 #include "engine/eyelids.h"
+#include "engine/gaze.h"
 #include "geometry/face_geometry.h"
 #include "texture/texture_source.h"
 
@@ -35,6 +36,9 @@ struct FaceRequest {
   Eigen::VectorXd expression_weights;  ///< #E, geometry weights (normalised by the engine)
   /// The eyelids, 0 open .. 1 closed, on top of the expression (engine/eyelids.h).
   double blink = 0;
+  /// Where the eyes look relative to the head, (yaw, pitch) degrees (engine/gaze.h);
+  /// ignored by an actor without photos of its eyes turned.
+  Eigen::Vector2d gaze = Eigen::Vector2d::Zero();
   TextureMode texture = TextureMode::kBlend;
   int texture_expression = -1;  ///< expression id, for kSingleExpression
   cv::Size canvas;              ///< empty = the size of the actor's first photo
@@ -100,7 +104,10 @@ class FaceEngine {
 
   /// How the actor closes its eyes (engine/eyelids.h).
   const Eyelids& eyelids() const { return eyelids_; }
-  /// The expression weights the geometry is made with: the request's with its blink.
+  /// The photos of the eyes turned, where the actor has them (engine/gaze.h).
+  const GazeExpressions& gaze_expressions() const { return gaze_expressions_; }
+  /// The expression weights the geometry is made with: the request's with its gaze and
+  /// blink.
   Eigen::VectorXd GeometryWeights(const FaceRequest& request) const;
 
   /// The texture weight of every photo for a request (#V, sums to 1), before per-triangle
@@ -125,6 +132,7 @@ class FaceEngine {
   FaceGeometry geometry_;
   TextureSource texture_;
   Eyelids eyelids_;
+  GazeExpressions gaze_expressions_;
   std::vector<bool> silhouette_triangles_;  // per triangle: a vertex on the outline
   /// The photos' mattes as texture (white on the person), when any photo has one: warped
   /// like the photos, they cut the photos' backgrounds out of the face layer.

@@ -156,8 +156,10 @@ FeaturePoint FrontPointAt(const MeshPart& part, const Eigen::Vector2d& at) {
 void AddEyeballPoints(const MeshPart& eyeballs, int part_index,
                       std::vector<FeaturePoint>* features) {
   // Offsets across each ball in ball radii, toward the outer corner. The iris centre and
-  // edges (0.36 radii out) lie on the ball's horizontal diameter; the points on the white
-  // lie midway between the lids, where the opening shows most of it.
+  // edges (0.36 radii out) lie on the ball's horizontal diameter and turn with it as the
+  // eyes look about; the points on the white lie midway between the lids, where the
+  // opening shows most of it, and stay there (the ball is round: its surface there does
+  // not move as it turns).
   struct Across {
     const char* name;
     double offset;
@@ -175,6 +177,7 @@ void AddEyeballPoints(const MeshPart& eyeballs, int part_index,
       f.name = Sided(side, across.name);
       f.part = part_index;
       f.design = at;
+      f.turns_with_gaze = !across.between_lids;
       features->push_back(f);
     }
   }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "geometry/pose.h"
 #include "synthetic/head_shape.h"
 
 namespace omokage::synthetic {
@@ -37,9 +38,13 @@ struct Amounts {
   double inner_brow_up = 0;    // AU1: inner brow ends up
   double nose_wrinkle = 0;     // AU9: the skin beside the nose and the nose wings up
   double upper_lip_raise = 0;  // AU10: the upper lip up, baring the upper teeth
+  // Where the eyes look, degrees: the eyeballs turn about their centres (a rotation, not
+  // a displacement field, so that mixes turn them by the mixed angle exactly).
+  double gaze_yaw = 0;
+  double gaze_pitch = 0;
 };
 
-constexpr size_t kExpressionCount = 15;
+constexpr size_t kExpressionCount = 19;
 
 const std::array<Amounts, kExpressionCount>& ExpressionAmounts() {
   static const std::array<Amounts, kExpressionCount> kAmounts = [] {
@@ -85,6 +90,13 @@ const std::array<Amounts, kExpressionCount>& ExpressionAmounts() {
     a[14].nose_wrinkle = 0.03, a[14].upper_lip_raise = 0.06, a[14].cheek_up = 0.015;
     a[14].inner_brow_down = 0.02, a[14].brow_up = -0.01, a[14].lower_lid_up = 0.01;
     a[14].corner_down = 0.01;
+    // The eyes turned by kGazeStep (engine/gaze.h) without the head: the irises to the
+    // picture's left, right, up and down.
+    a[15].gaze_yaw = -kGazeStep;
+    a[16].gaze_yaw = kGazeStep;
+    // Looking up or down, the lids go with the eyes, so the iris stays between them.
+    a[17].gaze_pitch = kGazeStep, a[17].upper_lid_up = 0.014, a[17].lower_lid_up = 0.004;
+    a[18].gaze_pitch = -kGazeStep, a[18].upper_lid_up = -0.02, a[18].lower_lid_up = -0.02;
     return a;
   }();
   return kAmounts;
@@ -224,8 +236,23 @@ const std::vector<std::string>& ExpressionNames() {
   static const std::vector<std::string> kNames = {"neutral", "smiling", "angry",   "surprised",
                                                   "mouth_a", "mouth_e", "mouth_o", "mouth_u",
                                                   "mouth_m", "mouth_f", "mouth_l", "blink",
-                                                  "sad",     "afraid",  "disgusted"};
+                                                  "sad",     "afraid",  "disgusted",
+                                                  "eyes_left", "eyes_right", "eyes_up",
+                                                  "eyes_down"};
   return kNames;
+}
+
+Eigen::Vector2d GazeDegrees(const Eigen::VectorXd& weights) {
+  Eigen::Vector2d gaze = Eigen::Vector2d::Zero();
+  for (Eigen::Index e = 0; e < weights.size(); ++e) {
+    const Amounts& a = ExpressionAmounts().at(static_cast<size_t>(e));
+    gaze += weights[e] * Eigen::Vector2d(a.gaze_yaw, a.gaze_pitch);
+  }
+  return gaze;
+}
+
+Eigen::Matrix3d EyeRotation(const Eigen::Vector2d& degrees) {
+  return CameraFromHead(Pose{degrees.x(), degrees.y(), 0});
 }
 
 double LidClosure(const Eigen::VectorXd& weights) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/gaze.h"
+
 namespace omokage::synthetic {
 
 /// The parts the head is made of; the order is the render order of parts() too.
@@ -33,6 +35,12 @@ const std::vector<std::string>& ExpressionNames();
 Eigen::Vector3d ExpressionDisplacement(int expression, Part part, const Eigen::Vector3d& neutral,
                                        const Eigen::Vector2d& design);
 
+/// Where the eyes look in a mix (#E weights): (yaw, pitch) in degrees relative to the
+/// head, with the signs of the head's own angles (docs/contract.md, "Angles").
+Eigen::Vector2d GazeDegrees(const Eigen::VectorXd& weights);
+/// The rotation of an eyeball about its centre (head frame) that turns its gaze by
+/// `degrees` (yaw, pitch).
+Eigen::Matrix3d EyeRotation(const Eigen::Vector2d& degrees);
 /// How shut the lids are in a mix (#E weights): 0 open .. 1 shut.
 double LidClosure(const Eigen::VectorXd& weights);
 

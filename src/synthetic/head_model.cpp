@@ -272,6 +272,11 @@ void CheckRigid(const MeshPart& part) {
 
 }  // namespace
 
+Eigen::Vector3d TurnedWithGaze(const Eigen::Vector3d& point, const Eigen::Vector2d& gaze) {
+  const Eigen::Vector3d centre = EyeballCentre(point.x() < 0 ? -1 : 1);
+  return centre + EyeRotation(gaze) * (point - centre);
+}
+
 FeaturePoint SkinPointAt(int columns, int rows, double s, double t) {
   const double fs_all = std::clamp(s, 0.0, 1.0) * (columns - 1);
   const double ft_all = std::clamp(t, 0.0, 1.0) * (rows - 1);
@@ -296,6 +301,12 @@ std::vector<Eigen::Vector3d> DeformedVertices(const MeshPart& part,
   for (int e = 0; e < weights.size(); ++e) {
     if (weights[e] == 0 || part.displacement.empty()) continue;
     for (size_t v = 0; v < out.size(); ++v) out[v] += weights[e] * part.displacement[e][v];
+  }
+  if (part.part == Part::kEyeball) {
+    const Eigen::Vector2d gaze = GazeDegrees(weights);
+    if (!gaze.isZero()) {
+      for (Eigen::Vector3d& v : out) v = TurnedWithGaze(v, gaze);
+    }
   }
   return out;
 }

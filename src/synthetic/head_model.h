@@ -39,6 +39,10 @@ struct FeaturePoint {
   /// the points around it, the frontal xy pushed outward the farther the surface turns
   /// from the camera (MakeFeatureMesh).
   Eigen::Vector2d design = Eigen::Vector2d::Zero();
+  /// A point of the iris, which the eyeball carries round as the eyes look about. The
+  /// other eyeball points are where the white shows between the lids: the ball is round,
+  /// so its surface there stays where it is while it turns.
+  bool turns_with_gaze = false;
 };
 
 /// The face's points come first and keep their order (MakeFeaturePoints, then the
@@ -67,8 +71,13 @@ const HeadModel& Head();
 std::vector<Eigen::Vector3d> DeformedVertices(const MeshPart& part,
                                               const Eigen::VectorXd& weights);
 
+/// A point on an eyeball (model units) with the ball turned about its centre to look
+/// `gaze` degrees (yaw, pitch) away from straight ahead.
+Eigen::Vector3d TurnedWithGaze(const Eigen::Vector3d& point, const Eigen::Vector2d& gaze);
+
 /// Feature points (#P by 3, model units) from the deformed skin vertices; points on
-/// other parts use those parts' neutral vertices (such parts never deform).
+/// other parts use those parts' neutral vertices (such parts never deform; the irises
+/// turn with the gaze on top of that, see HeadFeaturePoints).
 Eigen::MatrixX3d FeaturePositions(const HeadModel& head,
                                   const std::vector<Eigen::Vector3d>& skin_vertices);
 

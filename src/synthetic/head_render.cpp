@@ -203,7 +203,11 @@ Eigen::Vector3d HeadFromModel(const Eigen::Vector3d& model, int size) {
 Eigen::MatrixX3d HeadFeaturePoints(const Eigen::VectorXd& weights, int size) {
   const HeadModel& head = Head();
   Eigen::MatrixX3d points = FeaturePositions(head, DeformedVertices(head.parts[0], weights));
+  const Eigen::Vector2d gaze = GazeDegrees(weights);
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (head.features[static_cast<size_t>(i)].turns_with_gaze) {
+      points.row(i) = TurnedWithGaze(points.row(i).transpose(), gaze).transpose();
+    }
     points.row(i) = HeadFromModel(points.row(i).transpose(), size).transpose();
   }
   return points;

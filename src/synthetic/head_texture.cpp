@@ -367,7 +367,9 @@ struct LazySkin {
 
 const cv::Mat& SkinTexture(int expression) {
   // Closed lids are the open face's skin drawn over the eyes: no creases of their own.
-  if (ExpressionNames().at(static_cast<size_t>(expression)) == "blink") return SkinTexture(0);
+  // Nor have eyes turned: the skin is the open face's.
+  const std::string& name = ExpressionNames().at(static_cast<size_t>(expression));
+  if (name == "blink" || name.rfind("eyes_", 0) == 0) return SkinTexture(0);
   static std::vector<LazySkin> skins(ExpressionNames().size());
   LazySkin& skin = skins.at(static_cast<size_t>(expression));
   std::call_once(skin.once, [&] {

@@ -33,13 +33,14 @@ struct SyntheticActorOptions {
 
 /// The expressions the head can make, in this order (the first is neutral):
 /// neutral, smiling, angry, surprised, mouth_a, mouth_e, mouth_o, mouth_u, mouth_m,
-/// mouth_f, mouth_l, blink (the eyes closed), sad, afraid, disgusted. With smiling
+/// mouth_f, mouth_l, blink (the eyes closed), sad, afraid, disgusted, and eyes_left,
+/// eyes_right, eyes_up, eyes_down (the eyes turned 15 deg in the picture). With smiling
 /// (happiness), angry and surprised, the last three make the six basic emotions.
 std::vector<std::string> SyntheticExpressionNames();
 
 /// Each expression from two directions, like the paper's Fig. 6: yaw -30 deg with
 /// pitch +5 deg, then yaw +30 deg with pitch -5 deg; neutral first, and neutral also
-/// straight ahead tipped forward and back (pitch -25 deg, then +25 deg): 32 photos.
+/// straight ahead tipped forward and back (pitch -25 deg, then +25 deg): 40 photos.
 std::vector<SyntheticView> DefaultSyntheticViews();
 
 /// Parses the `--views` syntax: comma-separated NAME:YAW:PITCH[:ROLL], degrees, e.g.
