@@ -5,7 +5,8 @@
 #   actor      actor manifests and folders, .pts and mesh files
 #   engine     an actor's geometry + texture together: one synthesized face per request
 #   synthetic  the built-in 3D actor with known true views
-#   speech     text -> voice and phoneme timing -> mouth-shape weights (espeak-ng)
+#   speech     text -> voice and phoneme timing -> mouth-shape weights (espeak-ng); recordings
+#              in any audio file through libavformat/libavcodec/libswresample
 #   timeline   keyframe timelines: loading, easing, per-frame state
 #   video      MP4 writing through libavformat/libavcodec (depends only on util)
 #   render     timeline -> frames -> video: the main job's pipeline

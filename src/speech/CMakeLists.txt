@@ -1,3 +1,4 @@
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(omokage_speech STATIC ${sources})
-target_link_libraries(omokage_speech PUBLIC omokage_util yaml-cpp PkgConfig::ESPEAK)
+# libav*: recorded lines in any audio file (audio_file.cpp).
+target_link_libraries(omokage_speech PUBLIC omokage_util yaml-cpp PkgConfig::ESPEAK PkgConfig::LIBAV)

@@ -1,11 +1,13 @@
 // The `speech:` list of a timeline. Rules beyond the contract:
 //   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
-//     {time, audio: FILE.wav, timing: FILE, timing_fps: FPS} (see timing_file.h and
-//     cue_files.h for its formats; timing_fps only for a Moho switch file);
+//     {time, audio: FILE, timing: FILE, timing_fps: FPS} (any audio file libav reads,
+//     audio_file.h; see timing_file.h and cue_files.h for the timing formats; timing_fps
+//     only for a Moho switch file);
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
-//   - every recording has the same sample rate.
+//   - the recordings last at most kMaxRecordingSeconds together (their rates may differ:
+//     the track resamples them, speech_track.h).
 #include "speech/speech_line.h"
 
 #include <yaml-cpp/yaml.h>
@@ -16,9 +18,9 @@
 #include <optional>
 #include <sstream>
 
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
-#include "speech/wav_file.h"
 #include "util/yaml_read.h"
 #include "util/did_you_mean.h"
 
@@ -72,9 +74,9 @@ void ReadVoice(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line
   if (entry["pitch"]) line.pitch = yaml.Integer(entry["pitch"], "pitch", 0, 100);
 }
 
-// A recorded line: the WAV and timing file must exist and be readable now.
+// A recorded line: the audio and timing file must exist and be readable now.
 void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
-                   double* seconds, int* rate) {
+                   double* seconds) {
   for (const char* key : {"voice", "rate", "pitch"}) {
     if (entry[key]) {
       throw InputError(yaml.Loc(entry[key]), std::string(key) +
@@ -89,15 +91,15 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
   }
   line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
   line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
-  WavInfo info;
+  AudioInfo info;
   try {
-    info = ReadWavInfo(line.audio_file);
+    info = ReadAudioInfo(line.audio_file);
   } catch (const InputError& e) {
     throw InputError(yaml.Loc(entry["audio"]), e.detail());
   }
   if (info.frames == 0) {
     throw InputError(yaml.Loc(entry["audio"]),
-                     "the WAV file " + line.audio_file + " is empty; record some speech");
+                     "the recording " + line.audio_file + " holds no sound; record some speech");
   }
   if (entry["timing_fps"]) {
     line.timing_fps = yaml.Number(entry["timing_fps"], "timing_fps (frames per second)", 1, 1000);
@@ -115,10 +117,9 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
                          line.timing_file + " is not one; remove timing_fps");
   }
   *seconds = info.Duration();
-  *rate = info.sample_rate;
 }
 
-SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds, int* rate) {
+SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds) {
   if (!entry.IsMap()) {
     throw InputError(
         yaml.Loc(entry),
@@ -149,7 +150,6 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
              : "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with timing: FILE)");
   }
   *seconds = 0;
-  *rate = 0;
   if (text) {
     line.text = yaml.String(entry["text"], "text");
     if (line.text.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -171,7 +171,7 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
     }
     ReadVoice(entry, yaml, line);
   } else {
-    ReadRecording(entry, yaml, line, seconds, rate);
+    ReadRecording(entry, yaml, line, seconds);
   }
   return line;
 }
@@ -191,12 +191,11 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
     double seconds;  // a recording's length, 0 for text
   };
   std::vector<Parsed> parsed;
-  int recording_rate = 0;
+  double recorded_seconds = 0;
   size_t text_bytes = 0;
   for (const auto& entry : speech) {
     double seconds = 0;
-    int rate = 0;
-    parsed.push_back({ReadLine(entry, yaml, &seconds, &rate), seconds});
+    parsed.push_back({ReadLine(entry, yaml, &seconds), seconds});
     text_bytes += parsed.back().line.text.size();
     if (text_bytes > kMaxSpeechTextBytes) {
       throw InputError(yaml.Loc(entry),
@@ -205,16 +204,13 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
                            " bytes of text (about 50 minutes of speech, which is held in "
                            "memory); make the video of several timelines");
     }
-    if (rate == 0) continue;
-    if (recording_rate == 0) {
-      recording_rate = rate;
-    } else if (rate != recording_rate) {
+    recorded_seconds += seconds;
+    if (recorded_seconds > kMaxRecordingSeconds) {
       throw InputError(yaml.Loc(entry["audio"]),
-                       "the WAV file " + parsed.back().line.audio_file + " is at " +
-                           std::to_string(rate) + " Hz but an earlier recording is at " +
-                           std::to_string(recording_rate) +
-                           " Hz; convert it, e.g. ffmpeg -i IN -ar " +
-                           std::to_string(recording_rate) + " OUT.wav");
+                       "with this one the recordings last more than " +
+                           std::to_string(int(kMaxRecordingSeconds)) +
+                           " s together (their sound is held in memory); make the video of "
+                           "several timelines");
     }
   }
   std::stable_sort(parsed.begin(), parsed.end(),

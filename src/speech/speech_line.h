@@ -15,7 +15,7 @@ struct SpeechLine {
   std::string voice = "en";  ///< an espeak-ng voice name
   std::optional<int> rate;   ///< words per minute (espeak-ng), default when absent
   std::optional<int> pitch;  ///< 0..100 (espeak-ng), default when absent
-  std::string audio_file;    ///< recorded mode: a WAV file (resolved path), else empty
+  std::string audio_file;    ///< recorded mode: an audio file (resolved path), else empty
   std::string timing_file;   ///< recorded mode: phoneme/viseme timing file, else empty
   double timing_fps = 24;    ///< recorded mode: the frame rate of a Moho (.dat) timing file
   FileLoc loc;               ///< where the line is in the timeline, for errors
@@ -36,7 +36,7 @@ inline constexpr size_t kMaxSpeechTextBytes = 50000;
 inline constexpr double kMaxSpeechStart = 86400;
 
 /// The `speech:` list of a timeline: each entry's time, text, voice, rate, pitch (or a
-/// recorded `audio:` WAV with its `timing:` file, paths relative to `timeline_file`, and
+/// recorded `audio:` file with its `timing:` file, paths relative to `timeline_file`, and
 /// `timing_fps:` for a Moho switch file's frames).
 /// Throws InputError with the entry's file:line:col on bad entries.
 std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech,

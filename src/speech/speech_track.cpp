@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
-#include "speech/wav_file.h"
 
 namespace omokage {
 namespace {
@@ -16,6 +16,10 @@ struct Utterance {
   std::vector<float> samples;          // #S at the track's rate
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
 };
+
+// The highest rate of a track (docs/contract.md, "Speech"): speech carries little above
+// 10 kHz, and the track is held in memory.
+constexpr int kMaxTrackRate = 48000;
 
 // Linear interpolation from `from` Hz to `to` Hz: espeak-ng's speech carries little above
 // 5 kHz, so this is enough to join it to a recording's rate.
@@ -57,19 +61,30 @@ Utterance Spoken(const SpeechLine& line, int rate) {
   return u;
 }
 
-Utterance Recorded(const SpeechLine& line) {
+Utterance Recorded(const SpeechLine& line, int rate) {
   Utterance u;
-  WavInfo info;
-  u.samples = ReadWavMono(line.audio_file, &info);
+  AudioInfo info;
+  u.samples = ReadAudioMono(line.audio_file, rate, &info);
   u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
   return u;
 }
 
+// The recordings' own rate when they share one (up to kMaxTrackRate), else kMaxTrackRate;
+// espeak-ng's when there are none.
 int TrackRate(const std::vector<SpeechLine>& lines) {
+  int shared = 0;
   for (const auto& line : lines) {
-    if (!line.audio_file.empty()) return ReadWavInfo(line.audio_file).sample_rate;
+    if (line.audio_file.empty()) continue;
+    int rate = 0;
+    try {
+      rate = ReadAudioHeader(line.audio_file).sample_rate;
+    } catch (const InputError& e) {
+      throw e.WithFileIfMissing(line.loc);
+    }
+    if (shared != 0 && rate != shared) return kMaxTrackRate;
+    shared = rate;
   }
-  return EspeakSampleRate();
+  return shared == 0 ? EspeakSampleRate() : std::min(shared, kMaxTrackRate);
 }
 
 }  // namespace
@@ -87,7 +102,8 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
   for (const SpeechLine* line : order) {
     Utterance u;
     try {
-      u = line->audio_file.empty() ? Spoken(*line, sound.sample_rate) : Recorded(*line);
+      u = line->audio_file.empty() ? Spoken(*line, sound.sample_rate)
+                                   : Recorded(*line, sound.sample_rate);
     } catch (const InputError& e) {
       throw e.WithFileIfMissing(line->loc);
     }

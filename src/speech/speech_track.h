@@ -26,8 +26,9 @@ struct SpeechTrack {
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);
-/// recorded lines read their WAV and timing file. When recorded lines exist, the track
-/// takes their sample rate and text lines are resampled to it. Throws InputError at a
+/// recorded lines read their audio file (audio_file.h) and timing file. The track's rate
+/// is the recordings' when they all share one of at most 48 kHz, else 48 kHz, and
+/// espeak-ng's without recordings; every line is resampled to it. Throws InputError at a
 /// line's location when it starts before the previous line has finished speaking.
 SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines);
 

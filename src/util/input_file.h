@@ -12,7 +12,7 @@ namespace omokage {
 /// Size limits of the input files, in bytes.
 inline constexpr size_t kMaxTextFileBytes = size_t{16} << 20;    ///< YAML, .pts, meshes, timing
 inline constexpr size_t kMaxImageFileBytes = size_t{256} << 20;  ///< PNG and JPEG photos
-inline constexpr size_t kMaxSoundFileBytes = size_t{1} << 30;    ///< WAV recordings
+inline constexpr size_t kMaxSoundFileBytes = size_t{2} << 30;    ///< audio recordings
 
 /// InputError naming `path` unless a regular file or a pipe is there: "no such file; " +
 /// `missing_hint` (where relative paths are taken from, say) when nothing is, else what

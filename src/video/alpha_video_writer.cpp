@@ -4,8 +4,8 @@ extern "C" {
 #include <libavutil/opt.h>
 }
 
+#include "util/libav_handles.h"
 #include "video/audio_stream.h"
-#include "video/libav_handles.h"
 
 namespace omokage {
 

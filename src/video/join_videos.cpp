@@ -6,9 +6,9 @@
 
 #include "util/error.h"
 #include "util/file_name.h"
-#include "util/output_guard.h"
-#include "video/libav_handles.h"
+#include "util/libav_handles.h"
 #include "util/output_file.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 namespace {

@@ -11,8 +11,8 @@ extern "C" {
 #include <string>
 
 #include "util/error.h"
+#include "util/libav_handles.h"
 #include "video/audio_stream.h"
-#include "video/libav_handles.h"
 
 namespace omokage {
 

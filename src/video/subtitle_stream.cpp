@@ -10,7 +10,7 @@ extern "C" {
 #include <vector>
 
 #include "util/error.h"
-#include "video/libav_handles.h"
+#include "util/libav_handles.h"
 
 namespace omokage {
 

@@ -58,7 +58,9 @@ TEST_F(SpeechCliTest, BadSpeechLinesExitTwoWithOneLocatedLine) {
         std::string(kHead) + "speech:\n  - {time: 0.2, audio: gone.wav, timing: gone.txt}\n");
   const CommandResult missing = Omokage("check " + path);
   EXPECT_EQ(missing.status, 2) << missing.err;
-  EXPECT_NE(missing.err.find(path + ":8:24: the WAV file"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find(path + ":8:24: the recording "), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("gone.wav: no such file; check the audio: path"), std::string::npos)
+      << missing.err;
 
   // A folder where the file should be.
   std::filesystem::create_directory(std::filesystem::path(path).parent_path() / "folder.wav");
@@ -66,8 +68,8 @@ TEST_F(SpeechCliTest, BadSpeechLinesExitTwoWithOneLocatedLine) {
         std::string(kHead) + "speech:\n  - {time: 0.2, audio: folder.wav, timing: gone.txt}\n");
   const CommandResult folder = Omokage("check " + path);
   EXPECT_EQ(folder.status, 2) << folder.err;
-  EXPECT_NE(folder.err.find(":8:24: the WAV file "), std::string::npos) << folder.err;
-  EXPECT_NE(folder.err.find("folder.wav is a folder; give the WAV file's path"), std::string::npos)
+  EXPECT_NE(folder.err.find(":8:24: the recording "), std::string::npos) << folder.err;
+  EXPECT_NE(folder.err.find("folder.wav: is a folder, not a file"), std::string::npos)
       << folder.err;
 }
 

@@ -99,7 +99,7 @@ TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {
       ParseError("speech:\n  - time: 0\n    audio: nowhere.wav\n    timing: a.txt\n");
   EXPECT_EQ(e.loc().line, 3);
   EXPECT_EQ(e.loc().column, 12);
-  EXPECT_NE(e.detail().find("does not exist"), std::string::npos) << e.what();
+  EXPECT_NE(e.detail().find("nowhere.wav: no such file"), std::string::npos) << e.what();
 }
 
 TEST_F(SpeechLineTest, RecordedLinesResolvePathsAndNeedTiming) {
@@ -113,32 +113,31 @@ TEST_F(SpeechLineTest, RecordedLinesResolvePathsAndNeedTiming) {
             std::string::npos);
 }
 
-TEST_F(SpeechLineTest, WavWithAnotherRateIsAnError) {
+// The track resamples every recording to one rate (speech_track.h), so rates may differ.
+TEST_F(SpeechLineTest, RecordingsAtDifferentRatesAreAccepted) {
   WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
   WriteWavMono((dir_ / "b.wav").string(), Tone(44100, 0.5), 44100);
   Write("t.txt", "0 a\n");
-  const InputError e = ParseError(
+  const auto lines = Parse(
       "speech:\n"
       "  - {time: 0, audio: a.wav, timing: t.txt}\n"
       "  - {time: 1, audio: b.wav, timing: t.txt}\n");
-  EXPECT_EQ(e.loc().line, 3);
-  EXPECT_NE(e.detail().find("44100 Hz"), std::string::npos) << e.what();
-  EXPECT_NE(e.detail().find("16000 Hz"), std::string::npos) << e.what();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(std::filesystem::path(lines[1].audio_file), dir_ / "b.wav");
 }
 
-TEST_F(SpeechLineTest, UnsupportedWavFormatIsAnError) {
-  // A valid RIFF header announcing 8 kHz A-law (format tag 6).
+TEST_F(SpeechLineTest, ALawWavIsReadButTextIsNot) {
+  // A valid RIFF header announcing 8 kHz A-law (format tag 6): libavcodec decodes it.
   std::string wav = std::string("RIFF") + std::string("\x28\0\0\0", 4) + "WAVEfmt " +
                     std::string("\x10\0\0\0\x06\0\x01\0\x40\x1f\0\0\x40\x1f\0\0\x01\0\x08\0", 20) +
                     "data" + std::string("\x04\0\0\0\0\0\0\0", 8);
   Write("alaw.wav", wav);
   Write("t.txt", "0 a\n");
-  const InputError e = ParseError("speech:\n  - {time: 0, audio: alaw.wav, timing: t.txt}\n");
-  EXPECT_NE(e.detail().find("unsupported sample format"), std::string::npos) << e.what();
+  EXPECT_EQ(Parse("speech:\n  - {time: 0, audio: alaw.wav, timing: t.txt}\n").size(), 1u);
   Write("text.wav", "not a wav at all");
   EXPECT_NE(ParseError("speech:\n  - {time: 0, audio: text.wav, timing: t.txt}\n")
                 .detail()
-                .find("not a RIFF WAVE"),
+                .find("text.wav: not an audio file libav can read (WAV, FLAC, MP3, Ogg, Opus, M4A)"),
             std::string::npos);
 }
 

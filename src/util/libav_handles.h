@@ -1,10 +1,11 @@
 // libav objects held by unique_ptr with their free functions, and libav's error codes as
-// exceptions: shared by the video writers.
+// exceptions: shared by the video writers and the reader of recorded speech.
 #pragma once
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libswresample/swresample.h>
 #include <libswscale/swscale.h>
 }
 
@@ -21,6 +22,10 @@ struct FormatDeleter {
     avformat_free_context(f);
   }
 };
+/// A file opened for reading (avformat_open_input) is closed by its own function.
+struct InputFormatDeleter {
+  void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
+};
 struct CodecDeleter {
   void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
 };
@@ -34,11 +39,17 @@ struct SwsDeleter {
   void operator()(SwsContext* s) const { sws_freeContext(s); }
 };
 
+struct SwrDeleter {
+  void operator()(SwrContext* s) const { swr_free(&s); }
+};
+
 using Format = std::unique_ptr<AVFormatContext, FormatDeleter>;
+using InputFormat = std::unique_ptr<AVFormatContext, InputFormatDeleter>;
 using Codec = std::unique_ptr<AVCodecContext, CodecDeleter>;
 using Frame = std::unique_ptr<AVFrame, FrameDeleter>;
 using Packet = std::unique_ptr<AVPacket, PacketDeleter>;
 using Sws = std::unique_ptr<SwsContext, SwsDeleter>;
+using Swr = std::unique_ptr<SwrContext, SwrDeleter>;
 
 inline std::string ErrorText(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
