@@ -50,10 +50,10 @@ inline void Encode(AVFormatContext* format, AVCodecContext* codec, AVStream* str
 
 /// Writes `channels` (each the same length, samples in [-1, 1]) at `rate` Hz to `path`
 /// with the encoder `encoder`, in the container its name asks for (.flac, .mp3, .ogg,
-/// .opus, .m4a, .wav, .mka). Throws std::runtime_error when libav refuses.
+/// .opus, .m4a, .wav, .mka), lossy ones at 4 bits per sample up to 128 kbit/s (what
+/// libvorbis takes at 8 kHz too). Throws std::runtime_error when libav refuses.
 inline void EncodeAudio(const std::string& path, const std::string& encoder,
-                        const std::vector<std::vector<float>>& channels, int rate,
-                        int bit_rate = 128000) {
+                        const std::vector<std::vector<float>>& channels, int rate) {
   using detail::Must;
   const AVCodec* codec = avcodec_find_encoder_by_name(encoder.c_str());
   if (codec == nullptr) throw std::runtime_error("EncodeAudio: no encoder " + encoder);
@@ -65,7 +65,7 @@ inline void EncodeAudio(const std::string& path, const std::string& encoder,
   c->sample_fmt = codec->sample_fmts ? codec->sample_fmts[0] : AV_SAMPLE_FMT_S16;
   c->sample_rate = rate;
   av_channel_layout_default(&c->ch_layout, static_cast<int>(channels.size()));
-  c->bit_rate = bit_rate;
+  c->bit_rate = std::min(128000, 4 * rate);
   c->time_base = AVRational{1, rate};
   if (raw->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   Must(avcodec_open2(c, codec, nullptr), "opening " + encoder);

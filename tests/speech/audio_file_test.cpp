@@ -13,6 +13,7 @@
 
 #include "audio_encode.h"
 #include "speech/espeak_voice.h"
+#include "speech/speech_track.h"
 #include "speech/wav_file.h"
 #include "speech_test_util.h"
 #include "util/input_file.h"
@@ -266,6 +267,59 @@ TEST_F(AudioFileTest, LimitsOfSizeAndLength) {
   WriteWavMono(slow, std::vector<float>(100, 0.0f), 500);
   EXPECT_NE(ErrorOf(slow).find("slow.wav: is at 500 Hz; give a recording at 1000 to 384000 Hz"),
             std::string::npos);
+}
+
+// The track's rate (speech_track.h): the recordings' own when they share one of at most
+// 48 kHz, else 48 kHz; every line lands at its time, resampled.
+TEST_F(AudioFileTest, TheTrackTakesOneRateForRecordingsAtAnyRates) {
+  const std::vector<float>& speech = Speech();
+  EncodeMono((dir_ / "low.flac").string(), "flac", LinearResampled(speech, kSpeechRate, 16000),
+             16000);
+  EncodeMono((dir_ / "high.mp3").string(), "libmp3lame",
+             LinearResampled(speech, kSpeechRate, 44100), 44100);
+  Write("t.txt", "0 rest\n0.2 mouth_a\n0.6 mouth_m\n1.0 rest\n");
+  const SpeechTrack alone =
+      SynthesizeSpeech(Parse("speech:\n  - {time: 0.5, audio: high.mp3, timing: t.txt}\n"
+                             "  - {time: 4, text: \"And me.\"}\n"));
+  EXPECT_EQ(alone.sound.sample_rate, 44100);
+
+  const SpeechTrack both =
+      SynthesizeSpeech(Parse("speech:\n  - {time: 0.5, audio: low.flac, timing: t.txt}\n"
+                             "  - {time: 4, audio: high.mp3, timing: t.txt}\n"));
+  ASSERT_EQ(both.sound.sample_rate, 48000);
+  const std::vector<float> source = LinearResampled(speech, kSpeechRate, 48000);
+  for (const double start : {0.5, 4.0}) {
+    SCOPED_TRACE(start);
+    const auto first = static_cast<int64_t>(start * 48000);
+    const std::vector<float> line =
+        both.sound.Dense(first, first + static_cast<int64_t>(source.size()));
+    const auto best = BestCorrelation(source, line, 480);
+    EXPECT_GT(best.correlation, 0.95);
+    EXPECT_LE(std::abs(best.lag), 48);
+  }
+  EXPECT_NEAR(both.end_time, 4.0 + double(speech.size()) / kSpeechRate, 0.03);
+
+  WriteWavMono((dir_ / "studio.wav").string(), LinearResampled(speech, kSpeechRate, 96000),
+               96000);
+  EXPECT_EQ(SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: studio.wav, timing: t.txt}\n"))
+                .sound.sample_rate,
+            48000);
+}
+
+// A timeline's recordings are held in memory: together they last at most
+// kMaxRecordingSeconds.
+TEST_F(AudioFileTest, RecordingsTogetherHaveALimit) {
+  const auto half = static_cast<size_t>(kMaxRecordingSeconds / 2 + 10) * 1000;
+  WriteWavMono((dir_ / "long.wav").string(), std::vector<float>(half, 0.0f), 1000);
+  Write("t.txt", "0 rest\n");
+  EXPECT_EQ(Parse("speech:\n  - {time: 0, audio: long.wav, timing: t.txt}\n").size(), 1u);
+  const InputError e = ParseError(
+      "speech:\n  - {time: 0, audio: long.wav, timing: t.txt}\n"
+      "  - {time: 4000, audio: long.wav, timing: t.txt}\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_EQ(e.loc().column, 25);
+  EXPECT_NE(e.detail().find("the recordings last more than 7200 s together"), std::string::npos)
+      << e.what();
 }
 
 }  // namespace
