@@ -4,7 +4,7 @@
 # for SECONDS (default 60) on a scratch copy of its seed corpus, two at a time. Prints
 # each harness's executions; exits 1 when one found an input that crashes, hangs or
 # throws anything but an InputError (kept in build-fuzz/findings/).
-#   tools/fuzz.sh [SECONDS] [HARNESS...]     harnesses: timeline actor pts mesh timing wav
+#   tools/fuzz.sh [SECONDS] [HARNESS...]     harnesses: timeline actor pts mesh timing wav audio
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -14,10 +14,10 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
 fi
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(timeline actor pts mesh timing wav)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(timeline actor pts mesh timing wav audio)
 for h in "${harnesses[@]}"; do
   if [ ! -d "tests/fuzz/corpus/$h" ]; then
-    echo "fuzz.sh: no harness '$h'; choose from: timeline actor pts mesh timing wav" >&2
+    echo "fuzz.sh: no harness '$h'; choose from: timeline actor pts mesh timing wav audio" >&2
     exit 2
   fi
 done

@@ -63,8 +63,9 @@ void CheckFile(const std::string& path) {
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    Bad(path, "is a pipe, not a file; a recording is read twice (checked, then rendered), "
-              "so give a file");
+    Bad(path,
+        "is a pipe, not a file; a recording is read twice (checked, then rendered), "
+        "so give a file");
   }
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) Bad(path, "cannot be measured: " + ec.message() + "; check the file");
@@ -79,9 +80,10 @@ void CheckFile(const std::string& path) {
   std::string why;
   // Permission denied is worth saying; "invalid data" or "invalid argument" (a demuxer not
   // allowed) only repeat the message.
-  if (code != AVERROR_INVALIDDATA && code != AVERROR(EINVAL)) why = " (libav: " + libav::ErrorText(code) + ")";
-  Bad(path, std::string("not an audio file libav can read (") + kFormats + ")" + why + "; " +
-                kConvert);
+  if (code != AVERROR_INVALIDDATA && code != AVERROR(EINVAL))
+    why = " (libav: " + libav::ErrorText(code) + ")";
+  Bad(path,
+      std::string("not an audio file libav can read (") + kFormats + ")" + why + "; " + kConvert);
 }
 
 // The first token of a demuxer's name: "mov" for "mov,mp4,m4a,3gp,3g2,mj2".
@@ -118,8 +120,8 @@ void OpenDecoder(const std::string& path, OpenedAudio& audio) {
   const AVStream* stream = audio.format->streams[audio.stream];
   const AVCodec* codec = avcodec_find_decoder(stream->codecpar->codec_id);
   if (codec == nullptr) {
-    Bad(path, "holds " + audio.info.codec + " audio, which this libavcodec cannot decode; " +
-                  kConvert);
+    Bad(path,
+        "holds " + audio.info.codec + " audio, which this libavcodec cannot decode; " + kConvert);
   }
   audio.decoder.reset(avcodec_alloc_context3(codec));
   if (!audio.decoder) throw Failure("out of memory opening an audio decoder");
@@ -285,8 +287,8 @@ class MonoResampler {
     av_channel_layout_default(&mono, 1);
     SwrContext* swr = nullptr;
     libav::Check(swr_alloc_set_opts2(&swr, &mono, AV_SAMPLE_FMT_FLT, rate_, &in,
-                                     static_cast<AVSampleFormat>(frame->format),
-                                     frame->sample_rate, 0, nullptr),
+                                     static_cast<AVSampleFormat>(frame->format), frame->sample_rate,
+                                     0, nullptr),
                  "audio resampler");
     swr_.reset(swr);
     // The plain mean of the channels: libswresample's own downmix weighs them by their

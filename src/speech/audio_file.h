@@ -9,9 +9,9 @@ namespace omokage {
 
 /// What an audio file holds: its first audio stream as decoded.
 struct AudioInfo {
-  std::string format;    ///< the container as libavformat names it: "wav", "flac", "mp3", "ogg", "mov"
-  std::string codec;     ///< the audio codec: "pcm_s16le", "flac", "mp3", "vorbis", "opus", "aac"
-  int sample_rate = 0;   ///< Hz
+  std::string format;   ///< the container (libavformat's name): "wav", "flac", "mp3", "ogg", "mov"
+  std::string codec;    ///< the audio codec: "pcm_s16le", "flac", "mp3", "vorbis", "opus", "aac"
+  int sample_rate = 0;  ///< Hz
   int channels = 0;
   long long frames = 0;  ///< samples per channel
   double Duration() const { return sample_rate > 0 ? double(frames) / sample_rate : 0; }

@@ -21,7 +21,7 @@ constexpr double kAnyNumber = 1e300;
 // One cue as read, before the rules of the whole file are applied.
 struct ReadCue {
   double start = 0;
-  double end = NAN;     // NaN: until the next cue (or the end of the WAV)
+  double end = NAN;     // NaN: until the next cue (or the end of the recording)
   std::string shape;    // as written, for messages
   std::string symbol;   // the event's symbol (CueShapeSymbol)
   bool closes = false;  // X or rest
@@ -54,7 +54,7 @@ ReadCue ShapeCue(CueShapes set, const std::string& name, const FileLoc& loc,
 void CheckStart(const ReadCue& cue, const ReadCue* previous, double previous_end) {
   if (cue.start < 0) {
     throw InputError(cue.loc, "negative time " + Number(cue.start) +
-                                  "; times start at 0 (the start of the WAV)");
+                                  "; times start at 0 (the start of the recording)");
   }
   if (previous != nullptr && cue.start <= previous->start) {
     throw InputError(cue.loc, "time " + Number(cue.start) + " is not after the previous cue's (" +
@@ -67,7 +67,7 @@ void CheckStart(const ReadCue& cue, const ReadCue* previous, double previous_end
   }
 }
 
-// The events of `cues` for a WAV of `wav_seconds`: the rules of cue_files.h.
+// The events of `cues` for a recording of `wav_seconds`: the rules of cue_files.h.
 std::vector<PhonemeEvent> EventsOf(const std::vector<ReadCue>& cues, const std::string& path,
                                    double wav_seconds, const std::string& example) {
   std::vector<PhonemeEvent> events;
@@ -81,9 +81,9 @@ std::vector<PhonemeEvent> EventsOf(const std::vector<ReadCue>& cues, const std::
     }
     if (cue.start >= wav_seconds) {
       if (cue.closes) continue;  // the tools close the mouth when the recording ends
-      throw InputError(cue.loc, "time " + Number(cue.start) +
-                                    " is at or after the end of the WAV (" + Number(wav_seconds) +
-                                    " s); remove it or use a longer recording");
+      throw InputError(cue.loc,
+                       "time " + Number(cue.start) + " is at or after the end of the recording (" +
+                           Number(wav_seconds) + " s); remove it or use a longer recording");
     }
     if (!events.empty() && std::isnan(cues[i - 1].end)) events.back().end = cue.start;
     const double end = std::isnan(cue.end) ? wav_seconds : std::min(cue.end, wav_seconds);
@@ -91,7 +91,7 @@ std::vector<PhonemeEvent> EventsOf(const std::vector<ReadCue>& cues, const std::
   }
   if (events.empty()) {
     throw InputError(FileLoc{path},
-                     "the timing file has no mouth cues before the end of the WAV; "
+                     "the timing file has no mouth cues before the end of the recording; "
                      "write at least one, e.g. " +
                          example);
   }
@@ -292,7 +292,7 @@ long long MohoFrame(const std::string& word, const FileLoc& loc) {
   if (frame < 1) {
     throw InputError(loc, "frame " + word +
                               " is before the first; Moho counts frames from 1 "
-                              "(the start of the WAV)");
+                              "(the start of the recording)");
   }
   return frame;
 }

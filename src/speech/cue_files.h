@@ -32,7 +32,7 @@ enum class TimingFormat { kSymbols, kRhubarbTsv, kRhubarbJson, kMohoSwitch };
 /// SECONDS SYMBOL format (timing_file.h).
 TimingFormat TimingFormatOf(const std::string& path, const std::string& text);
 
-/// The events of a Rhubarb TSV file's `text` (read from `path`) for a WAV of
+/// The events of a Rhubarb TSV file's `text` (read from `path`) for a recording of
 /// `wav_seconds`. InputError at file:line:col of a bad entry.
 std::vector<PhonemeEvent> ParseRhubarbTsv(const std::string& text, const std::string& path,
                                           double wav_seconds);

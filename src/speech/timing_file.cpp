@@ -58,15 +58,15 @@ std::vector<PhonemeEvent> ParseSymbolTiming(const std::string& text, const std::
           "unexpected '" + extra + "'; write one \"SECONDS SYMBOL\" per line");
     }
     if (time < 0)
-      throw InputError(loc,
-                       "negative time " + time_text + "; times start at 0 (the start of the WAV)");
+      throw InputError(
+          loc, "negative time " + time_text + "; times start at 0 (the start of the recording)");
     if (!events.empty() && time <= events.back().start) {
       throw InputError(loc, "time " + time_text + " is not after the previous entry's (" +
                                 std::to_string(events.back().start) +
                                 "); keep the entries in time order");
     }
     if (time >= wav_seconds) {
-      throw InputError(loc, "time " + time_text + " is at or after the end of the WAV (" +
+      throw InputError(loc, "time " + time_text + " is at or after the end of the recording (" +
                                 std::to_string(wav_seconds) +
                                 " s); remove it or use a longer recording");
     }

@@ -9,9 +9,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   omokage::fuzz::ExpectOnlyInputErrors([&] {
     omokage::AudioInfo info;
     const std::vector<float> samples = omokage::ReadAudioMono(path, 16000, &info);
-    const long long wanted = info.sample_rate > 0 ? (info.frames * 16000 + info.sample_rate / 2) /
-                                                        info.sample_rate
-                                                  : 0;
+    const long long wanted =
+        info.sample_rate > 0 ? (info.frames * 16000 + info.sample_rate / 2) / info.sample_rate : 0;
     if (static_cast<long long>(samples.size()) != wanted) std::abort();
   });
   return 0;

@@ -222,8 +222,7 @@ TEST_F(AudioFileTest, BadFilesAreNamedWithTheFix) {
   EXPECT_NE(ErrorOf(dir_.string()).find("is a folder"), std::string::npos);
   std::filesystem::create_symlink(dir_ / "loop_b", dir_ / "loop_a");
   std::filesystem::create_symlink(dir_ / "loop_a", dir_ / "loop_b");
-  EXPECT_NE(ErrorOf((dir_ / "loop_a").string()).find("loop of symbolic links"),
-            std::string::npos);
+  EXPECT_NE(ErrorOf((dir_ / "loop_a").string()).find("loop of symbolic links"), std::string::npos);
   EXPECT_NE(ErrorOf((dir_ / "gone.ogg").string()).find("gone.ogg: no such file"),
             std::string::npos);
   // Terminal controls in the name are shown escaped.
@@ -299,8 +298,7 @@ TEST_F(AudioFileTest, TheTrackTakesOneRateForRecordingsAtAnyRates) {
   }
   EXPECT_NEAR(both.end_time, 4.0 + double(speech.size()) / kSpeechRate, 0.03);
 
-  WriteWavMono((dir_ / "studio.wav").string(), LinearResampled(speech, kSpeechRate, 96000),
-               96000);
+  WriteWavMono((dir_ / "studio.wav").string(), LinearResampled(speech, kSpeechRate, 96000), 96000);
   EXPECT_EQ(SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: studio.wav, timing: t.txt}\n"))
                 .sound.sample_rate,
             48000);

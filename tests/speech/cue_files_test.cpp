@@ -123,7 +123,7 @@ TEST_F(CueFilesTest, RhubarbTsvBadEntriesAreLocatedAndSayTheFix) {
   const std::string negative = Write("e.tsv", "-0.5\tA\n");
   ExpectLocated(ReadError(negative, 1), negative, 1, 1, "negative time");
   const std::string late = Write("f.tsv", "0.00\tX\n2.00\tD\n");
-  ExpectLocated(ReadError(late, 1), late, 2, 1, "at or after the end of the WAV");
+  ExpectLocated(ReadError(late, 1), late, 2, 1, "at or after the end of the recording");
   const std::string alone = Write("g.tsv", "0.00\n");
   ExpectLocated(ReadError(alone, 1), alone, 1, 1, "a time without a mouth shape");
   const std::string extra = Write("h.tsv", "0.00\tX\tY\n");
@@ -170,7 +170,7 @@ TEST_F(CueFilesTest, RhubarbJsonCuesKeepTheirEndsAndGaps) {
   ExpectEvent(events[0], 0.0, 0.05, "rest", 0);
   ExpectEvent(events[1], 0.05, 0.27, "mouth_a", 1);
   ExpectEvent(events[2], 0.27, 0.31, "mouth_e", 1);
-  ExpectEvent(events[3], 0.40, 0.6, "mouth_f", 1);  // cut at the end of the WAV
+  ExpectEvent(events[3], 0.40, 0.6, "mouth_f", 1);  // cut at the end of the recording
 }
 
 TEST_F(CueFilesTest, RhubarbJsonBadCuesAreLocatedAndSayTheFix) {
@@ -241,7 +241,7 @@ TEST_F(CueFilesTest, MohoBadLinesAreLocatedAndSayTheFix) {
   const std::string word = Write("f.dat", "MohoSwitch1\nnan rest\n");
   ExpectLocated(ReadError(word, 1), word, 2, 1, "'nan' is not a frame number");
   const std::string late = Write("g.dat", "MohoSwitch1\n1 rest\n100 AI\n");
-  ExpectLocated(ReadError(late, 1), late, 3, 1, "at or after the end of the WAV");
+  ExpectLocated(ReadError(late, 1), late, 3, 1, "at or after the end of the recording");
   const std::string only = Write("h.dat", "MohoSwitch1\n");
   EXPECT_NE(std::string(ReadError(only, 1).what()).find("no mouth cues"), std::string::npos);
 }

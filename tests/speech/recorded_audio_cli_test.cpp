@@ -74,7 +74,8 @@ double MatchAt(const testing::ProbedAudio& audio, double start, const std::vecto
   const auto first = static_cast<size_t>(std::llround(start * audio.sample_rate));
   const size_t end = std::min(audio.samples.size(), first + source.size());
   if (end < first + source.size() - audio.sample_rate / 50) {
-    ADD_FAILURE() << "the voice ends at " << audio.DecodedSeconds() << " s, before the line's end at "
+    ADD_FAILURE() << "the voice ends at " << audio.DecodedSeconds()
+                  << " s, before the line's end at "
                   << start + double(source.size()) / audio.sample_rate << " s";
     return 0;
   }
@@ -99,8 +100,9 @@ TEST_F(RecordedAudioCliTest, AFlacLineIsTheVideosVoice) {
   EncodeMono((dir_ / "take.flac").string(), "flac", source, 44100);
   Write("take.txt", kTiming);
   const std::string timeline =
-      Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0.5, audio: take.flac, timing: "
-                                           "take.txt}\n");
+      Write("t.yaml", std::string(kHead) +
+                          "speech:\n  - {time: 0.5, audio: take.flac, timing: "
+                          "take.txt}\n");
   const std::string out = (dir_ / "out.mp4").string();
   const CommandResult run = Omokage("render " + timeline + " -o " + out + " --quiet");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -119,10 +121,11 @@ TEST_F(RecordedAudioCliTest, LinesAtDifferentRatesRenderTogether) {
              16000);
   EncodeMono((dir_ / "b.m4a").string(), "aac", LinearResampled(Speech(), 22050, 44100), 44100);
   Write("take.txt", kTiming);
-  const std::string timeline = Write("t.yaml", std::string(kHead) +
-                                                   "speech:\n"
-                                                   "  - {time: 0.2, audio: a.mp3, timing: take.txt}\n"
-                                                   "  - {time: 3.2, audio: b.m4a, timing: take.txt}\n");
+  const std::string timeline =
+      Write("t.yaml", std::string(kHead) +
+                          "speech:\n"
+                          "  - {time: 0.2, audio: a.mp3, timing: take.txt}\n"
+                          "  - {time: 3.2, audio: b.m4a, timing: take.txt}\n");
   const std::string out = (dir_ / "out.mp4").string();
   const CommandResult run = Omokage("render " + timeline + " -o " + out + " --quiet");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -130,9 +133,9 @@ TEST_F(RecordedAudioCliTest, LinesAtDifferentRatesRenderTogether) {
   ASSERT_EQ(audio.sample_rate, 48000);
   const std::vector<float> source = LinearResampled(Speech(), 22050, 48000);
   // The 16 kHz line holds nothing above 8 kHz: compare it with the source below that.
-  EXPECT_GT(MatchAt(audio, 0.2, LinearResampled(LinearResampled(Speech(), 22050, 16000), 16000,
-                                                48000)),
-            0.95);
+  EXPECT_GT(
+      MatchAt(audio, 0.2, LinearResampled(LinearResampled(Speech(), 22050, 16000), 16000, 48000)),
+      0.95);
   EXPECT_GT(MatchAt(audio, 3.2, source), 0.95);
 }
 
@@ -144,8 +147,9 @@ TEST_F(RecordedAudioCliTest, AnyTrackRateEncodesToAac) {
     SCOPED_TRACE(rate);
     const std::vector<float> recorded = LinearResampled(Speech(), 22050, rate);
     EncodeMono((dir_ / "take.ogg").string(), "libvorbis", recorded, rate);
-    const std::string timeline = Write(
-        "t.yaml", std::string(kHead) + "speech:\n  - {time: 0, audio: take.ogg, timing: take.txt}\n");
+    const std::string timeline =
+        Write("t.yaml",
+              std::string(kHead) + "speech:\n  - {time: 0, audio: take.ogg, timing: take.txt}\n");
     const std::string out = (dir_ / "out.mp4").string();
     const CommandResult run = Omokage("render " + timeline + " -o " + out + " --quiet");
     ASSERT_EQ(run.status, 0) << run.err;
@@ -163,33 +167,35 @@ TEST_F(RecordedAudioCliTest, BadRecordingsExitTwoNamingTheFile) {
   const std::vector<float> source = LinearResampled(Speech(), 22050, 44100);
   EncodeMono((dir_ / "good.flac").string(), "flac", source, 44100);
   std::filesystem::copy_file(dir_ / "good.flac", dir_ / "cut.flac");
-  std::filesystem::resize_file(dir_ / "cut.flac", std::filesystem::file_size(dir_ / "cut.flac") / 3);
+  std::filesystem::resize_file(dir_ / "cut.flac",
+                               std::filesystem::file_size(dir_ / "cut.flac") / 3);
   Write("list.mp3", "eggs\nmilk\nbread\n");
   Write("empty.wav", "");
   std::ofstream(dir_ / "huge.wav") << "RIFF";
   std::filesystem::resize_file(dir_ / "huge.wav", std::uintmax_t{3} << 30);  // sparse
   // A video with no sound: omokage's own render of a timeline that does not talk.
   const std::string silent = Write("silent.yaml", kHead);
-  ASSERT_EQ(Omokage("render " + silent + " -o " + (dir_ / "silent.mp4").string() + " --quiet")
-                .status,
-            0);
+  ASSERT_EQ(
+      Omokage("render " + silent + " -o " + (dir_ / "silent.mp4").string() + " --quiet").status, 0);
 
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"list.mp3", "list.mp3: not an audio file libav can read (WAV, FLAC, MP3, Ogg, Opus, M4A)"},
       {"cut.flac", "cut.flac: is damaged at "},
-      {"silent.mp4", "silent.mp4: has no audio stream (a mov file with 1 video and 0 other "
-                     "streams); give a file with sound"},
+      {"silent.mp4",
+       "silent.mp4: has no audio stream (a mov file with 1 video and 0 other "
+       "streams); give a file with sound"},
       {"empty.wav", "empty.wav: is empty (0 bytes)"},
       {"huge.wav", "huge.wav: is larger than 2 GiB, the limit for a recording"},
       {"/dev/zero", "/dev/zero: is a device"},
   };
   for (const auto& [file, message] : cases) {
     SCOPED_TRACE(file);
-    const std::string timeline = Write(
-        "t.yaml", std::string(kHead) + "speech:\n  - {time: 0, audio: " + file + ", timing: take.txt}\n");
+    const std::string timeline =
+        Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0, audio: " + file +
+                            ", timing: take.txt}\n");
     for (const char* command : {"check ", "render "}) {
-      const CommandResult run =
-          Omokage(command + timeline + (command[0] == 'r' ? " -o " + (dir_ / "x.mp4").string() : ""));
+      const CommandResult run = Omokage(
+          command + timeline + (command[0] == 'r' ? " -o " + (dir_ / "x.mp4").string() : ""));
       EXPECT_EQ(run.status, 2) << run.err;
       EXPECT_EQ(run.err.rfind("omokage: error: " + timeline + ":8:22: the recording ", 0), 0u)
           << run.err;

@@ -135,10 +135,11 @@ TEST_F(SpeechLineTest, ALawWavIsReadButTextIsNot) {
   Write("t.txt", "0 a\n");
   EXPECT_EQ(Parse("speech:\n  - {time: 0, audio: alaw.wav, timing: t.txt}\n").size(), 1u);
   Write("text.wav", "not a wav at all");
-  EXPECT_NE(ParseError("speech:\n  - {time: 0, audio: text.wav, timing: t.txt}\n")
-                .detail()
-                .find("text.wav: not an audio file libav can read (WAV, FLAC, MP3, Ogg, Opus, M4A)"),
-            std::string::npos);
+  EXPECT_NE(
+      ParseError("speech:\n  - {time: 0, audio: text.wav, timing: t.txt}\n")
+          .detail()
+          .find("text.wav: not an audio file libav can read (WAV, FLAC, MP3, Ogg, Opus, M4A)"),
+      std::string::npos);
 }
 
 TEST_F(SpeechLineTest, OverlappingRecordingsAreErrors) {
@@ -169,7 +170,7 @@ TEST_F(SpeechLineTest, TimingFileErrorsPointIntoTheTimingFile) {
   e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
   EXPECT_EQ(e.loc().line, 2);
   EXPECT_EQ(e.loc().column, 3);
-  EXPECT_NE(e.detail().find("end of the WAV"), std::string::npos) << e.what();
+  EXPECT_NE(e.detail().find("end of the recording"), std::string::npos) << e.what();
   Write("t.txt", "0.0 rest extra\n");
   e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: t.txt}\n");
   EXPECT_EQ(e.loc().column, 10);
