@@ -3,6 +3,7 @@
 #include "speech/audio_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
@@ -77,6 +78,11 @@ TEST_F(AudioFileTest, EveryFormatReadsBackAsItsSource) {
       {"u8.wav", "pcm_u8", 16000, "pcm_u8", false},
       {"alaw.wav", "pcm_alaw", 8000, "pcm_alaw", false},
       {"adpcm.wav", "adpcm_ima_wav", 22050, "adpcm_ima_wav", false},
+      {"mulaw.wav", "pcm_mulaw", 8000, "pcm_mulaw", false},
+      {"take.aiff", "pcm_s16be", 44100, "pcm_s16be", true},
+      {"take.caf", "pcm_s16le", 24000, "pcm_s16le", true},
+      {"take.mka", "flac", 48000, "flac", true},
+      {"take.wv", "wavpack", 44100, "wavpack", true},
   };
   const std::vector<float>& speech = Speech();
   for (const Case& c : cases) {
@@ -224,6 +230,10 @@ TEST_F(AudioFileTest, BadFilesAreNamedWithTheFix) {
   std::filesystem::create_symlink(dir_ / "loop_a", dir_ / "loop_b");
   EXPECT_NE(ErrorOf((dir_ / "loop_a").string()).find("loop of symbolic links"), std::string::npos);
   EXPECT_NE(ErrorOf((dir_ / "gone.ogg").string()).find("gone.ogg: no such file"),
+            std::string::npos);
+  // A pipe could be read only once: a recording is read when checked and when rendered.
+  ASSERT_EQ(mkfifo((dir_ / "pipe.wav").c_str(), 0600), 0);
+  EXPECT_NE(ErrorOf((dir_ / "pipe.wav").string()).find("pipe.wav: is a pipe, not a file"),
             std::string::npos);
   // Terminal controls in the name are shown escaped.
   Write("bad\x1b]0;x\a.mp3", "not audio");
