@@ -24,8 +24,8 @@ def main():
     args = parser.parse_args()
     with open(args.data) as f:
         header = json.loads(f.readline())
-        if header.get("format") != "omokage-frame-data/1":
-            raise SystemExit(f"{args.data}: not an omokage-frame-data/1 file")
+        if header.get("format") != "omokage-frame-data/2":
+            raise SystemExit(f"{args.data}: not an omokage-frame-data/2 file")
         rows = [json.loads(line) for line in f]
     times = [r["time"] for r in rows]
     upper, lower = args.lips

@@ -232,6 +232,9 @@ int RunRender(const Args& argv) {
     Warn(args.positional[0] + ": " + warning);
   }
   WarnAboutOutput(timeline, job.kind);
+  if (const std::string gaze = GazeIgnoredWarning(frames); !gaze.empty()) {
+    Warn(args.positional[0] + ": " + gaze);
+  }
   const int status = RenderVideo(frames, job);
   if (status == 0 && data) {
     WriteFrameData(frames, job.first_frame, job.end_frame, *data, args.Has("truth"));

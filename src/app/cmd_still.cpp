@@ -49,6 +49,20 @@ bool WantsMatte(const ParsedArgs& args, const Timeline& timeline) {
   return timeline.background_none;
 }
 
+// The warning `render` gives when the actor cannot show the timeline's gaze.
+void WarnIfGazeIgnored(const ParsedArgs& args, const FrameRenderer& frames) {
+  if (const std::string gaze = GazeIgnoredWarning(frames); !gaze.empty()) {
+    Warn(args.positional[0] + ": " + gaze);
+  }
+}
+
+// The warnings `render` would give about frames [first, end).
+void WarnAbout(const ParsedArgs& args, const FrameRenderer& frames, int first, int end) {
+  for (const std::string& warning : TurnedAwayFrames(frames, first, end)) {
+    Warn(args.positional[0] + ": " + warning);
+  }
+}
+
 // `frame` scaled to `height` pixels high with its time written in its corner.
 cv::Mat StripTile(const cv::Mat& frame, int height, double seconds) {
   cv::Mat tile;
@@ -89,13 +103,12 @@ int WriteStrip(const ParsedArgs& args, const Timeline& timeline, const std::stri
   }
   const FrameRenderer frames(timeline);
   CheckNotAnInput(output);
+  WarnIfGazeIgnored(args, frames);
   const std::vector<int> indices = StripFrames(frames, times);
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<cv::Mat> tiles;
   for (size_t i = 0; i < indices.size(); ++i) {
-    for (const std::string& warning : TurnedAwayFrames(frames, indices[i], indices[i] + 1)) {
-      Warn(args.positional[0] + ": " + warning);
-    }
+    WarnAbout(args, frames, indices[i], indices[i] + 1);
     tiles.push_back(StripTile(frames.Render(indices[i], threads), tile_height, times[i]));
   }
   cv::Mat strip;
@@ -155,15 +168,14 @@ int RunStill(const Args& argv) {
   // The speech is spoken here, and the video's length depends on where it ends.
   const FrameRenderer frames(timeline);
   CheckNotAnInput(*output);  // the actor's photos and points are read by now
+  WarnIfGazeIgnored(args, frames);
   int frame = 0;
   try {
     frame = VideoLengthOf(frames).FrameAtTime(*seconds);
   } catch (const InputError& e) {
     throw InputError("--time: " + e.detail());
   }
-  for (const std::string& warning : TurnedAwayFrames(frames, frame, frame + 1)) {
-    Warn(args.positional[0] + ": " + warning);
-  }
+  WarnAbout(args, frames, frame, frame + 1);
   const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (!matte) {
     WriteImageAtomically(*output, frames.Render(frame, threads));

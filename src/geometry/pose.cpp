@@ -27,6 +27,16 @@ Eigen::Matrix3d CameraFromHead(const Pose& pose) {
   return roll * pitch * yaw;
 }
 
+Eigen::Vector2d GazeAtCamera(const Pose& pose) {
+  // The eyes' front (0, 0, -1) turned by the gaze is (sin ψ, -sin θ cos ψ, -cos θ cos ψ);
+  // it must be the camera's front carried back into the head.
+  constexpr double kDegrees = 180.0 / std::numbers::pi;
+  const Eigen::Vector3d front = CameraFromHead(pose).transpose() * Eigen::Vector3d(0, 0, -1);
+  return Eigen::Vector2d(std::asin(std::clamp(front.x(), -1.0, 1.0)),
+                         std::atan2(-front.y(), -front.z())) *
+         kDegrees;
+}
+
 Pose PoseFromRotation(const Eigen::Matrix3d& r) {
   // The third row of R_roll R_pitch R_yaw is (cos θ sin ψ, -sin θ, cos θ cos ψ); roll
   // shows in the second column: R01 = -sin φ cos θ, R11 = cos φ cos θ.

@@ -21,6 +21,12 @@ Eigen::Matrix3d CameraFromHead(const Pose& pose);
 /// yaw and roll in (-180, 180]. At pitch ±90 yaw and roll are not separable; roll is 0.
 Pose PoseFromRotation(const Eigen::Matrix3d& rotation);
 
+/// Where eyes in a head at `pose` must look, relative to the head, to look into the lens:
+/// (yaw, pitch) in degrees, with the signs of the head's angles, such that the head's
+/// rotation after the eyes' (CameraFromHead of the gaze as a pose) points them straight
+/// at the camera. Roll does not change it.
+Eigen::Vector2d GazeAtCamera(const Pose& pose);
+
 /// Image positions of 3D reference points at a pose: (R (Q - c) + c).xy, c = centroid of Q.
 ///   reference  #S by 3, pixels, frontal frame
 ///   returns    #S by 2, pixels

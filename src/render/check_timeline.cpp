@@ -16,6 +16,9 @@ void CheckBound(const Timeline& timeline, std::shared_ptr<const FaceEngine> engi
                 const std::string& prefix, TimelineCheck& check) {
   const FrameRenderer frames(timeline, std::move(engine));
   const int count = VideoLengthOf(frames).FrameCount();
+  if (const std::string gaze = GazeIgnoredWarning(frames); !gaze.empty()) {
+    check.warnings.push_back(prefix + gaze);
+  }
   for (const std::string& warning : TurnedAwayFrames(frames, 0, count)) {
     check.warnings.push_back(prefix + warning);
   }

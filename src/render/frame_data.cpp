@@ -72,7 +72,8 @@ void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_trut
   if (csv) {
     out << "# format: " << kFrameDataFormat << ", " << video.width << "x" << video.height
         << " at " << Number(video.fps) << " fps\n";
-    out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,blink,speech,phoneme,"
+    out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,blink,gaze_yaw,gaze_pitch,speech,"
+           "phoneme,"
            "box_x0,box_y0,box_x1,box_y1";
     for (const std::string& name : names) out << ",w_" << name;
     for (int i = 0; i < count; ++i) out << ",p" << i << "_x,p" << i << "_y,p" << i << "_shown";
@@ -106,7 +107,8 @@ void WriteCsvRow(const FrameData& d, std::ostream& out) {
   const Pose& p = d.state.pose;
   out << d.frame << "," << Number(d.time) << "," << Number(p.yaw) << "," << Number(p.pitch) << ","
       << Number(p.roll) << "," << Number(d.state.scale) << "," << Number(d.state.offset.x()) << ","
-      << Number(d.state.offset.y()) << "," << Number(d.state.blink) << "," << CsvString(d.speech)
+      << Number(d.state.offset.y()) << "," << Number(d.state.blink) << ","
+      << Number(d.state.gaze.x()) << "," << Number(d.state.gaze.y()) << "," << CsvString(d.speech)
       << "," << CsvString(d.phoneme);
   const std::vector<double> box = ShownBox(d);
   for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
@@ -140,7 +142,8 @@ void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std
     out << (e ? ", " : "") << JsonString(names[e]) << ": "
         << Number(d.state.expression_weights[static_cast<Eigen::Index>(e)]);
   }
-  out << "}, \"blink\": " << Number(d.state.blink) << ", \"scale\": " << Number(d.state.scale)
+  out << "}, \"blink\": " << Number(d.state.blink) << ", \"gaze\": [" << Number(d.state.gaze.x())
+      << ", " << Number(d.state.gaze.y()) << "], \"scale\": " << Number(d.state.scale)
       << ", \"offset\": [" << Number(d.state.offset.x()) << ", " << Number(d.state.offset.y())
       << "], \"speech\": " << JsonString(d.speech) << ", \"phoneme\": " << JsonString(d.phoneme)
       << ", \"box\": ";

@@ -15,7 +15,7 @@
 namespace omokage {
 
 /// The version written in every data file's header row (docs/frame-data.md).
-inline constexpr const char* kFrameDataFormat = "omokage-frame-data/1";
+inline constexpr const char* kFrameDataFormat = "omokage-frame-data/2";
 
 struct FrameData {
   int frame = 0;      ///< timeline frame index

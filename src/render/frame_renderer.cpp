@@ -99,12 +99,21 @@ FrameState FrameRenderer::StateAt(int index) const {
   return state;
 }
 
+std::string GazeIgnoredWarning(const FrameRenderer& frames) {
+  const auto& keys = frames.timeline().keyframes;
+  const bool asks = std::any_of(keys.begin(), keys.end(), [](const Keyframe& k) {
+    return k.gaze && (k.gaze->camera || !k.gaze->degrees.isZero());
+  });
+  return asks && !frames.engine().gaze_expressions().can_look() ? kNoGazeWarning : "";
+}
+
 FaceRequest FrameRenderer::RequestAt(int index, int threads) const {
   const FrameState s = StateAt(index);
   FaceRequest r;
   r.target = engine_->geometry().TargetFromPose(s.pose);
   r.expression_weights = s.expression_weights;
   r.blink = s.blink;
+  r.gaze = s.gaze;
   if (s.texture_expression >= 0) {
     r.texture = TextureMode::kSingleExpression;
     r.texture_expression = s.texture_expression;

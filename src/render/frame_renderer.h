@@ -34,6 +34,12 @@ class EngineCache {
   std::map<std::string, std::shared_ptr<const FaceEngine>> engines_;  // by actor
 };
 
+class FrameRenderer;
+
+/// The warning to give when the timeline's keyframes set a gaze that the actor cannot
+/// show (it has no photos of its eyes turned), else empty.
+std::string GazeIgnoredWarning(const FrameRenderer& frames);
+
 class FrameRenderer {
  public:
   /// Loads what `timeline` names (actor, background image, speech) and checks it against

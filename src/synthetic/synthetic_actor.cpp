@@ -168,6 +168,9 @@ std::vector<SyntheticView> DefaultSyntheticViews() {
       views.push_back({Pose{0, -25, 0}, {{name, 1.0}}});
       views.push_back({Pose{0, 25, 0}, {{name, 1.0}}});
     }
+    // The eyes turned also straight ahead: from the side, the far eye's iris and white
+    // are foreshortened, and a gaze is mostly looked at from the front.
+    if (name.rfind("eyes_", 0) == 0) views.push_back({Pose{0, 0, 0}, {{name, 1.0}}});
   }
   return views;
 }

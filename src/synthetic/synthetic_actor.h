@@ -40,7 +40,8 @@ std::vector<std::string> SyntheticExpressionNames();
 
 /// Each expression from two directions, like the paper's Fig. 6: yaw -30 deg with
 /// pitch +5 deg, then yaw +30 deg with pitch -5 deg; neutral first, and neutral also
-/// straight ahead tipped forward and back (pitch -25 deg, then +25 deg): 40 photos.
+/// straight ahead tipped forward and back (pitch -25 deg, then +25 deg), and the eyes_*
+/// expressions also straight ahead: 44 photos.
 std::vector<SyntheticView> DefaultSyntheticViews();
 
 /// Parses the `--views` syntax: comma-separated NAME:YAW:PITCH[:ROLL], degrees, e.g.

@@ -41,13 +41,31 @@ double SsimInside(const cv::Mat& out, const cv::Mat& truth, const cv::Mat& mask)
   return cv::mean(ssim, mask)[0];
 }
 
+// `mix` with the synthetic actor's eyes turned by `gaze`: its eyes_* expressions turn its
+// eyeballs by their weights' sum exactly (head_expressions.h), so their differences from
+// neutral, added as the engine adds them, are that gaze.
+ExpressionMix TrueMix(const ExpressionMix& mix, const Eigen::Vector2d& gaze) {
+  if (gaze.isZero()) return mix;
+  Actor names;
+  names.expressions = SyntheticExpressionNames();
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.expressions.size()));
+  for (const auto& [name, weight] : mix) w[names.ExpressionIndex(name)] += weight;
+  w = GazeGeometryWeights(GazeExpressionsOf(names), w, gaze);
+  ExpressionMix out;
+  for (Eigen::Index e = 0; e < w.size(); ++e) {
+    if (w[e] != 0) out.emplace_back(names.expressions[static_cast<size_t>(e)], w[e]);
+  }
+  return out;
+}
+
 }  // namespace
 
 TruthComparison CompareWithTruth(const Actor& actor, const FaceEngine& engine, const Pose& pose,
-                                 const ExpressionMix& mix) {
+                                 const ExpressionMix& mix, const Eigen::Vector2d& gaze) {
   TruthComparison c;
-  c.truth = RenderTrueView(pose, mix, actor.views.at(0).image.cols);
+  c.truth = RenderTrueView(pose, TrueMix(mix, gaze), actor.views.at(0).image.cols);
   FaceRequest r;
+  r.gaze = gaze;
   r.target = engine.geometry().TargetFromPose(pose);
   r.expression_weights = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(actor.expressions.size()));
   for (const auto& [name, w] : mix) {

@@ -23,8 +23,10 @@ struct TruthComparison {
 
 /// Synthesizes `actor` (the built-in one, through `engine`) at `pose` and `mix`, at the
 /// size of its photos, over the background of the true view, and scores it against the
-/// true view there.
+/// true view there. With a `gaze` (degrees, FaceRequest::gaze), the engine is asked for
+/// it and the truth's eyeballs turn by it exactly.
 TruthComparison CompareWithTruth(const Actor& actor, const FaceEngine& engine, const Pose& pose,
-                                 const ExpressionMix& mix);
+                                 const ExpressionMix& mix,
+                                 const Eigen::Vector2d& gaze = Eigen::Vector2d::Zero());
 
 }  // namespace omokage

@@ -1,5 +1,7 @@
 #include "timeline/timeline.h"
 
+#include "engine/gaze.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -28,7 +30,7 @@ const std::vector<std::string> kTopKeys = {"format",    "actor",  "video", "outp
 const std::vector<std::string> kVideoKeys = {"width", "height", "fps", "crf", "preset"};
 const std::vector<std::string> kKeyframeKeys = {"time",       "yaw",     "pitch", "roll",
                                                 "expression", "ease",    "scale", "offset",
-                                                "background", "texture", "blink"};
+                                                "background", "texture", "blink", "gaze"};
 
 /// `path` as written in `file`, made relative to the file's folder.
 std::string Resolve(const std::string& file, const std::string& path) {
@@ -111,6 +113,21 @@ std::vector<ExpressionWeight> ReadExpression(const YamlReader& r, const YAML::No
   return weights;
 }
 
+Gaze ReadGaze(const YamlReader& r, const YAML::Node& node) {
+  Gaze gaze;
+  if (node.IsScalar() && node.Scalar() == "camera") {
+    gaze.camera = true;
+    return gaze;
+  }
+  if (!node.IsSequence() || node.size() != 2) {
+    r.Fail(node, "gaze is [yaw, pitch] in degrees relative to the head, e.g. [10, -5], or "
+                 "`camera` (the eyes look into the lens)");
+  }
+  gaze.degrees = Eigen::Vector2d(r.Number(node[0], "gaze yaw", -kMaxGazeYaw, kMaxGazeYaw),
+                                 r.Number(node[1], "gaze pitch", -kMaxGazePitch, kMaxGazePitch));
+  return gaze;
+}
+
 Keyframe ReadKeyframe(const YamlReader& r, const YAML::Node& node, const Easing& default_ease) {
   r.CheckMap(node, "a keyframe", kKeyframeKeys);
   Keyframe k;
@@ -139,6 +156,7 @@ Keyframe ReadKeyframe(const YamlReader& r, const YAML::Node& node, const Easing&
     k.texture_loc = r.Loc(node["texture"]);
   }
   if (node["blink"]) k.blink = r.Number(node["blink"], "blink (0 open .. 1 closed)", 0, 1);
+  if (node["gaze"]) k.gaze = ReadGaze(r, node["gaze"]);
   return k;
 }
 

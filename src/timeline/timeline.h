@@ -34,6 +34,13 @@ struct ExpressionWeight {
   FileLoc loc;
 };
 
+/// Where a keyframe's eyes look (docs/contract.md, "Timeline"): degrees relative to the
+/// head, or into the lens whichever way the head turns.
+struct Gaze {
+  bool camera = false;
+  Eigen::Vector2d degrees = Eigen::Vector2d::Zero();  ///< (yaw, pitch), when not `camera`
+};
+
 /// A keyframe: every channel it sets; unset channels are interpolated around it.
 struct Keyframe {
   double time = 0;  ///< seconds
@@ -48,6 +55,7 @@ struct Keyframe {
   std::optional<std::string> texture;     ///< "blend" or an expression name; holds
   FileLoc texture_loc;
   std::optional<double> blink;  ///< the lids: 0 open .. 1 closed
+  std::optional<Gaze> gaze;     ///< where the eyes look
 };
 
 /// The top-level `blink:` (docs/contract.md, "Timeline"): natural blinks added on top of

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/gaze.h"
 #include "util/did_you_mean.h"
 
 namespace omokage {
@@ -84,6 +85,12 @@ TimelineSampler::TimelineSampler(const Timeline& timeline, std::vector<std::stri
     return k.expression ? std::optional<Eigen::VectorXd>(WeightsOf(k)) : std::nullopt;
   });
   blink_ = BuildTrack<double>(timeline, false, [](const Keyframe& k) { return k.blink; });
+  gaze_ = BuildTrack<Eigen::VectorXd>(timeline, false, [](const Keyframe& k) {
+    if (!k.gaze) return std::optional<Eigen::VectorXd>();
+    return std::optional<Eigen::VectorXd>(
+        k.gaze->camera ? Eigen::Vector3d(0, 0, 1)
+                       : Eigen::Vector3d(k.gaze->degrees.x(), k.gaze->degrees.y(), 0));
+  });
   if (timeline.blink.automatic)
     auto_blinks_.emplace(timeline.blink.seed, timeline.blink.per_minute);
   if (timeline.idle.amount > 0) idle_.emplace(timeline.idle.seed, timeline.idle.amount);
@@ -151,6 +158,16 @@ double TimelineSampler::BlinkAt(double seconds) const {
   return std::clamp(amount, 0.0, 1.0);  // an overshooting easing cannot open the lids wider
 }
 
+Eigen::Vector2d TimelineSampler::GazeAt(double seconds, const Pose& pose) const {
+  if (gaze_.empty()) return Eigen::Vector2d::Zero();
+  const Eigen::VectorXd v = gaze_.At(seconds);
+  Eigen::Vector2d gaze = v.head<2>();
+  if (v[2] != 0) gaze += v[2] * GazeAtCamera(pose);
+  // The eyes stop where they turn no further (an easing may also overshoot).
+  return Eigen::Vector2d(std::clamp(gaze.x(), -kMaxGazeYaw, kMaxGazeYaw),
+                         std::clamp(gaze.y(), -kMaxGazePitch, kMaxGazePitch));
+}
+
 IdleOffset TimelineSampler::IdleAt(double seconds) const {
   return idle_ ? idle_->At(seconds) : IdleOffset{};
 }
@@ -167,6 +184,7 @@ FrameState TimelineSampler::At(double seconds) const {
   s.background = ValueOr(background_, seconds, kDefaultBackground);
   s.blink = BlinkAt(seconds);
   if (idle_) AddIdleMotion(idle_->At(seconds), timeline_.video.height, s);
+  s.gaze = GazeAt(seconds, s.pose);
   if (!texture_.empty()) {
     s.texture_expression = texture_.front().second;
     for (const auto& [time, texture] : texture_) {
@@ -180,7 +198,8 @@ std::ostream& operator<<(std::ostream& os, const FrameState& s) {
   os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll
      << ", weights [" << s.expression_weights.transpose() << "], texture " << s.texture_expression
      << ", scale " << s.scale << ", offset [" << s.offset.transpose() << "], background ["
-     << s.background.transpose() << "], blink " << s.blink << "}";
+     << s.background.transpose() << "], blink " << s.blink << ", gaze ["
+     << s.gaze.transpose() << "]}";
   return os;
 }
 

@@ -25,6 +25,9 @@ struct FrameState {
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< framing, output pixels
   Eigen::Vector3d background = Eigen::Vector3d::Zero();  ///< RGB 0..255
   double blink = 0;  ///< the lids, 0 open .. 1 closed: keyframed and natural blinks
+  /// Where the eyes look relative to the head, (yaw, pitch) degrees, within the range
+  /// they turn (engine/gaze.h).
+  Eigen::Vector2d gaze = Eigen::Vector2d::Zero();
 };
 std::ostream& operator<<(std::ostream& os, const FrameState& state);
 
@@ -61,7 +64,12 @@ class TimelineSampler {
 
   const Timeline& timeline_;
   std::vector<std::string> expressions_;
+  /// The gaze at `seconds` for a head at `pose` (with its idle motion, which the eyes
+  /// make up for while they look into the lens).
+  Eigen::Vector2d GazeAt(double seconds, const Pose& pose) const;
+
   Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_, blink_;
+  Track gaze_;  // (yaw, pitch, c): c of the way toward looking into the lens
   std::optional<AutoBlinks> auto_blinks_;
   std::optional<IdleMotion> idle_;  // none with amount 0: the keyframes exactly
   std::vector<std::pair<double, int>> texture_;  // (time, texture_expression), step channel

@@ -115,16 +115,17 @@ constexpr double kListedAngleTolerance = 0.051;  // degrees
 
 // The synthetic actor as `actor synth --out` writes it, given as its folder: every
 // expression at yaw -30/pitch 5 (the "-0" photo) and yaw 30/pitch -5 (the "-1" photo),
-// and neutral straight ahead at pitch -25 and 25 ("neutral-2", "neutral-3").
+// neutral straight ahead at pitch -25 and 25 ("neutral-2", "neutral-3"), and the eyes
+// turned straight ahead ("eyes_left-2", ...).
 TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   TempDir dir("cli-check");
   const auto synth = RunOmokage({"actor", "synth", "--out", dir.File("synthetic")}, dir);
   ASSERT_EQ(synth.status, 0) << synth.err;
   const auto run = RunOmokage({"check", dir.File("synthetic")}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 32 views, 15 expressions, 437 points");
+  EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 44 views, 19 expressions, 437 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
-  ASSERT_EQ(listed.size(), 32u) << run.out;
+  ASSERT_EQ(listed.size(), 44u) << run.out;
   const std::vector<Pose> directions = {{-30, 5, 0}, {30, -5, 0}, {0, -25, 0}, {0, 25, 0}};
   std::vector<Pose> truth;
   for (const ListedView& v : listed) {
@@ -132,9 +133,10 @@ TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
     ASSERT_NE(dash, std::string::npos) << v.file;
     EXPECT_EQ(v.file.substr(0, dash), v.expression);
     const int nth = std::atoi(v.file.c_str() + dash + 1);
-    ASSERT_LT(nth, v.expression == "neutral" ? 4 : 2) << v.file;
+    const bool eyes = v.expression.rfind("eyes_", 0) == 0;
+    ASSERT_LT(nth, v.expression == "neutral" ? 4 : eyes ? 3 : 2) << v.file;
     EXPECT_EQ(v.file, v.expression + "-" + std::to_string(nth) + ".png");
-    truth.push_back(directions[nth]);
+    truth.push_back(eyes && nth == 2 ? Pose{0, 0, 0} : directions[nth]);
   }
   const double error = LargestAngleError(listed, truth);
   std::printf("  synthetic actor: largest listed angle error %.3f degrees\n", error);

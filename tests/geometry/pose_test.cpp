@@ -72,6 +72,24 @@ TEST(PoseTest, PoseFromRotationInvertsCameraFromHead) {
   EXPECT_LT((CameraFromHead(PoseFromRotation(up)) - up).norm(), 1e-7);
 }
 
+// Eyes turned by GazeAtCamera inside a head at any pose look straight into the lens.
+TEST(PoseTest, GazeAtCameraPointsTheEyesAtTheLens) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> yaw(-80.0, 80.0), pitch(-80.0, 80.0), roll(-180, 180);
+  for (int i = 0; i < 200; ++i) {
+    const Pose head{yaw(rng), pitch(rng), roll(rng)};
+    const Eigen::Vector2d gaze = GazeAtCamera(head);
+    const Eigen::Vector3d eyes_front = CameraFromHead(head) *
+                                       CameraFromHead(Pose{gaze.x(), gaze.y(), 0}) *
+                                       Eigen::Vector3d(0, 0, -1);
+    EXPECT_LT((eyes_front - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12) << head;
+  }
+  // Only a turn of the head needs one of the eyes: facing the camera, they look ahead.
+  EXPECT_LT(GazeAtCamera(Pose{0, 0, 35}).norm(), 1e-12);
+  EXPECT_NEAR(GazeAtCamera(Pose{20, 0, 0}).x(), -20, 1e-12);
+  EXPECT_NEAR(GazeAtCamera(Pose{0, -12, 0}).y(), 12, 1e-12);
+}
+
 TEST(PoseTest, PrintsItsAngles) {
   std::ostringstream os;
   os << Pose{1.5, -2, 3};

@@ -8,35 +8,13 @@
 #include <cstdio>
 
 #include "engine/face_engine.h"
+#include "eye_region.h"
 #include "synthetic/truth_comparison.h"
 
 namespace omokage {
 namespace {
 
-// The synthetic actor's eye outlines: corner, upper lid, corner, lower lid, per eye.
-constexpr int kEyeOutlines[2][2] = {{0, 8}, {13, 21}};
-
-double EyeRegionPsnr(const TruthComparison& c) {
-  cv::Mat mask(c.truth.image.size(), CV_8U, cv::Scalar(0));
-  for (const auto& [first, end] : kEyeOutlines) {
-    Eigen::Vector2d lo = c.truth.points.row(first).transpose(), hi = lo;
-    for (int i = first; i < end; ++i) {
-      lo = lo.cwiseMin(c.truth.points.row(i).transpose());
-      hi = hi.cwiseMax(c.truth.points.row(i).transpose());
-    }
-    const cv::Point a(static_cast<int>(std::floor(lo.x() - 6)),
-                      static_cast<int>(std::floor(lo.y() - 6)));
-    const cv::Point b(static_cast<int>(std::ceil(hi.x() + 6)),
-                      static_cast<int>(std::ceil(hi.y() + 6)));
-    mask(cv::Rect(a, b) & cv::Rect(cv::Point(0, 0), mask.size())).setTo(255);
-  }
-  cv::Mat diff;
-  cv::absdiff(c.synthesized, c.truth.image, diff);
-  diff.convertTo(diff, CV_64FC3);
-  diff = diff.mul(diff);
-  const double mse = cv::mean(diff, mask)[0] + cv::mean(diff, mask)[1] + cv::mean(diff, mask)[2];
-  return 10 * std::log10(255.0 * 255.0 / (mse / 3));
-}
+using testing::EyeRegionPsnr;
 
 TEST(BlinkQuality, ShutAndHalfShutEyesAgainstTheTruth) {
   const Actor& actor = BuiltinSyntheticActor();

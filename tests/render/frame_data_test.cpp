@@ -133,7 +133,7 @@ TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWh
   const std::vector<std::string> whole = Lines(Path("a.jsonl")), piece = Lines(Path("b.jsonl"));
   ASSERT_EQ(whole.size(), 12u);
   ASSERT_EQ(piece.size(), 4u);
-  EXPECT_NE(whole[0].find("\"format\": \"omokage-frame-data/1\""), std::string::npos) << whole[0];
+  EXPECT_NE(whole[0].find("\"format\": \"omokage-frame-data/2\""), std::string::npos) << whole[0];
   EXPECT_NE(whole[0].find("\"first_frame\": 0, \"frames\": 11"), std::string::npos) << whole[0];
   EXPECT_NE(piece[0].find("\"first_frame\": 4, \"frames\": 3"), std::string::npos) << piece[0];
   for (int k = 0; k < 3; ++k) EXPECT_EQ(piece[1 + k], whole[1 + 4 + k]);

@@ -24,33 +24,9 @@ namespace {
 using testing::Bytes;
 using testing::Lines;
 using testing::JsonNumberAt;
+using testing::JsonPoints;
 using IdleRender = testing::RenderCliFixture;
 using testing::Result;
-
-// The "points" of a JSON Lines row, as written.
-Eigen::MatrixX2d JsonPoints(const std::string& line) {
-  const size_t start = line.find("\"points\": [[");
-  const size_t end = line.find("]]", start);
-  if (start == std::string::npos || end == std::string::npos) {
-    ADD_FAILURE() << "no points in " << line.substr(0, 80);
-    return {};
-  }
-  std::vector<double> numbers;
-  const std::string list = line.substr(start + 11, end - start - 11);
-  for (size_t i = 0; i < list.size();) {
-    if (list[i] == '-' || std::isdigit(static_cast<unsigned char>(list[i]))) {
-      size_t used = 0;
-      numbers.push_back(std::stod(list.substr(i), &used));
-      i += used;
-    } else {
-      ++i;
-    }
-  }
-  Eigen::MatrixX2d points(static_cast<Eigen::Index>(numbers.size() / 2), 2);
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-    points.row(i) << numbers[2 * i], numbers[2 * i + 1];
-  return points;
-}
 
 // A head held still by its keyframes: whatever moves is idle motion.
 std::string Held(const std::string& idle) {

@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +43,32 @@ inline double JsonNumberAt(const std::string& line, const std::string& key) {
   return std::stod(line.substr(at + key.size() + 4));
 }
 
+
+// The point list under `key` ("points", "true_points") of a JSON Lines row, as written.
+inline Eigen::MatrixX2d JsonPoints(const std::string& line, const std::string& key = "points") {
+  const size_t start = line.find("\"" + key + "\": [[");
+  const size_t end = line.find("]]", start);
+  if (start == std::string::npos || end == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << line.substr(0, 80);
+    return {};
+  }
+  std::vector<double> numbers;
+  const size_t first = start + key.size() + 5;
+  const std::string list = line.substr(first, end - first);
+  for (size_t i = 0; i < list.size();) {
+    if (list[i] == '-' || std::isdigit(static_cast<unsigned char>(list[i]))) {
+      size_t used = 0;
+      numbers.push_back(std::stod(list.substr(i), &used));
+      i += used;
+    } else {
+      ++i;
+    }
+  }
+  Eigen::MatrixX2d points(static_cast<Eigen::Index>(numbers.size() / 2), 2);
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    points.row(i) << numbers[2 * i], numbers[2 * i + 1];
+  return points;
+}
 
 struct Result {
   int status = -1;  ///< exit status, -1 when the program did not exit normally

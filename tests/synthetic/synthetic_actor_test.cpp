@@ -41,7 +41,9 @@ TEST(SyntheticActor, ExpressionNamesInContractOrder) {
   const std::vector<std::string> expected = {"neutral", "smiling", "angry",   "surprised",
                                              "mouth_a", "mouth_e", "mouth_o", "mouth_u",
                                              "mouth_m", "mouth_f", "mouth_l", "blink",
-                                             "sad",     "afraid",  "disgusted"};
+                                             "sad",     "afraid",  "disgusted",
+                                             "eyes_left", "eyes_right", "eyes_up",
+                                             "eyes_down"};
   EXPECT_EQ(SyntheticExpressionNames(), expected);
 }
 
