@@ -48,6 +48,19 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale libswresample)
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+# PocketSphinx: phonemes heard in recordings given without timing (docs/method.md, "Lip sync").
+# Debian's sphinxbase.pc names /usr/include/sphinxbase, which the multiarch package does not
+# have: only the include folders that exist are kept.
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
+set(pocketsphinx_includes "")
+foreach(dir ${POCKETSPHINX_INCLUDE_DIRS})
+  if(IS_DIRECTORY ${dir})
+    list(APPEND pocketsphinx_includes ${dir})
+  endif()
+endforeach()
+add_library(omokage_pocketsphinx INTERFACE)
+target_include_directories(omokage_pocketsphinx SYSTEM INTERFACE ${pocketsphinx_includes})
+target_link_libraries(omokage_pocketsphinx INTERFACE ${POCKETSPHINX_LINK_LIBRARIES})
 
 # Source layout = architecture. Each folder of src/ is one stage and one library;
 # a stage may use only the stages listed before it here.

@@ -15,6 +15,8 @@ packages=(
   libdlib-dev libdlib-data              # face detection and the 68-point model
   python3-skimage                       # tests: its astronaut.png is a real face photo for detection
   libespeak-ng-dev espeak-ng-data       # speech synthesis with phoneme events
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us   # phonemes heard in recordings without timing
+  pocketsphinx-testdata                 # tests and benchmarks: real recorded English speech
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang libclang-rt-14-dev              # fuzzing: libFuzzer (tools/fuzz.sh)
   parallel                              # GNU parallel: renders over several machines (tools/render-parallel.sh)

@@ -108,6 +108,8 @@ void CheckFile(const std::string& given) {
       std::printf("ok: timeline %s, %d frames at %g fps (%g s)\n", path.c_str(), check.frames,
                   check.fps, check.frames / check.fps);
     }
+    // How each speech line's mouth is timed (docs/contract.md, "Speech").
+    for (const std::string& note : check.notes) std::printf("  speech %s\n", note.c_str());
     return;
   }
   const Actor actor = LoadActor(path);

@@ -19,6 +19,9 @@ void CheckBound(const Timeline& timeline, std::shared_ptr<const FaceEngine> engi
   for (const std::string& warning : TurnedAwayFrames(frames, 0, count)) {
     check.warnings.push_back(prefix + warning);
   }
+  if (const SpeechTrack* speech = frames.speech()) {
+    for (const std::string& note : speech->notes) check.notes.push_back(prefix + note);
+  }
   check.frames += count;
   check.fps = timeline.video.fps;
 }

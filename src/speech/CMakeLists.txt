@@ -1,4 +1,6 @@
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(omokage_speech STATIC ${sources})
-# libav*: recorded lines in any audio file (audio_file.cpp).
-target_link_libraries(omokage_speech PUBLIC omokage_util yaml-cpp PkgConfig::ESPEAK PkgConfig::LIBAV)
+# libav*: recorded lines in any audio file (audio_file.cpp). PocketSphinx: the phonemes of
+# a recording given without timing (phoneme_recognition.cpp).
+target_link_libraries(omokage_speech PUBLIC omokage_util yaml-cpp PkgConfig::ESPEAK PkgConfig::LIBAV
+  omokage_pocketsphinx)

@@ -2,7 +2,8 @@
 //   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
 //     {time, audio: FILE, timing: FILE, timing_fps: FPS} (any audio file libav reads,
 //     audio_file.h; see timing_file.h and cue_files.h for the timing formats; timing_fps
-//     only for a Moho switch file);
+//     only for a Moho switch file), or a recording alone {time, audio: FILE, language:
+//     TAG} whose timing is heard in it (phoneme_recognition.h);
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
@@ -20,6 +21,7 @@
 
 #include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
+#include "speech/phoneme_recognition.h"
 #include "speech/timing_file.h"
 #include "util/yaml_read.h"
 #include "util/did_you_mean.h"
@@ -31,7 +33,7 @@ namespace {
 constexpr double kAnyNumber = 1e300;
 
 const std::vector<std::string> kKeys = {"time",  "text",  "voice",  "rate",
-                                        "pitch", "audio", "timing", "timing_fps"};
+                                        "pitch", "audio", "timing", "timing_fps", "language"};
 
 std::string Resolved(const std::string& path, const std::string& timeline_file) {
   const std::filesystem::path p(path);
@@ -74,6 +76,41 @@ void ReadVoice(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line
   if (entry["pitch"]) line.pitch = yaml.Integer(entry["pitch"], "pitch", 0, 100);
 }
 
+// A recording without timing: its phonemes are heard in it when the track is made
+// (phoneme_recognition.h), so only the audio file is read now.
+void ReadRecordingAlone(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
+                        double* seconds) {
+  if (entry["timing_fps"]) {
+    throw InputError(yaml.Loc(entry["timing_fps"]),
+                     "timing_fps counts the frames of a Moho timing file, and this line has no "
+                     "timing:; remove timing_fps");
+  }
+  if (entry["language"]) {
+    line.language = yaml.String(entry["language"], "language");
+    if (!IsVoiceName(line.language) || line.language.find('+') != std::string::npos) {
+      throw InputError(yaml.Loc(entry["language"]),
+                       "'" + line.language +
+                           "' is not a language tag; write letters, digits, - and _ only "
+                           "(e.g. en, en-us, fr, de)");
+    }
+  }
+  line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
+  AudioInfo info;
+  try {
+    info = ReadAudioInfo(line.audio_file);
+  } catch (const InputError& e) {
+    throw InputError(yaml.Loc(entry["audio"]), e.detail());
+  }
+  if (info.Duration() < kMinRecognisedSeconds) {
+    std::ostringstream os;
+    os << "the recording " << line.audio_file << " lasts " << info.Duration()
+       << " s, too short to hear phonemes in (at least " << kMinRecognisedSeconds
+       << " s); give a longer take, or timing: FILE";
+    throw InputError(yaml.Loc(entry["audio"]), os.str());
+  }
+  *seconds = info.Duration();
+}
+
 // A recorded line: the audio and timing file must exist and be readable now.
 void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
                    double* seconds) {
@@ -85,9 +122,13 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
     }
   }
   if (!entry["timing"]) {
-    throw InputError(yaml.Loc(entry),
-                     "a recorded line needs timing: FILE too (when each "
-                     "phoneme or viseme is said; see the README)");
+    ReadRecordingAlone(entry, yaml, line, seconds);
+    return;
+  }
+  if (entry["language"]) {
+    throw InputError(yaml.Loc(entry["language"]),
+                     "language applies to a recording without timing (its phonemes are heard "
+                     "in it); remove it, or remove timing: to have them heard");
   }
   line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
   line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
@@ -162,7 +203,7 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
                            std::to_string(kMaxLineTextBytes) +
                            " (about 10 minutes of speech); split it into several lines");
     }
-    for (const char* key : {"timing", "timing_fps"}) {
+    for (const char* key : {"timing", "timing_fps", "language"}) {
       if (entry[key]) {
         throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                    " applies to recorded (audio:) lines only; "

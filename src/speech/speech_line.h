@@ -18,6 +18,7 @@ struct SpeechLine {
   std::string audio_file;    ///< recorded mode: an audio file (resolved path), else empty
   std::string timing_file;   ///< recorded mode: phoneme/viseme timing file, else empty
   double timing_fps = 24;    ///< recorded mode: the frame rate of a Moho (.dat) timing file
+  std::string language = "en";  ///< a recording without timing: the language it speaks
   FileLoc loc;               ///< where the line is in the timeline, for errors
 };
 
@@ -37,7 +38,8 @@ inline constexpr double kMaxSpeechStart = 86400;
 
 /// The `speech:` list of a timeline: each entry's time, text, voice, rate, pitch (or a
 /// recorded `audio:` file with its `timing:` file, paths relative to `timeline_file`, and
-/// `timing_fps:` for a Moho switch file's frames).
+/// `timing_fps:` for a Moho switch file's frames; or a recording alone, with its
+/// `language:`, whose timing is heard in it: phoneme_recognition.h).
 /// Throws InputError with the entry's file:line:col on bad entries.
 std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech,
                                          const std::string& timeline_file);

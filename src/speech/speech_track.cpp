@@ -6,6 +6,7 @@
 
 #include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
+#include "speech/phoneme_recognition.h"
 #include "speech/timing_file.h"
 
 namespace omokage {
@@ -15,6 +16,7 @@ namespace {
 struct Utterance {
   std::vector<float> samples;          // #S at the track's rate
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
+  std::string note;                    // how the timing was obtained (SpeechTrack::notes)
 };
 
 // The highest rate of a track (docs/contract.md, "Speech"): speech carries little above
@@ -58,6 +60,7 @@ Utterance Spoken(const SpeechLine& line, int rate) {
         i + 1 < spoken.phonemes.size() ? std::min(spoken.phonemes[i + 1].start, seconds) : seconds;
     if (end > start) u.phonemes.push_back({start, end, spoken.phonemes[i].name});
   }
+  u.note = "spoken by espeak-ng (voice " + line.voice + "), its own phoneme timing";
   return u;
 }
 
@@ -65,7 +68,15 @@ Utterance Recorded(const SpeechLine& line, int rate) {
   Utterance u;
   AudioInfo info;
   u.samples = ReadAudioMono(line.audio_file, rate, &info);
+  if (line.timing_file.empty()) {
+    HeardTiming heard =
+        TimingFromAudio(ReadAudioMono(line.audio_file, kRecognitionRate), line.language);
+    u.phonemes = std::move(heard.phonemes);
+    u.note = std::move(heard.note);
+    return u;
+  }
   u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
+  u.note = "timing from the file " + line.timing_file;
   return u;
 }
 
@@ -121,6 +132,7 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
     for (const auto& p : u.phonemes) {
       track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
     }
+    track.notes.push_back(line->loc.ToString() + ": " + u.note);
     previous = line;
   }
   track.end_time = sound.Seconds();

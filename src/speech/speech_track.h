@@ -23,6 +23,9 @@ struct SpeechTrack {
   Sound sound;                         ///< one span per line; sample 0 at time 0
   std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
   double end_time = 0;                 ///< seconds: the end of the last line's audio
+  /// One per line, in time order: "FILE:LINE:COL: " and how its timing was obtained
+  /// (spoken, from its timing file, recognised, or the mouth-opening model), for `check`.
+  std::vector<std::string> notes;
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);

@@ -1,0 +1,114 @@
+#include "speech/mouth_opening.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace omokage {
+namespace {
+
+constexpr double kFrameSeconds = 0.01;
+// Shorter runs join their neighbour: the lips cannot follow 10 ms changes.
+constexpr size_t kMinRunFrames = 5;
+
+// 0 for silence, else 1..3 by where the frame's dB lies between the threshold and the peak.
+int OpeningLevel(double rms, double threshold, double peak) {
+  if (rms < threshold) return 0;
+  const double range = std::max(1e-9, std::log(peak / threshold));
+  const double x = std::log(rms / threshold) / range;  // 0 at threshold, 1 at the peak
+  if (x < 0.35) return 1;
+  if (x < 0.7) return 2;
+  return 3;
+}
+
+const char* MnemonicOfLevel(int level) {
+  switch (level) {
+    case 1:
+      return "@";
+    case 2:
+      return "V";
+    case 3:
+      return "a";
+    default:
+      return "_";
+  }
+}
+
+struct Run {
+  size_t first;
+  size_t end;
+  int level;
+};
+
+std::vector<Run> RunsOf(const std::vector<int>& levels) {
+  std::vector<Run> runs;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    if (runs.empty() || runs.back().level != levels[i]) runs.push_back({i, i, levels[i]});
+    runs.back().end = i + 1;
+  }
+  return runs;
+}
+
+// Short runs are absorbed by the run before them (the first by the one after).
+std::vector<Run> WithoutShortRuns(const std::vector<Run>& runs) {
+  std::vector<Run> kept;
+  for (const Run& run : runs) {
+    const bool is_short = run.end - run.first < kMinRunFrames;
+    if (!kept.empty() && (is_short || kept.back().level == run.level)) {
+      kept.back().end = run.end;
+    } else {
+      kept.push_back(run);
+    }
+  }
+  if (kept.size() > 1 && kept[0].end - kept[0].first < kMinRunFrames) {
+    kept[1].first = kept[0].first;
+    kept.erase(kept.begin());
+  }
+  return kept;
+}
+
+}  // namespace
+
+std::vector<double> LoudnessEnvelope(const std::vector<float>& samples, int rate) {
+  const auto frame = static_cast<size_t>(std::max(1L, std::lround(rate * kFrameSeconds)));
+  std::vector<double> envelope;
+  envelope.reserve(samples.size() / frame + 1);
+  for (size_t first = 0; first < samples.size(); first += frame) {
+    const size_t end = std::min(samples.size(), first + frame);
+    double sum = 0;
+    for (size_t i = first; i < end; ++i) sum += double(samples[i]) * samples[i];
+    envelope.push_back(std::sqrt(sum / double(end - first)));
+  }
+  return envelope;
+}
+
+double SilenceThreshold(const std::vector<double>& envelope) {
+  if (envelope.empty()) return kSilentRms;
+  std::vector<double> sorted = envelope;
+  const auto tenth = sorted.begin() + static_cast<long>(sorted.size() / 10);
+  std::nth_element(sorted.begin(), tenth, sorted.end());
+  const double floor = *tenth;
+  const double peak = *std::max_element(envelope.begin(), envelope.end());
+  return std::max({2 * floor, 0.03 * peak, kSilentRms});
+}
+
+std::vector<PhonemeEvent> MouthOpeningEvents(const std::vector<float>& samples, int rate) {
+  const std::vector<double> envelope = LoudnessEnvelope(samples, rate);
+  if (envelope.empty()) return {};
+  const double threshold = SilenceThreshold(envelope);
+  const double peak = *std::max_element(envelope.begin(), envelope.end());
+  std::vector<int> levels(envelope.size());
+  for (size_t i = 0; i < envelope.size(); ++i) {
+    levels[i] = OpeningLevel(envelope[i], threshold, peak);
+  }
+  const double seconds = double(samples.size()) / rate;
+  std::vector<PhonemeEvent> events;
+  for (const Run& run : WithoutShortRuns(RunsOf(levels))) {
+    const double start = double(run.first) * kFrameSeconds;
+    const double end = std::min(seconds, double(run.end) * kFrameSeconds);
+    if (end > start) events.push_back({start, end, MnemonicOfLevel(run.level)});
+  }
+  return events;
+}
+
+}  // namespace omokage
