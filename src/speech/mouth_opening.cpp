@@ -92,6 +92,23 @@ double SilenceThreshold(const std::vector<double>& envelope) {
   return std::max({2 * floor, 0.03 * peak, kSilentRms});
 }
 
+std::vector<Span> SilentSpans(const std::vector<float>& samples, int rate, double min_seconds) {
+  const std::vector<double> envelope = LoudnessEnvelope(samples, rate);
+  const double threshold = SilenceThreshold(envelope);
+  const double seconds = double(samples.size()) / rate;
+  std::vector<Span> spans;
+  size_t first = 0;
+  for (size_t i = 0; i <= envelope.size(); ++i) {
+    if (i < envelope.size() && envelope[i] < threshold) continue;
+    if (double(i - first) * kFrameSeconds >= min_seconds - 1e-9) {
+      spans.push_back({double(first) * kFrameSeconds,
+                       std::min(seconds, double(i) * kFrameSeconds)});
+    }
+    first = i + 1;
+  }
+  return spans;
+}
+
 std::vector<PhonemeEvent> MouthOpeningEvents(const std::vector<float>& samples, int rate) {
   const std::vector<double> envelope = LoudnessEnvelope(samples, rate);
   if (envelope.empty()) return {};

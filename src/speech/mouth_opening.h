@@ -21,6 +21,16 @@ double SilenceThreshold(const std::vector<double>& envelope);
 /// An RMS below which a whole recording is silent (-80 dB of full scale).
 inline constexpr double kSilentRms = 1e-4;
 
+/// A span of time, seconds from the first sample.
+struct Span {
+  double start = 0;
+  double end = 0;
+};
+
+/// The spans of `samples` (`rate` Hz) below SilenceThreshold for at least `min_seconds`
+/// (whole 10 ms frames), in order.
+std::vector<Span> SilentSpans(const std::vector<float>& samples, int rate, double min_seconds);
+
 /// The mouth of `samples` (`rate` Hz) as events from the start of the samples: "_" (rest)
 /// in silence, else one of three openings of mouth_a by the loudness in dB between the
 /// silence threshold and the loudest frame (the espeak-ng mnemonics "@" 0.5, "V" 0.8,

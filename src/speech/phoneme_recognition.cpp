@@ -142,6 +142,31 @@ std::vector<PhonemeEvent> Tiled(const std::vector<PhonemeEvent>& events, double 
   return tiled;
 }
 
+// Silence the decoder filled with phones (noise heard as breath or consonants, a stop's
+// closure merged into its vowel) becomes rest: where the voice is quieter than the silence
+// threshold for kSilenceGateSeconds, the mouth is shut whatever was heard.
+constexpr double kSilenceGateSeconds = 0.03;
+
+std::vector<PhonemeEvent> GatedBySilence(const std::vector<PhonemeEvent>& events,
+                                         const std::vector<float>& samples) {
+  const std::vector<Span> silent = SilentSpans(samples, kRecognitionRate, kSilenceGateSeconds);
+  std::vector<PhonemeEvent> gated;
+  size_t s = 0;
+  for (const PhonemeEvent& e : events) {
+    double at = e.start;
+    while (s < silent.size() && silent[s].end <= at) ++s;
+    for (size_t k = s; k < silent.size() && silent[k].start < e.end; ++k) {
+      const double quiet_start = std::max(at, silent[k].start);
+      const double quiet_end = std::min(e.end, silent[k].end);
+      if (quiet_start > at) gated.push_back({at, quiet_start, e.phoneme});
+      gated.push_back({quiet_start, quiet_end, "_"});
+      at = quiet_end;
+    }
+    if (e.end > at) gated.push_back({at, e.end, e.phoneme});
+  }
+  return Tiled(gated, double(samples.size()) / kRecognitionRate);
+}
+
 bool IsSilent(const std::vector<float>& samples) {
   for (double rms : LoudnessEnvelope(samples, kRecognitionRate)) {
     if (rms >= kSilentRms) return false;
@@ -217,7 +242,7 @@ HeardTiming TimingFromAudio(const std::vector<float>& samples, const std::string
                   language + ")";
     return heard;
   }
-  heard.phonemes = RecognisePhonemes(samples);
+  heard.phonemes = GatedBySilence(RecognisePhonemes(samples), samples);
   size_t spoken = 0;
   for (const PhonemeEvent& e : heard.phonemes) spoken += e.phoneme != "_";
   heard.note = "phonemes recognised from the audio by PocketSphinx (en-us allphone): " +

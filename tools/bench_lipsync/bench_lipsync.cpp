@@ -1,0 +1,223 @@
+// Lip sync heard in a recording (speech/phoneme_recognition.h) against the truth:
+// espeak-ng speaks known text in several voices and rates, its phoneme events give the
+// true times, white noise at 20 dB SNR is added, and the take goes through the same
+// SynthesizeSpeech a timeline's line does. Prints per take the correlation of the mouth
+// opening with the clean voice's loudness (best lag within +-40 ms), the share of true
+// bilabial stops (m, b, p) during which the mouth closes, and the decoding speed; then the
+// correlation on Debian's real recordings (pocketsphinx-testdata), when installed.
+//
+//   build/tools/bench_lipsync/bench_lipsync [--language fr] [--snr DB]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "speech/espeak_voice.h"
+#include "speech/mouth_opening.h"
+#include "speech/speech_track.h"
+#include "speech/wav_file.h"
+
+namespace omokage {
+namespace {
+
+constexpr double kPadSeconds = 0.4;  // silence before and after each take
+constexpr int kLagFrames = 4;        // +-40 ms at 10 ms frames
+
+const char* const kTexts[] = {
+    "Maybe the big brown bear will pop up by the pond, my friend.",
+    "Please bring me a map of the old mill by the river bank before noon.",
+    "We met a man who sells pumpkins, apples and plums at the market in the morning.",
+};
+
+struct Voice {
+  const char* name;
+  int rate;
+};
+const Voice kVoices[] = {{"en-us", 175}, {"en", 140}, {"en+f3", 175},
+                         {"en+m3", 220}, {"en-us+f2", 260}};
+
+double Weight(const MouthShape& m, const char* viseme) {
+  for (const auto& [name, w] : m.visemes) {
+    if (name == viseme) return w;
+  }
+  return 0;
+}
+
+// The open-mouth visemes (tests/speech/speech_track_test.cpp's Opening).
+double Opening(const MouthShape& m) {
+  return Weight(m, "mouth_a") + Weight(m, "mouth_e") + Weight(m, "mouth_o");
+}
+
+double Correlation(const std::vector<double>& a, const std::vector<double>& b, int lag) {
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  int n = 0;
+  for (int i = std::max(0, -lag); i < int(a.size()) && i + lag < int(b.size()); ++i) {
+    const double x = a[i], y = b[i + lag];
+    sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
+    ++n;
+  }
+  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+  return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0;
+}
+
+// The best correlation of the opening (10 ms frames) with `envelope` within +-40 ms.
+double BestCorrelation(const SpeechTrack& track, const std::vector<double>& envelope) {
+  std::vector<double> opening;
+  for (size_t i = 0; i < envelope.size(); ++i) {
+    opening.push_back(Opening(MouthShapeAt(track, (double(i) + 0.5) * 0.01)));
+  }
+  double best = -1;
+  for (int lag = -kLagFrames; lag <= kLagFrames; ++lag) {
+    best = std::max(best, Correlation(envelope, opening, lag));
+  }
+  return best;
+}
+
+struct Closure {
+  int stops = 0;
+  int closed = 0;         // the opening falls to 0.2 or less during the stop or its closure
+  int closed_strict = 0;  // ... from espeak-ng's event on (its release) alone
+};
+
+// Whether the mouth closes during each of the utterance's true m, b and p (their times
+// offset by `offset`). espeak-ng's event of a stop comes at its release, after the silent
+// closure when the lips are shut: the span starts kClosureSeconds earlier (and 20 ms more,
+// the lead of the shapes over their sound).
+constexpr double kClosureSeconds = 0.05;
+Closure Bilabials(const SpeechTrack& track, const EspeakUtterance& spoken, double offset) {
+  Closure c;
+  for (size_t i = 0; i + 1 < spoken.phonemes.size(); ++i) {
+    const std::string& name = spoken.phonemes[i].name;
+    if (name != "m" && name != "b" && name != "p") continue;
+    const double start = offset + spoken.phonemes[i].start - kClosureSeconds - 0.02;
+    const double end = offset + spoken.phonemes[i + 1].start;
+    ++c.stops;
+    double least = 1, least_strict = 1;
+    for (double t = start; t <= end; t += 0.002) {
+      const double opening = Opening(MouthShapeAt(track, t));
+      least = std::min(least, opening);
+      if (t >= start + kClosureSeconds) least_strict = std::min(least_strict, opening);
+    }
+    c.closed += least <= 0.2;
+    c.closed_strict += least_strict <= 0.2;
+  }
+  return c;
+}
+
+std::vector<float> Padded(const std::vector<float>& speech, int rate) {
+  const auto pad = static_cast<size_t>(kPadSeconds * rate);
+  std::vector<float> out(pad, 0.0f);
+  out.insert(out.end(), speech.begin(), speech.end());
+  out.resize(out.size() + pad, 0.0f);
+  return out;
+}
+
+// `clean` with white noise `snr_db` below the RMS of its voiced 10 ms frames.
+std::vector<float> WithNoise(const std::vector<float>& clean, int rate, double snr_db,
+                             unsigned seed) {
+  const std::vector<double> envelope = LoudnessEnvelope(clean, rate);
+  const double threshold = SilenceThreshold(envelope);
+  double sum = 0;
+  int voiced = 0;
+  for (double rms : envelope) {
+    if (rms >= threshold) sum += rms * rms, ++voiced;
+  }
+  const double sigma = std::sqrt(sum / std::max(1, voiced)) * std::pow(10.0, -snr_db / 20);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, sigma);
+  std::vector<float> out = clean;
+  for (float& v : out) v = static_cast<float>(v + noise(random));
+  return out;
+}
+
+struct Timed {
+  SpeechTrack track;
+  double seconds = 0;  // wall time of SynthesizeSpeech
+};
+
+Timed HeardTrack(const std::string& wav, const std::string& language) {
+  SpeechLine line;
+  line.audio_file = wav;
+  line.language = language;
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed timed{SynthesizeSpeech({line}), 0};
+  timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return timed;
+}
+
+int Run(const std::string& language, double snr_db) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "omokage-bench-lipsync";
+  std::filesystem::create_directories(dir);
+  const int rate = EspeakSampleRate();
+  std::printf("language %s, white noise at %g dB SNR\n", language.c_str(), snr_db);
+  std::printf("%-8s %5s %7s %12s %10s %10s  %s\n", "voice", "wpm", "audio", "correlation",
+              "bilabials", "s/minute", "timing");
+  double sum_r = 0, audio_seconds = 0, decode_seconds = 0;
+  Closure all;
+  int takes = 0;
+  unsigned seed = 1;
+  for (const Voice& voice : kVoices) {
+    std::string text;
+    for (const char* t : kTexts) text += std::string(t) + " ";
+    const EspeakUtterance spoken = EspeakSpeak(text, voice.name, voice.rate, {});
+    const std::vector<float> clean = Padded(spoken.samples, rate);
+    const std::string wav = (dir / "take.wav").string();
+    WriteWavMono(wav, WithNoise(clean, rate, snr_db, seed++), rate);
+    const Timed heard = HeardTrack(wav, language);
+    const double r = BestCorrelation(heard.track, LoudnessEnvelope(clean, rate));
+    const Closure c = Bilabials(heard.track, spoken, kPadSeconds);
+    const double seconds = double(clean.size()) / rate;
+    std::printf("%-8s %5d %6.1fs %12.3f %5d/%-4d %10.2f  %s\n", voice.name, voice.rate, seconds,
+                r, c.closed, c.stops, heard.seconds / seconds * 60,
+                heard.track.notes.at(0).substr(2, 40).c_str());
+    sum_r += r, all.stops += c.stops, all.closed += c.closed, ++takes;
+    all.closed_strict += c.closed_strict;
+    audio_seconds += seconds, decode_seconds += heard.seconds;
+  }
+  std::printf(
+      "mean correlation %.3f; bilabials closed %d/%d (%.0f%%; from the release on alone "
+      "%.0f%%); %.2f s per minute\n",
+      sum_r / takes, all.closed, all.stops, 100.0 * all.closed / all.stops,
+      100.0 * all.closed_strict / all.stops, decode_seconds / audio_seconds * 60);
+  const std::filesystem::path real = "/usr/share/pocketsphinx/test/data/librivox";
+  if (!std::filesystem::is_directory(real)) return 0;
+  std::printf("real recordings (%s)\n", real.c_str());
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(real)) {
+    if (entry.path().extension() == ".wav") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  double real_r = 0;
+  for (const auto& file : files) {
+    const Timed heard = HeardTrack(file.string(), language);
+    const std::vector<float> samples = heard.track.sound.Dense();
+    const double r =
+        BestCorrelation(heard.track, LoudnessEnvelope(samples, heard.track.sound.sample_rate));
+    const double seconds = double(samples.size()) / heard.track.sound.sample_rate;
+    std::printf("  %-48s %5.1fs correlation %.3f, %.2f s/minute\n", file.filename().c_str(),
+                seconds, r, heard.seconds / seconds * 60);
+    real_r += r;
+  }
+  std::printf("mean correlation on real recordings %.3f\n", real_r / double(files.size()));
+  return 0;
+}
+
+}  // namespace
+}  // namespace omokage
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  std::string language = "en";
+  double snr_db = 20;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--language") == 0) language = argv[i + 1];
+    if (std::strcmp(argv[i], "--snr") == 0) snr_db = std::atof(argv[i + 1]);
+  }
+  return omokage::Run(language, snr_db);
+}
