@@ -101,8 +101,8 @@ std::vector<Span> SilentSpans(const std::vector<float>& samples, int rate, doubl
   for (size_t i = 0; i <= envelope.size(); ++i) {
     if (i < envelope.size() && envelope[i] < threshold) continue;
     if (double(i - first) * kFrameSeconds >= min_seconds - 1e-9) {
-      spans.push_back({double(first) * kFrameSeconds,
-                       std::min(seconds, double(i) * kFrameSeconds)});
+      spans.push_back(
+          {double(first) * kFrameSeconds, std::min(seconds, double(i) * kFrameSeconds)});
     }
     first = i + 1;
   }

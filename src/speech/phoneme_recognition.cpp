@@ -35,13 +35,12 @@ std::string PhoneModelFile() { return PocketSphinxModelDir() + "/en-us-phone.lm.
 // the same sounds (ph_english): docs/mouth-cues.md, "Recognised phones".
 const std::unordered_map<std::string, std::string>& ArpabetTable() {
   static const auto* table = new std::unordered_map<std::string, std::string>{
-      {"AA", "A:"}, {"AE", "a"},  {"AH", "V"},  {"AO", "O:"}, {"AW", "aU"}, {"AY", "aI"},
-      {"B", "b"},   {"CH", "tS"}, {"D", "d"},   {"DH", "D"},  {"EH", "E"},  {"ER", "3:"},
-      {"EY", "eI"}, {"F", "f"},   {"G", "g"},   {"HH", "h"},  {"IH", "I"},  {"IY", "i:"},
-      {"JH", "dZ"}, {"K", "k"},   {"L", "l"},   {"M", "m"},   {"N", "n"},   {"NG", "N"},
-      {"OW", "oU"}, {"OY", "OI"}, {"P", "p"},   {"R", "r"},   {"S", "s"},   {"SH", "S"},
-      {"T", "t"},   {"TH", "T"},  {"UH", "U"},  {"UW", "u:"}, {"V", "v"},   {"W", "w"},
-      {"Y", "j"},   {"Z", "z"},   {"ZH", "Z"},
+      {"AA", "A:"}, {"AE", "a"}, {"AH", "V"}, {"AO", "O:"}, {"AW", "aU"}, {"AY", "aI"}, {"B", "b"},
+      {"CH", "tS"}, {"D", "d"},  {"DH", "D"}, {"EH", "E"},  {"ER", "3:"}, {"EY", "eI"}, {"F", "f"},
+      {"G", "g"},   {"HH", "h"}, {"IH", "I"}, {"IY", "i:"}, {"JH", "dZ"}, {"K", "k"},   {"L", "l"},
+      {"M", "m"},   {"N", "n"},  {"NG", "N"}, {"OW", "oU"}, {"OY", "OI"}, {"P", "p"},   {"R", "r"},
+      {"S", "s"},   {"SH", "S"}, {"T", "t"},  {"TH", "T"},  {"UH", "U"},  {"UW", "u:"}, {"V", "v"},
+      {"W", "w"},   {"Y", "j"},  {"Z", "z"},  {"ZH", "Z"},
   };
   return *table;
 }
@@ -62,9 +61,10 @@ Decoder MakeDecoder() {
   err_set_logfp(nullptr);
   const std::string hmm = AcousticModelDir();
   const std::string lm = PhoneModelFile();
-  std::unique_ptr<cmd_ln_t, ConfigDeleter> config(cmd_ln_init(
-      nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-allphone", lm.c_str(), "-allphone_ci", "yes", "-backtrace",
-      "no", "-beam", "1e-20", "-pbeam", "1e-20", "-lw", "2.0", "-logfn", "/dev/null", nullptr));
+  std::unique_ptr<cmd_ln_t, ConfigDeleter> config(
+      cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-allphone", lm.c_str(),
+                  "-allphone_ci", "yes", "-remove_silence", "no", "-backtrace", "no", "-beam",
+                  "1e-20", "-pbeam", "1e-20", "-lw", "2.0", "-logfn", "/dev/null", nullptr));
   if (!config) throw std::runtime_error("PocketSphinx refused its settings");
   Decoder decoder(ps_init(config.get()));  // holds its own reference to the config
   if (!decoder) {
@@ -75,18 +75,25 @@ Decoder MakeDecoder() {
   return decoder;
 }
 
+// 16-bit samples for the decoder, with a dither of +-2 LSB (a fixed sequence, so the same
+// recording is always heard alike): digital silence (exact zeros) has no log energy, and
+// the decoder's cepstral mean, learnt from it, would hear the speech after it as silence.
 std::vector<int16_t> Pcm16(const std::vector<float>& samples, size_t first, size_t end) {
   std::vector<int16_t> pcm(end - first);
+  uint32_t noise = 12345;
   for (size_t i = first; i < end; ++i) {
+    noise = noise * 1664525u + 1013904223u;  // Numerical Recipes' LCG
+    const int dither = static_cast<int>(noise >> 30) - 2 + static_cast<int>((noise >> 29) & 1);
     const float v = std::clamp(samples[i], -1.0f, 1.0f);
-    pcm[i - first] = static_cast<int16_t>(std::lround(v * 32767.0f));
+    const long value = std::lround(v * 32767.0f) + dither;
+    pcm[i - first] = static_cast<int16_t>(std::clamp(value, -32768L, 32767L));
   }
   return pcm;
 }
 
 // The phones of samples [first, end) in seconds from sample 0.
-void DecodePiece(ps_decoder_t* decoder, const std::vector<float>& samples, size_t first,
-                 size_t end, std::vector<PhonemeEvent>* events) {
+void DecodePiece(ps_decoder_t* decoder, const std::vector<float>& samples, size_t first, size_t end,
+                 std::vector<PhonemeEvent>* events) {
   const std::vector<int16_t> pcm = Pcm16(samples, first, end);
   if (ps_start_utt(decoder) < 0) throw std::runtime_error("PocketSphinx could not start");
   ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE);
@@ -232,14 +239,13 @@ HeardTiming TimingFromAudio(const std::vector<float>& samples, const std::string
   }
   if (!IsEnglishLanguage(language) || !HavePocketSphinxModel()) {
     heard.phonemes = MouthOpeningEvents(samples, kRecognitionRate);
-    heard.note =
-        IsEnglishLanguage(language)
-            ? "mouth opening from loudness (no phonemes: PocketSphinx's en-us model is "
-              "not in " +
-                  PocketSphinxModelDir() + "; install pocketsphinx-en-us)"
-            : "mouth opening from loudness (no phonemes: PocketSphinx hears English "
-              "only, and this line's language is " +
-                  language + ")";
+    heard.note = IsEnglishLanguage(language)
+                     ? "mouth opening from loudness (no phonemes: PocketSphinx's en-us model is "
+                       "not in " +
+                           PocketSphinxModelDir() + "; install pocketsphinx-en-us)"
+                     : "mouth opening from loudness (no phonemes: PocketSphinx hears English "
+                       "only, and this line's language is " +
+                           language + ")";
     return heard;
   }
   heard.phonemes = GatedBySilence(RecognisePhonemes(samples), samples);

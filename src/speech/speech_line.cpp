@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 
@@ -103,8 +104,8 @@ void ReadRecordingAlone(const YAML::Node& entry, const YamlReader& yaml, SpeechL
   }
   if (info.Duration() < kMinRecognisedSeconds) {
     std::ostringstream os;
-    os << "the recording " << line.audio_file << " lasts " << info.Duration()
-       << " s, too short to hear phonemes in (at least " << kMinRecognisedSeconds
+    os << std::setprecision(2) << "the recording " << line.audio_file << " lasts "
+       << info.Duration() << " s, too short to hear phonemes in (at least " << kMinRecognisedSeconds
        << " s); give a longer take, or timing: FILE";
     throw InputError(yaml.Loc(entry["audio"]), os.str());
   }

@@ -102,15 +102,20 @@ TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {
   EXPECT_NE(e.detail().find("nowhere.wav: no such file"), std::string::npos) << e.what();
 }
 
-TEST_F(SpeechLineTest, RecordedLinesResolvePathsAndNeedTiming) {
+TEST_F(SpeechLineTest, RecordedLinesResolvePathsWithOrWithoutTiming) {
   WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
   Write("a.txt", "0 rest\n0.1 m\n0.2 a\n");
   const auto lines = Parse("speech:\n  - {time: 1, audio: a.wav, timing: a.txt}\n");
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(std::filesystem::path(lines[0].audio_file), dir_ / "a.wav");
   EXPECT_EQ(std::filesystem::path(lines[0].timing_file), dir_ / "a.txt");
-  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav}\n").detail().find("timing"),
-            std::string::npos);
+  // Without timing: heard in the recording (phoneme_recognition.h), in its language.
+  const auto alone = Parse("speech:\n  - {time: 1, audio: a.wav, language: fr}\n");
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(alone[0].audio_file), dir_ / "a.wav");
+  EXPECT_TRUE(alone[0].timing_file.empty());
+  EXPECT_EQ(alone[0].language, "fr");
+  EXPECT_EQ(Parse("speech:\n  - {time: 1, audio: a.wav}\n")[0].language, "en");
 }
 
 // The track resamples every recording to one rate (speech_track.h), so rates may differ.

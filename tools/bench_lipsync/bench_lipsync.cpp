@@ -38,8 +38,8 @@ struct Voice {
   const char* name;
   int rate;
 };
-const Voice kVoices[] = {{"en-us", 175}, {"en", 140}, {"en+f3", 175},
-                         {"en+m3", 220}, {"en-us+f2", 260}};
+const Voice kVoices[] = {
+    {"en-us", 175}, {"en", 140}, {"en+f3", 175}, {"en+m3", 220}, {"en-us+f2", 260}};
 
 double Weight(const MouthShape& m, const char* viseme) {
   for (const auto& [name, w] : m.visemes) {
@@ -173,8 +173,8 @@ int Run(const std::string& language, double snr_db) {
     const double r = BestCorrelation(heard.track, LoudnessEnvelope(clean, rate));
     const Closure c = Bilabials(heard.track, spoken, kPadSeconds);
     const double seconds = double(clean.size()) / rate;
-    std::printf("%-8s %5d %6.1fs %12.3f %5d/%-4d %10.2f  %s\n", voice.name, voice.rate, seconds,
-                r, c.closed, c.stops, heard.seconds / seconds * 60,
+    std::printf("%-8s %5d %6.1fs %12.3f %5d/%-4d %10.2f  %s\n", voice.name, voice.rate, seconds, r,
+                c.closed, c.stops, heard.seconds / seconds * 60,
                 heard.track.notes.at(0).substr(2, 40).c_str());
     sum_r += r, all.stops += c.stops, all.closed += c.closed, ++takes;
     all.closed_strict += c.closed_strict;

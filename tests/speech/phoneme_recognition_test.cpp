@@ -1,0 +1,151 @@
+// Phonemes heard in recordings (speech/phoneme_recognition.h) and the mouth-opening model
+// (speech/mouth_opening.h), on espeak-ng's voice and on PocketSphinx's real model files.
+#include "speech/phoneme_recognition.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "speech/espeak_voice.h"
+#include "speech/mouth_opening.h"
+#include "speech/visemes.h"
+
+namespace omokage {
+namespace {
+
+// The context-independent phones the model's mdef lists (its binary header names them
+// as null-terminated strings, starting with the filler +NSN+).
+std::vector<std::string> ModelPhones() {
+  std::ifstream in(PocketSphinxModelDir() + "/en-us/mdef", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::string> phones;
+  for (size_t at = bytes.find("+NSN+"); at != std::string::npos && at < bytes.size();) {
+    const size_t end = bytes.find('\0', at);
+    const std::string name = bytes.substr(at, end - at);
+    if (name.empty() || name.find_first_not_of("+ABCDEFGHIJKLMNOPQRSTUVWXYZ") != std::string::npos)
+      break;
+    phones.push_back(name);
+    at = end + 1;
+  }
+  return phones;
+}
+
+std::vector<float> At16k(const std::vector<float>& in, int rate) {
+  std::vector<float> out(static_cast<size_t>(double(in.size()) * kRecognitionRate / rate));
+  for (size_t i = 0; i < out.size(); ++i) {
+    const double x = double(i) * rate / kRecognitionRate;
+    const auto j = static_cast<size_t>(x);
+    const double f = x - double(j);
+    out[i] = static_cast<float>(in[j] * (1 - f) + (j + 1 < in.size() ? in[j + 1] : in[j]) * f);
+  }
+  return out;
+}
+
+void ExpectTiling(const std::vector<PhonemeEvent>& events, double seconds) {
+  ASSERT_FALSE(events.empty());
+  EXPECT_DOUBLE_EQ(events.front().start, 0);
+  EXPECT_NEAR(events.back().end, seconds, 1e-9);
+  for (size_t i = 0; i < events.size(); ++i) {
+    EXPECT_GT(events[i].end, events[i].start) << i;
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(events[i].start, events[i - 1].end) << i;
+    }
+  }
+}
+
+TEST(PhonemeRecognitionTest, EveryPhoneOfTheModelHasAViseme) {
+  ASSERT_TRUE(HavePocketSphinxModel()) << "install pocketsphinx-en-us (tools/install-deps.sh)";
+  const std::vector<std::string> phones = ModelPhones();
+  ASSERT_GE(phones.size(), 40u);
+  std::set<std::string> visemes;
+  for (const std::string& phone : phones) {
+    const std::string mnemonic = EspeakOfArpabet(phone);
+    const VisemeTarget v = VisemeOf(mnemonic);
+    if (phone == "SIL" || phone[0] == '+') {
+      EXPECT_EQ(v.viseme, "rest") << phone;
+    } else {
+      EXPECT_NE(v.viseme, "rest") << phone << " -> " << mnemonic;
+      visemes.insert(v.viseme);
+    }
+  }
+  EXPECT_EQ(visemes.size(), 7u);  // every mouth shape is reachable
+  for (const char* lips : {"M", "B", "P"}) {
+    EXPECT_EQ(VisemeOf(EspeakOfArpabet(lips)).viseme, "mouth_m");
+  }
+  for (const char* teeth : {"F", "V"})
+    EXPECT_EQ(VisemeOf(EspeakOfArpabet(teeth)).viseme, "mouth_f");
+  EXPECT_EQ(EspeakOfArpabet("XYZ"), "_");
+}
+
+TEST(PhonemeRecognitionTest, EnglishIsTheLanguagesOfEnglishTags) {
+  for (const char* tag : {"en", "EN", "en-us", "en_GB", "en-029"}) {
+    EXPECT_TRUE(IsEnglishLanguage(tag)) << tag;
+  }
+  for (const char* tag : {"e", "fr", "eng", "ena", "de-en", ""})
+    EXPECT_FALSE(IsEnglishLanguage(tag)) << tag;
+}
+
+// Longer than one decoding piece (30 s): the pieces join into one tiling, and both halves
+// hold speech, the lips among it.
+TEST(PhonemeRecognitionTest, ALongTakeIsHeardInPiecesThatTileIt) {
+  const EspeakUtterance spoken = EspeakSpeak(
+      "Maybe the big brown bear will pop up by the pond, my friend. Please bring me a map "
+      "of the old mill by the river bank before noon. We met a man who sells pumpkins, "
+      "apples and plums at the market in the morning.",
+      "en-us", 150, {});
+  std::vector<float> samples;
+  const std::vector<float> once = At16k(spoken.samples, EspeakSampleRate());
+  while (samples.size() < size_t(40 * kRecognitionRate))
+    samples.insert(samples.end(), once.begin(), once.end());
+  const double seconds = double(samples.size()) / kRecognitionRate;
+  const std::vector<PhonemeEvent> events = RecognisePhonemes(samples);
+  ExpectTiling(events, seconds);
+  int lips_first = 0, lips_last = 0;
+  for (const PhonemeEvent& e : events) {
+    if (VisemeOf(e.phoneme).viseme != "mouth_m") continue;
+    (e.start < 30 ? lips_first : lips_last)++;
+  }
+  EXPECT_GT(lips_first, 5);
+  EXPECT_GT(lips_last, 3);
+}
+
+// Loud, quiet and silent stretches: rest in silence, a wider mouth the louder.
+TEST(PhonemeRecognitionTest, MouthOpeningFollowsLoudnessAndRestsInSilence) {
+  std::vector<float> samples;
+  const auto tone = [&](double seconds, double amplitude) {
+    for (int i = 0; i < int(seconds * kRecognitionRate); ++i)
+      samples.push_back(
+          static_cast<float>(amplitude * std::sin(2 * M_PI * 220 * i / kRecognitionRate)));
+  };
+  tone(0.3, 0), tone(0.4, 0.5), tone(0.3, 0), tone(0.4, 0.03), tone(0.3, 0);
+  const std::vector<PhonemeEvent> events = MouthOpeningEvents(samples, kRecognitionRate);
+  ExpectTiling(events, double(samples.size()) / kRecognitionRate);
+  const auto at = [&](double t) {
+    for (const PhonemeEvent& e : events) {
+      if (t >= e.start && t < e.end) return VisemeOf(e.phoneme);
+    }
+    return VisemeTarget{};
+  };
+  EXPECT_EQ(at(0.15).viseme, "rest");
+  EXPECT_EQ(at(0.5).viseme, "mouth_a");
+  EXPECT_EQ(at(0.85).viseme, "rest");
+  EXPECT_EQ(at(1.2).viseme, "mouth_a");
+  EXPECT_GT(at(0.5).strength, at(1.2).strength);
+  EXPECT_EQ(at(1.55).viseme, "rest");
+}
+
+TEST(PhonemeRecognitionTest, SilenceIsOneRestWithANote) {
+  const HeardTiming heard = TimingFromAudio(std::vector<float>(8000, 0.0f), "en");
+  ASSERT_EQ(heard.phonemes.size(), 1u);
+  EXPECT_EQ(heard.phonemes[0].phoneme, "_");
+  EXPECT_DOUBLE_EQ(heard.phonemes[0].end, 0.5);
+  EXPECT_NE(heard.note.find("silent recording"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace omokage
