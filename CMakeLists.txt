@@ -58,9 +58,9 @@ foreach(dir ${POCKETSPHINX_INCLUDE_DIRS})
     list(APPEND pocketsphinx_includes ${dir})
   endif()
 endforeach()
-add_library(omokage_pocketsphinx INTERFACE)
-target_include_directories(omokage_pocketsphinx SYSTEM INTERFACE ${pocketsphinx_includes})
-target_link_libraries(omokage_pocketsphinx INTERFACE ${POCKETSPHINX_LINK_LIBRARIES})
+add_library(pocketsphinx_sphinxbase INTERFACE)
+target_include_directories(pocketsphinx_sphinxbase SYSTEM INTERFACE ${pocketsphinx_includes})
+target_link_libraries(pocketsphinx_sphinxbase INTERFACE ${POCKETSPHINX_LINK_LIBRARIES})
 
 # Source layout = architecture. Each folder of src/ is one stage and one library;
 # a stage may use only the stages listed before it here.

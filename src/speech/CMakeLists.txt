@@ -3,4 +3,4 @@ add_library(omokage_speech STATIC ${sources})
 # libav*: recorded lines in any audio file (audio_file.cpp). PocketSphinx: the phonemes of
 # a recording given without timing (phoneme_recognition.cpp).
 target_link_libraries(omokage_speech PUBLIC omokage_util yaml-cpp PkgConfig::ESPEAK PkgConfig::LIBAV
-  omokage_pocketsphinx)
+  pocketsphinx_sphinxbase)
