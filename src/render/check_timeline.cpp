@@ -1,11 +1,13 @@
 #include "render/check_timeline.h"
 
-#include "util/file_io.h"
+#include <algorithm>
+
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/turned_away.h"
 #include "timeline/sweep.h"
 #include "timeline/timeline.h"
+#include "util/file_io.h"
 
 namespace omokage {
 namespace {
@@ -19,8 +21,13 @@ void CheckBound(const Timeline& timeline, std::shared_ptr<const FaceEngine> engi
   for (const std::string& warning : TurnedAwayFrames(frames, 0, count)) {
     check.warnings.push_back(prefix + warning);
   }
+  // A sweep's variations mostly share their speech: each note is listed once.
   if (const SpeechTrack* speech = frames.speech()) {
-    for (const std::string& note : speech->notes) check.notes.push_back(prefix + note);
+    for (const std::string& note : speech->notes) {
+      if (std::find(check.notes.begin(), check.notes.end(), note) == check.notes.end()) {
+        check.notes.push_back(note);
+      }
+    }
   }
   check.frames += count;
   check.fps = timeline.video.fps;

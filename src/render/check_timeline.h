@@ -13,7 +13,8 @@ struct TimelineCheck {
   int frames = 0;  ///< the video's frames (of a sweep: of all its variations)
   double fps = 0;
   int variations = 0;  ///< of a sweep; 0 for a plain timeline
-  /// One per speech line: where it is and how its timing was obtained (SpeechTrack::notes).
+  /// One per speech line: where it is and how its timing was obtained (SpeechTrack::notes);
+  /// of a sweep, each different note once.
   std::vector<std::string> notes;
 };
 

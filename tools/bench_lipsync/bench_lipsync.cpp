@@ -161,6 +161,7 @@ int Run(const std::string& language, double snr_db) {
   double sum_r = 0, audio_seconds = 0, decode_seconds = 0;
   Closure all;
   int takes = 0;
+  std::vector<float> minute;  // every take, for one long take
   unsigned seed = 1;
   for (const Voice& voice : kVoices) {
     std::string text;
@@ -168,7 +169,9 @@ int Run(const std::string& language, double snr_db) {
     const EspeakUtterance spoken = EspeakSpeak(text, voice.name, voice.rate, {});
     const std::vector<float> clean = Padded(spoken.samples, rate);
     const std::string wav = (dir / "take.wav").string();
-    WriteWavMono(wav, WithNoise(clean, rate, snr_db, seed++), rate);
+    const std::vector<float> noisy = WithNoise(clean, rate, snr_db, seed++);
+    WriteWavMono(wav, noisy, rate);
+    minute.insert(minute.end(), noisy.begin(), noisy.end());
     const Timed heard = HeardTrack(wav, language);
     const double r = BestCorrelation(heard.track, LoudnessEnvelope(clean, rate));
     const Closure c = Bilabials(heard.track, spoken, kPadSeconds);
@@ -185,6 +188,13 @@ int Run(const std::string& language, double snr_db) {
       "%.0f%%); %.2f s per minute\n",
       sum_r / takes, all.closed, all.stops, 100.0 * all.closed / all.stops,
       100.0 * all.closed_strict / all.stops, decode_seconds / audio_seconds * 60);
+  while (minute.size() < size_t(60 * rate))
+    minute.insert(minute.end(), minute.begin(), minute.end());
+  minute.resize(size_t(60 * rate));
+  const std::string minute_wav = (dir / "minute.wav").string();
+  WriteWavMono(minute_wav, minute, rate);
+  std::printf("one take of 60 s (the takes above in a row): %.2f s\n",
+              HeardTrack(minute_wav, language).seconds);
   const std::filesystem::path real = "/usr/share/pocketsphinx/test/data/librivox";
   if (!std::filesystem::is_directory(real)) return 0;
   std::printf("real recordings (%s)\n", real.c_str());
