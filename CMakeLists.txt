@@ -48,7 +48,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale libswresample)
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
-# PocketSphinx: phonemes heard in recordings given without timing (docs/method.md, "Lip sync").
+# PocketSphinx: phonemes heard in recordings given without timing (docs/method.md, "Lip sync
+# from a recording").
 # Debian's sphinxbase.pc names /usr/include/sphinxbase, which the multiarch package does not
 # have: only the include folders that exist are kept.
 pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)

@@ -1,6 +1,6 @@
-// The mouth-opening model (docs/method.md, "Lip sync"): the mouth opens as far as the
-// voice is loud, and closes in silence. It knows no phonemes, so it serves any language
-// and any recording, for lines PocketSphinx cannot hear (phoneme_recognition.h).
+// The mouth-opening model (docs/method.md, "Lip sync from a recording"): the mouth opens as far as
+// the voice is loud, and closes in silence. It knows no phonemes, so it serves any language and any
+// recording, for lines PocketSphinx cannot hear (phoneme_recognition.h).
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
 // PocketSphinx in allphone mode: the phone language model of the en-us model scores
 // sequences of phones, with no words or dictionary, so any English speech is heard as
-// phones with their 10 ms frames (docs/method.md, "Lip sync").
+// phones with their 10 ms frames (docs/method.md, "Lip sync from a recording").
 //
 // Long recordings are decoded in pieces of about 30 s, cut at the quietest frame near
 // each 30 s mark, so the decoder's memory stays that of 30 s whatever the length.

@@ -1,6 +1,6 @@
 // Timing heard in a recording that comes with neither text nor a timing file
-// (docs/contract.md, "Speech"; docs/method.md, "Lip sync"): English phonemes recognised
-// by PocketSphinx in allphone mode, or, for other languages and without the model, the
+// (docs/contract.md, "Speech"; docs/method.md, "Lip sync from a recording"): English phonemes
+// recognised by PocketSphinx in allphone mode, or, for other languages and without the model, the
 // mouth opening that follows the loudness (mouth_opening.h).
 #pragma once
 
