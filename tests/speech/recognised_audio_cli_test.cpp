@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "lag_correlation.h"
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/wav_file.h"
 #include "speech_test_util.h"
@@ -267,6 +269,49 @@ TEST_F(RecognisedAudioCliTest, WithoutTheModelEnglishFallsBackToLoudnessAndSaysS
                            missing + "; install pocketsphinx-en-us)"),
             std::string::npos)
       << check.out;
+}
+
+// check prints one note per line, in time order, whatever the line's kind.
+TEST_F(RecognisedAudioCliTest, CheckSaysHowEveryLineIsTimed) {
+  const Take& take = EnglishTake();
+  WriteWavMono((dir_ / "take.wav").string(), take.samples, take.rate);
+  Write("take.txt", "0 rest\n0.5 mouth_a\n");
+  const std::string timeline =
+      Write("t.yaml", Head() +
+                          "speech:\n"
+                          "  - {time: 12, text: \"Bye.\"}\n"
+                          "  - {time: 0.5, audio: take.wav}\n"
+                          "  - {time: 6, audio: take.wav, timing: take.txt}\n");
+  const CommandResult check = Omokage("check " + timeline);
+  ASSERT_EQ(check.status, 0) << check.out;
+  const size_t recognised = check.out.find(
+      "\n  speech " + timeline + ":8:5: phonemes recognised from the audio by PocketSphinx");
+  const size_t from_file = check.out.find("\n  speech " + timeline + ":9:5: timing from the file " +
+                                          (dir_ / "take.txt").string() + "\n");
+  const size_t spoken = check.out.find("\n  speech " + timeline +
+                                       ":7:5: spoken by espeak-ng (voice en), its own phoneme "
+                                       "timing\n");
+  EXPECT_NE(recognised, std::string::npos) << check.out;
+  EXPECT_NE(from_file, std::string::npos) << check.out;
+  EXPECT_NE(spoken, std::string::npos) << check.out;
+  EXPECT_LT(recognised, from_file);
+  EXPECT_LT(from_file, spoken);
+}
+
+// Debian's real recordings (pocketsphinx-testdata): read speech, not espeak-ng's.
+TEST_F(RecognisedAudioCliTest, ARealRecordingsMouthFollowsItsLoudness) {
+  const std::string real =
+      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  if (!std::filesystem::exists(real)) GTEST_SKIP() << "install pocketsphinx-testdata";
+  const std::string timeline =
+      Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: " + real + "}\n");
+  Take take;
+  take.rate = 16000;
+  take.samples = ReadAudioMono(real, take.rate);
+  const std::vector<Frame> frames = RenderedFrames(timeline, dir_);
+  const double r = OpeningCorrelation(frames, take);
+  std::printf("real recording: opening/loudness correlation %.3f\n", r);
+  EXPECT_GT(r, 0.4);
 }
 
 // A silent take is allowed (a pause recorded on purpose): the mouth rests, and check says
