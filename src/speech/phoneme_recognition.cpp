@@ -58,7 +58,9 @@ using Decoder = std::unique_ptr<ps_decoder_t, DecoderDeleter>;
 // Settings of CMU's phoneme recognition guide: wide beams, and the phone model weighed
 // as a word model would be. Context-independent phones (-allphone_ci) decode about 150
 // times faster than triphones here (docs/performance.md, "Lip sync from a recording") and
-// place the same phones. The log goes nowhere: a run prints one line per problem.
+// place much the same phones. PocketSphinx's own silence removal is off: it drops frames,
+// which shifts the times of every phone after them. The log goes nowhere: a run prints
+// one line per problem.
 Decoder MakeDecoder() {
   err_set_logfp(nullptr);
   const std::string hmm = AcousticModelDir();
