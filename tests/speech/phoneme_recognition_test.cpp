@@ -114,6 +114,26 @@ TEST(PhonemeRecognitionTest, ALongTakeIsHeardInPiecesThatTileIt) {
   EXPECT_GT(lips_last, 3);
 }
 
+// A render is the same every time (docs/contract.md): so is what is heard, dither and all.
+TEST(PhonemeRecognitionTest, TheSameTakeIsHeardAlikeEveryTime) {
+  const EspeakUtterance spoken = EspeakSpeak("Bob bought a pumpkin.", "en-us", {}, {});
+  std::vector<float> samples(4000, 0.0f);  // digital silence first, which the dither covers
+  const std::vector<float> voice = At16k(spoken.samples, EspeakSampleRate());
+  samples.insert(samples.end(), voice.begin(), voice.end());
+  const HeardTiming first = TimingFromAudio(samples, "en-us");
+  const HeardTiming second = TimingFromAudio(samples, "en-us");
+  ASSERT_GT(first.phonemes.size(), 5u);
+  ASSERT_EQ(first.phonemes.size(), second.phonemes.size());
+  for (size_t i = 0; i < first.phonemes.size(); ++i) {
+    EXPECT_EQ(first.phonemes[i].phoneme, second.phonemes[i].phoneme) << i;
+    EXPECT_EQ(first.phonemes[i].start, second.phonemes[i].start) << i;
+    EXPECT_EQ(first.phonemes[i].end, second.phonemes[i].end) << i;
+  }
+  EXPECT_EQ(first.phonemes.front().phoneme, "_");  // the leading silence rests
+  EXPECT_GE(first.phonemes.front().end, 0.2);
+  EXPECT_NE(first.note.find("phonemes recognised"), std::string::npos);
+}
+
 // Loud, quiet and silent stretches: rest in silence, a wider mouth the louder.
 TEST(PhonemeRecognitionTest, MouthOpeningFollowsLoudnessAndRestsInSilence) {
   std::vector<float> samples;
