@@ -33,6 +33,9 @@ constexpr const char* kUsage =
     "  ok: timeline t.yaml, 90 frames at 30 fps (3 s)\n"
     "a sweep's (a timeline with a `sweep:` section) its variations, every one checked:\n"
     "  ok: sweep s.yaml, 100 variations, 9000 frames in all at 30 fps\n"
+    "then one line per speech line saying how its mouth is timed (spoken by espeak-ng, from\n"
+    "its timing file, phonemes recognised in its recording, or the loudness of it):\n"
+    "  speech t.yaml:7:5: phonemes recognised from the audio by PocketSphinx (en-us ...\n"
     "\n"
     "For an actor, the 'ok' line is followed by one line per photo: its file, expression\n"
     "and the direction it was taken from, as the photos' points show it:\n"
@@ -108,6 +111,8 @@ void CheckFile(const std::string& given) {
       std::printf("ok: timeline %s, %d frames at %g fps (%g s)\n", path.c_str(), check.frames,
                   check.fps, check.frames / check.fps);
     }
+    // How each speech line's mouth is timed (docs/contract.md, "Speech").
+    for (const std::string& note : check.notes) std::printf("  speech %s\n", note.c_str());
     return;
   }
   const Actor actor = LoadActor(path);
