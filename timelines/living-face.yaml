@@ -1,9 +1,10 @@
 # A living face on the built-in synthetic actor: the six basic expressions one after
-# another, then a spoken line. Between the keyframes the head still sways and breathes
-# (idle motion), the eyes blink on their own (blink: auto, seeded), and at 13 s the
-# keyframes close the lids slowly on purpose.
+# another, then a spoken line while the head turns and the eyes keep looking into the
+# lens, a glance aside, and a slow blink the keyframes set at 13 s. Between the
+# keyframes the head still sways and breathes (idle motion), and the eyes blink on their
+# own (blink: auto, seeded).
 #   omokage render timelines/living-face.yaml -o living-face.mp4
-#   omokage still timelines/living-face.yaml --times 1.5,3,4.5,6,7.5,9,11.4,13 -o strip.png
+#   omokage still timelines/living-face.yaml --times 1.5,3,4.5,6,7.5,9,11.4,12.2,12.6,13 -o strip.png
 format: omokage-timeline/1
 actor: builtin:synthetic
 video: {width: 480, height: 480, fps: 30, crf: 20, preset: medium}
@@ -20,10 +21,12 @@ keyframes:
   - {time: 6.0, yaw: 20, pitch: -2, expression: {afraid: 1}}       # fear
   - {time: 7.5, yaw: 4, pitch: 6, roll: -4, expression: {angry: 1}}   # anger
   - {time: 9.0, yaw: -14, pitch: 0, roll: 3, expression: {disgusted: 1}}  # disgust
-  - {time: 10.5, yaw: 0, roll: 0, expression: {smiling: 0.5, neutral: 0.5}}
-  - {time: 12.6, blink: 0}
+  - {time: 10.5, yaw: 0, roll: 0, expression: {smiling: 0.5, neutral: 0.5}, gaze: camera}
+  - {time: 11.4, yaw: -16, pitch: 4}  # the eyes stay on the lens while the head turns
+  - {time: 12.2, yaw: 14, pitch: -3, gaze: camera}
+  - {time: 12.6, blink: 0, gaze: [-20, 8]}   # a glance up and aside
   - {time: 13.0, blink: 1}           # a slow, deliberate blink the keyframes set
-  - {time: 13.6, blink: 0, expression: {smiling: 0.5, neutral: 0.5}}
+  - {time: 13.6, blink: 0, yaw: 0, pitch: 0, gaze: camera}
   - {time: 14.0, yaw: 0}
 speech:
   - time: 10.6

@@ -101,20 +101,37 @@ cv::Mat Thumbnail(const cv::Mat& image, int side, const std::string& label) {
   return thumb;
 }
 
+// Where each photo goes on the contact sheet: each expression's photos down two rows,
+// in columns of their own (neutral and the eyes_* expressions have more than two).
+std::vector<cv::Point> SheetCells(const Actor& actor, int* columns) {
+  std::vector<cv::Point> cells;
+  std::vector<int> seen(actor.expressions.size(), 0), first(actor.expressions.size(), -1);
+  *columns = 0;
+  for (const ActorView& v : actor.views) {
+    const int nth = seen[v.expression]++;
+    if (nth % 2 == 0 && nth > 0) ++*columns;  // a further column for this expression
+    if (first[v.expression] < 0) first[v.expression] = (*columns)++;
+    cells.emplace_back(first[v.expression] + nth / 2, nth % 2);
+    *columns = std::max(*columns, first[v.expression] + nth / 2 + 1);
+  }
+  return cells;
+}
+
 // Hidden: the README's contact sheet. Top rows: the photos of the built-in actor (each
-// expression from its two directions, neutral from four); bottom row: true views at the
-// paper's Fig. 3 grid corners and a few mixes.
+// expression from its two directions; neutral also tipped forward and back, the turned
+// eyes also from the front); bottom row: true views at the paper's Fig. 3 grid corners
+// and a few mixes.
 int RunSheet(const std::string& path) {
   CheckPngPath("--sheet", path);
   constexpr int kThumb = 112;
   const Actor& actor = BuiltinSyntheticActor();
-  const int columns = static_cast<int>(actor.views.size() + 1) / 2;
+  int columns = 0;
+  const std::vector<cv::Point> cells = SheetCells(actor, &columns);
   cv::Mat sheet(3 * kThumb, columns * kThumb, CV_8UC3, cv::Scalar(235, 235, 235));
   for (size_t i = 0; i < actor.views.size(); ++i) {
     const ActorView& v = actor.views[i];
-    const int col = static_cast<int>(i / 2), row = static_cast<int>(i % 2);
     Thumbnail(v.image, kThumb, actor.expressions[v.expression])
-        .copyTo(sheet(cv::Rect(col * kThumb, row * kThumb, kThumb, kThumb)));
+        .copyTo(sheet(cv::Rect(cells[i].x * kThumb, cells[i].y * kThumb, kThumb, kThumb)));
   }
   const struct {
     Pose pose;
@@ -132,7 +149,10 @@ int RunSheet(const std::string& path) {
                  {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"},
                  {{0, 0, 0}, {{"sad", 1}}, "sad"},
                  {{10, 5, 0}, {{"afraid", 1}}, "afraid"},
-                 {{-10, 0, 0}, {{"disgusted", 1}}, "disgusted"}};
+                 {{-10, 0, 0}, {{"disgusted", 1}}, "disgusted"},
+                 {{20, 0, 0}, {{"eyes_left", 1}, {"eyes_down", 0.5}, {"neutral", -0.5}},
+                  "gaze -15,-7.5"},
+                 {{-20, 5, 0}, {{"eyes_right", 1.33}, {"neutral", -0.33}}, "gaze 20,0"}};
   int col = 0;
   for (const auto& t : kTruths) {
     if (col >= columns) break;
