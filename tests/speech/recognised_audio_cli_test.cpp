@@ -26,25 +26,6 @@ namespace {
 
 using RecognisedAudioCliTest = SpeechTest;
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-// Runs `env` omokage `args`, capturing stdout and stderr.
-CommandResult Omokage(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " " + std::string(OMOKAGE_BINARY) + " " + args + " 2>&1";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
 constexpr int kFps = 50;
 constexpr double kLineTime = 0.5;
 constexpr double kPad = 0.4;  // silence in the recording before and after the voice
@@ -189,8 +170,8 @@ Bilabials ClosedBilabials(const std::vector<Frame>& frames, const Take& take) {
 std::vector<Frame> RenderedFrames(const std::string& timeline, const std::filesystem::path& dir) {
   const std::string out = (dir / "out.mp4").string(), data = (dir / "frames.csv").string();
   const CommandResult run =
-      Omokage("render " + timeline + " -o " + out + " --data " + data + " --quiet");
-  EXPECT_EQ(run.status, 0) << run.out;
+      Omokage("render " + timeline + " -o " + out + " --data " + data + " --quiet", true);
+  EXPECT_EQ(run.status, 0) << run.err;
   return ReadFrames(data);
 }
 
@@ -199,12 +180,12 @@ TEST_F(RecognisedAudioCliTest, AnEnglishRecordingAloneDrivesTheMouthByItsPhoneme
   WriteWavMono((dir_ / "take.wav").string(), take.samples, take.rate);
   const std::string timeline =
       Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: take.wav}\n");
-  const CommandResult check = Omokage("check " + timeline);
-  ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_NE(check.out.find("speech " + timeline +
+  const CommandResult check = Omokage("check " + timeline, true);
+  ASSERT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.err.find("speech " + timeline +
                            ":7:5: phonemes recognised from the audio by PocketSphinx"),
             std::string::npos)
-      << check.out;
+      << check.err;
 
   const std::vector<Frame> frames = RenderedFrames(timeline, dir_);
   ASSERT_GT(frames.size(), 100u);
@@ -235,12 +216,12 @@ TEST_F(RecognisedAudioCliTest, ANonEnglishLineFollowsTheLoudnessWithANote) {
   WriteWavMono((dir_ / "take.wav").string(), take.samples, take.rate);
   const std::string timeline =
       Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: take.wav, language: fr}\n");
-  const CommandResult check = Omokage("check " + timeline);
-  ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_NE(check.out.find(":7:5: mouth opening from loudness (no phonemes: PocketSphinx hears "
+  const CommandResult check = Omokage("check " + timeline, true);
+  ASSERT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.err.find(":7:5: mouth opening from loudness (no phonemes: PocketSphinx hears "
                            "English only, and this line's language is fr)"),
             std::string::npos)
-      << check.out;
+      << check.err;
 
   const std::vector<Frame> frames = RenderedFrames(timeline, dir_);
   const double r = OpeningCorrelation(frames, take);
@@ -262,13 +243,14 @@ TEST_F(RecognisedAudioCliTest, WithoutTheModelEnglishFallsBackToLoudnessAndSaysS
   const std::string timeline =
       Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: take.wav}\n");
   const std::string missing = (dir_ / "no-model").string();
-  const CommandResult check = Omokage("check " + timeline, "OMOKAGE_POCKETSPHINX_MODEL=" + missing);
-  ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_NE(check.out.find("mouth opening from loudness (no phonemes: PocketSphinx's en-us "
+  const CommandResult check =
+      Omokage("check " + timeline, true, "OMOKAGE_POCKETSPHINX_MODEL=" + missing);
+  ASSERT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.err.find("mouth opening from loudness (no phonemes: PocketSphinx's en-us "
                            "model is not in " +
                            missing + "; install pocketsphinx-en-us)"),
             std::string::npos)
-      << check.out;
+      << check.err;
 }
 
 // check prints one note per line, in time order, whatever the line's kind.
@@ -282,18 +264,18 @@ TEST_F(RecognisedAudioCliTest, CheckSaysHowEveryLineIsTimed) {
                           "  - {time: 12, text: \"Bye.\"}\n"
                           "  - {time: 0.5, audio: take.wav}\n"
                           "  - {time: 6, audio: take.wav, timing: take.txt}\n");
-  const CommandResult check = Omokage("check " + timeline);
-  ASSERT_EQ(check.status, 0) << check.out;
-  const size_t recognised = check.out.find(
+  const CommandResult check = Omokage("check " + timeline, true);
+  ASSERT_EQ(check.status, 0) << check.err;
+  const size_t recognised = check.err.find(
       "\n  speech " + timeline + ":8:5: phonemes recognised from the audio by PocketSphinx");
-  const size_t from_file = check.out.find("\n  speech " + timeline + ":9:5: timing from the file " +
+  const size_t from_file = check.err.find("\n  speech " + timeline + ":9:5: timing from the file " +
                                           (dir_ / "take.txt").string() + "\n");
-  const size_t spoken = check.out.find("\n  speech " + timeline +
+  const size_t spoken = check.err.find("\n  speech " + timeline +
                                        ":7:5: spoken by espeak-ng (voice en), its own phoneme "
                                        "timing\n");
-  EXPECT_NE(recognised, std::string::npos) << check.out;
-  EXPECT_NE(from_file, std::string::npos) << check.out;
-  EXPECT_NE(spoken, std::string::npos) << check.out;
+  EXPECT_NE(recognised, std::string::npos) << check.err;
+  EXPECT_NE(from_file, std::string::npos) << check.err;
+  EXPECT_NE(spoken, std::string::npos) << check.err;
   EXPECT_LT(recognised, from_file);
   EXPECT_LT(from_file, spoken);
 }
@@ -320,12 +302,12 @@ TEST_F(RecognisedAudioCliTest, ASilentRecordingRestsWithANote) {
   WriteWavMono((dir_ / "quiet.wav").string(), std::vector<float>(16000, 0.0f), 16000);
   const std::string timeline =
       Write("t.yaml", Head() + "speech:\n  - {time: 0.2, audio: quiet.wav}\n");
-  const CommandResult check = Omokage("check " + timeline);
-  ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_NE(check.out.find(":7:5: silent recording (nothing above -80 dB): the mouth stays at "
+  const CommandResult check = Omokage("check " + timeline, true);
+  ASSERT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.err.find(":7:5: silent recording (nothing above -80 dB): the mouth stays at "
                            "rest"),
             std::string::npos)
-      << check.out;
+      << check.err;
   for (const Frame& f : RenderedFrames(timeline, dir_)) {
     EXPECT_EQ(f.Mouth(), 0) << f.time;
   }
@@ -361,10 +343,10 @@ TEST_F(RecognisedAudioCliTest, BadRecordedLinesWithoutTimingExitTwoNamingTheLine
   for (const Case& c : cases) {
     SCOPED_TRACE(c.line);
     const std::string timeline = Write("t.yaml", Head() + "speech:\n  - " + c.line + "\n");
-    const CommandResult run = Omokage("check " + timeline);
-    EXPECT_EQ(run.status, 2) << run.out;
-    EXPECT_NE(run.out.find(timeline + c.error), std::string::npos) << run.out;
-    EXPECT_EQ(run.out.find('\n'), run.out.size() - 1) << run.out;
+    const CommandResult run = Omokage("check " + timeline, true);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find(timeline + c.error), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
   }
 }
 

@@ -15,25 +15,6 @@ namespace {
 
 using SpeechCliTest = SpeechTest;
 
-struct CommandResult {
-  int status = -1;
-  std::string err;
-};
-
-// Runs omokage with `args`, capturing stderr.
-CommandResult Omokage(const std::string& args) {
-  const std::string command = std::string(OMOKAGE_BINARY) + " " + args + " 2>&1 >/dev/null";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.err.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
 constexpr char kHead[] =
     "format: omokage-timeline/1\n"
     "actor: builtin:synthetic\n"
