@@ -1,5 +1,6 @@
 #include "timeline/idle_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "timeline/seeded_random.h"
@@ -43,7 +44,7 @@ double IdleMotion::SumAt(const Sway& waves, double seconds) {
   return sum;
 }
 
-IdleMotion::IdleMotion(std::uint64_t seed, double amount) {
+IdleMotion::IdleMotion(std::uint64_t seed, double amount) : seed_(seed), amount_(amount) {
   Draws draws(seed);
   const auto wave = [&](double amplitude, double period, double stretch) {
     Wave w;
@@ -64,8 +65,28 @@ IdleMotion::IdleMotion(std::uint64_t seed, double amount) {
   breath_ = wave(kIdleRisePeak, kBreathPeriod, 0.10);
 }
 
+IdleMotion::Saccade IdleMotion::SaccadeOf(std::int64_t k) const {
+  if (k < 0) return {};  // before the video the eyes look where the keyframes say
+  Draws draws(seed_ ^ MixBits(static_cast<std::uint64_t>(k) + 0x5acc4de5ull));
+  Saccade s;
+  s.start = (static_cast<double>(k) + 0.2 + 0.6 * draws.Next()) * kSaccadeSlot;
+  s.yaw = amount_ * kSaccadeYawPeak * (2 * draws.Next() - 1);
+  s.pitch = amount_ * kSaccadePitchPeak * (2 * draws.Next() - 1);
+  return s;
+}
+
 IdleOffset IdleMotion::At(double seconds) const {
-  return {SumAt(yaw_, seconds), SumAt(pitch_, seconds), SumAt(roll_, seconds), breath_.At(seconds)};
+  IdleOffset out{SumAt(yaw_, seconds), SumAt(pitch_, seconds), SumAt(roll_, seconds),
+                 breath_.At(seconds)};
+  // The latest saccade begun by now, and the one before it, which it moves away from.
+  std::int64_t k = static_cast<std::int64_t>(std::floor(seconds / kSaccadeSlot));
+  if (SaccadeOf(k).start > seconds) --k;
+  const Saccade now = SaccadeOf(k), before = SaccadeOf(k - 1);
+  const double t = std::clamp((seconds - now.start) / kSaccadeSeconds, 0.0, 1.0);
+  const double along = k < 0 ? 0 : t * t * (3 - 2 * t);
+  out.gaze_yaw = before.yaw + along * (now.yaw - before.yaw);
+  out.gaze_pitch = before.pitch + along * (now.pitch - before.pitch);
+  return out;
 }
 
 }  // namespace omokage

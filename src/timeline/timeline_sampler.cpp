@@ -158,11 +158,14 @@ double TimelineSampler::BlinkAt(double seconds) const {
   return std::clamp(amount, 0.0, 1.0);  // an overshooting easing cannot open the lids wider
 }
 
-Eigen::Vector2d TimelineSampler::GazeAt(double seconds, const Pose& pose) const {
-  if (gaze_.empty()) return Eigen::Vector2d::Zero();
-  const Eigen::VectorXd v = gaze_.At(seconds);
-  Eigen::Vector2d gaze = v.head<2>();
-  if (v[2] != 0) gaze += v[2] * GazeAtCamera(pose);
+Eigen::Vector2d TimelineSampler::GazeAt(double seconds, const Pose& pose,
+                                        const Eigen::Vector2d& saccade) const {
+  Eigen::Vector2d gaze = saccade;
+  if (!gaze_.empty()) {
+    const Eigen::VectorXd v = gaze_.At(seconds);
+    gaze += v.head<2>();
+    if (v[2] != 0) gaze += v[2] * GazeAtCamera(pose);
+  }
   // The eyes stop where they turn no further (an easing may also overshoot).
   return Eigen::Vector2d(std::clamp(gaze.x(), -kMaxGazeYaw, kMaxGazeYaw),
                          std::clamp(gaze.y(), -kMaxGazePitch, kMaxGazePitch));
@@ -183,8 +186,13 @@ FrameState TimelineSampler::At(double seconds) const {
   s.offset = ValueOr(offset_, seconds, Eigen::VectorXd::Zero(2));
   s.background = ValueOr(background_, seconds, kDefaultBackground);
   s.blink = BlinkAt(seconds);
-  if (idle_) AddIdleMotion(idle_->At(seconds), timeline_.video.height, s);
-  s.gaze = GazeAt(seconds, s.pose);
+  Eigen::Vector2d saccade = Eigen::Vector2d::Zero();
+  if (idle_) {
+    const IdleOffset idle = idle_->At(seconds);
+    AddIdleMotion(idle, timeline_.video.height, s);
+    saccade = Eigen::Vector2d(idle.gaze_yaw, idle.gaze_pitch);
+  }
+  s.gaze = GazeAt(seconds, s.pose, saccade);
   if (!texture_.empty()) {
     s.texture_expression = texture_.front().second;
     for (const auto& [time, texture] : texture_) {

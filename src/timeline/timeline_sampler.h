@@ -65,8 +65,8 @@ class TimelineSampler {
   const Timeline& timeline_;
   std::vector<std::string> expressions_;
   /// The gaze at `seconds` for a head at `pose` (with its idle motion, which the eyes
-  /// make up for while they look into the lens).
-  Eigen::Vector2d GazeAt(double seconds, const Pose& pose) const;
+  /// make up for while they look into the lens), the idle motion's `saccade` added.
+  Eigen::Vector2d GazeAt(double seconds, const Pose& pose, const Eigen::Vector2d& saccade) const;
 
   Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_, blink_;
   Track gaze_;  // (yaw, pitch, c): c of the way toward looking into the lens

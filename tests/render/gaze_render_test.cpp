@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "geometry/pose.h"
+#include "timeline/idle_motion.h"
 #include "render_cli.h"
 
 namespace omokage {
@@ -52,11 +55,13 @@ TEST_F(GazeRender, CameraKeepsTheEyesOnTheLensAndTheIrisesOnTheTruth) {
   ASSERT_EQ(rows.size(), 11u);
   for (size_t k = 1; k < rows.size(); ++k) {
     SCOPED_TRACE("row " + std::to_string(k));
-    // The pose written includes the idle sway, which the eyes make up for too.
+    // The pose written includes the idle sway, which the eyes make up for too; the idle
+    // saccades move them a little about the lens.
     const Pose pose{JsonNumberAt(rows[k], "yaw"), JsonNumberAt(rows[k], "pitch"),
                     JsonNumberAt(rows[k], "roll")};
     const Eigen::Vector2d gaze = GazeOf(rows[k]);
-    EXPECT_LT((gaze - GazeAtCamera(pose)).norm(), 1e-6) << gaze.transpose();
+    EXPECT_LE((gaze - GazeAtCamera(pose)).norm(), std::hypot(kSaccadeYawPeak, kSaccadePitchPeak))
+        << gaze.transpose();
     const Eigen::MatrixX2d drawn = JsonPoints(rows[k]);
     const Eigen::MatrixX2d truth = JsonPoints(rows[k], "true_points");
     ASSERT_EQ(drawn.rows(), truth.rows());

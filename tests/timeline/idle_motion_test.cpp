@@ -182,6 +182,55 @@ TEST(IdleMotionTest, MotionIsSmoothWithoutJumpsAndBreathesAboutEveryFourSeconds)
   }
 }
 
+// The eyes' saccades: quick jumps (kSaccadeSeconds) to points within the stated bounds,
+// about one a slot and never two within 0.4 slots, held still between; scaled by the
+// amount, set by the seed, and added to the timeline's gaze.
+TEST(IdleMotionTest, TheEyesJumpNowAndThenAndHoldStillBetween) {
+  constexpr double kStep = 0.002;  // seconds: several samples inside every jump
+  for (std::uint64_t seed : {0, 9, 2147483647}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const IdleMotion idle(seed, 1);
+    int jumps = 0;
+    double last_jump = -1, closest = 1e9, widest_yaw = 0, widest_pitch = 0;
+    IdleOffset last = idle.At(0);
+    EXPECT_EQ(last.gaze_yaw, 0);  // the first jump comes after the video's first frame
+    for (int i = 1; i * kStep <= 60; ++i) {
+      const IdleOffset now = idle.At(i * kStep);
+      widest_yaw = std::max(widest_yaw, std::abs(now.gaze_yaw));
+      widest_pitch = std::max(widest_pitch, std::abs(now.gaze_pitch));
+      const bool moving = now.gaze_yaw != last.gaze_yaw || now.gaze_pitch != last.gaze_pitch;
+      if (moving && i * kStep - last_jump > kSaccadeSeconds + kStep) {  // a new jump begins
+        if (last_jump >= 0) closest = std::min(closest, i * kStep - last_jump);
+        last_jump = i * kStep;
+        ++jumps;
+      }
+      if (moving) {
+        EXPECT_LE(i * kStep - last_jump, kSaccadeSeconds + kStep);  // quick
+      }
+      last = now;
+    }
+    std::printf("%d saccades a minute, at least %.2f s apart, up to %.2f and %.2f degrees\n",
+                jumps, closest, widest_yaw, widest_pitch);
+    EXPECT_GE(jumps, 30);  // about 60 / 1.6
+    EXPECT_LE(jumps, 38);
+    EXPECT_GE(closest, 0.4 * kSaccadeSlot - kStep);
+    EXPECT_LE(widest_yaw, kSaccadeYawPeak);
+    EXPECT_LE(widest_pitch, kSaccadePitchPeak);
+    EXPECT_GE(widest_yaw, 0.8 * kSaccadeYawPeak);
+  }
+  const IdleMotion one(4, 1), two(4, 2), other(5, 1);
+  EXPECT_NEAR(two.At(20.5).gaze_yaw, 2 * one.At(20.5).gaze_yaw, 1e-12);
+  EXPECT_NE(other.At(20.5).gaze_yaw, one.At(20.5).gaze_yaw);
+  // In a timeline they are added to the keyframes' gaze (and held at its limits).
+  const Timeline looking = Parse("idle: {seed: 4}\nkeyframes:\n  - {time: 0, gaze: [10, -5]}\n");
+  const TimelineSampler sampler(looking, kExpressions);
+  for (double time : {0.0, 3.3, 20.5}) {
+    const IdleOffset idle = sampler.IdleAt(time);
+    EXPECT_NEAR(sampler.At(time).gaze.x(), 10 + idle.gaze_yaw, 1e-12);
+    EXPECT_NEAR(sampler.At(time).gaze.y(), -5 + idle.gaze_pitch, 1e-12);
+  }
+}
+
 TEST(IdleMotionTest, BadIdleValuesAreRefusedWhereTheyAreWritten) {
   const std::string kf = "keyframes:\n  - {time: 0}\n";
   const struct {
