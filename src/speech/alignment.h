@@ -1,0 +1,49 @@
+// A recording and its transcript: the phonemes of the text, as espeak-ng says them,
+// placed on the recording's clock by warping espeak-ng's speech onto it (docs/method.md,
+// "Alignment"; the line form is in docs/contract.md, "Speech").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "speech/espeak_voice.h"
+#include "speech/speech_line.h"
+#include "speech/speech_track.h"
+
+namespace omokage {
+
+/// The largest mean feature distance (over the frames where both speak) accepted as a
+/// match: the same text said by two voices scores about 0.6–0.8, other words above 1.
+inline constexpr double kMaxAlignmentCost = 1.0;
+
+/// A pause in the recording at least this long (seconds) that the text has no pause for
+/// becomes a pause ("_", mouth at rest) of its own.
+inline constexpr double kMinInsertedPause = 0.1;
+
+/// The phonemes of a recording, and how well its speech matched.
+struct AlignedSpeech {
+  std::vector<PhonemeEvent> phonemes;  ///< seconds from the recording's first sample
+  /// Where each of espeak-ng's phonemes starts in the recording (seconds; one per
+  /// phoneme of the reference, in its order, a start inside a pause moved to its end).
+  std::vector<double> starts;
+  double cost = 0;        ///< mean normalised feature distance where both speak
+  double confidence = 0;  ///< 1 - cost / kMaxAlignmentCost, in [0, 1]
+  double speech_ratio = 0;  ///< seconds of speech in the recording per second of espeak-ng's
+};
+
+/// Aligns `reference` (espeak-ng's utterance of the text, at `reference_rate` Hz) to
+/// `recording` (mono, `recording_rate` Hz), named `recording_name` in errors. Throws
+/// InputError without a location when it cannot: the text has nothing to say, the
+/// recording has no speech, its speech lasts less than a third or more than three times
+/// espeak-ng's, or the match costs more than kMaxAlignmentCost.
+AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
+                               const EspeakUtterance& reference, int reference_rate,
+                               const std::string& recording_name);
+
+/// Aligns the text of `line` (spoken by espeak-ng with the line's voice, rate and pitch)
+/// to `recording`, its audio file's samples at `recording_rate` Hz. Errors as
+/// AlignToReference.
+AlignedSpeech AlignTranscript(const std::vector<float>& recording, int recording_rate,
+                              const SpeechLine& line);
+
+}  // namespace omokage

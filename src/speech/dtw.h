@@ -1,0 +1,38 @@
+// Dynamic time warping of two utterances' features, with pauses (docs/method.md,
+// "Alignment").
+#pragma once
+
+#include <vector>
+
+#include "speech/mfcc.h"
+
+namespace omokage {
+
+/// One cell of a warping path: recording frame `rec` is matched to reference frame `ref`.
+struct WarpCell {
+  int rec = 0;
+  int ref = 0;
+  bool pause = false;  ///< a silent recording frame held while the reference speaks
+};
+
+/// The cheapest path from both first frames to both last frames.
+struct WarpPath {
+  std::vector<WarpCell> cells;  ///< in order; every recording and reference frame is in it
+  double speech_cost = 0;       ///< mean feature distance over the cells where both speak
+  int speech_cells = 0;         ///< how many cells that mean is over
+};
+
+/// The slopes the path may take while both speak: between 1/kMaxSlope and kMaxSlope
+/// recording frames per reference frame. Silent frames of either side may be passed at
+/// any speed (pauses).
+inline constexpr int kMaxSlope = 3;
+
+/// Warps `recording` onto `reference`: steps of slope 1/3 to 3 where both speak, and
+/// pauses (a recording frame held on one reference frame, or a reference frame skipped)
+/// where the recording, or the reference, is silent. Solved coarse to fine: the full
+/// problem on frames averaged in twos until they are few, then at each finer level only
+/// within a band around the coarser path, so memory and time grow with the length, not
+/// its square. Returns an empty path when no path fits the slopes.
+WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference);
+
+}  // namespace omokage

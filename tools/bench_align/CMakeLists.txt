@@ -1,0 +1,4 @@
+# bench_align: phoneme-boundary error and speed of aligning a transcript to a recording
+# made by another espeak-ng voice, with white noise (docs/performance.md, "Alignment").
+add_executable(bench_align bench_align.cpp)
+target_link_libraries(bench_align PRIVATE omokage_speech)

@@ -1,0 +1,203 @@
+// Aligns espeak-ng's en voice at 175 words per minute to "recordings" of the same text by
+// other espeak-ng voices and rates, with white noise at 20 dB SNR, and compares each
+// phoneme boundary with the time the recording's own voice reported for it.
+//   bench_align [SNR_DB]
+// Prints, per voice and in all, the median and 90th-percentile boundary error, and the
+// alignment's speed on a minute-long take with pauses between its sentences (one core:
+// espeak-ng, features and warping all run in turn).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "speech/alignment.h"
+#include "speech/espeak_voice.h"
+#include "util/error.h"
+
+namespace {
+
+using omokage::EspeakPhoneme;
+using omokage::EspeakUtterance;
+
+const std::vector<std::string> kSentences = {
+    "The quick brown fox jumps over the lazy dog.",
+    "Peter Piper picked a peck of pickled peppers.",
+    "She sells sea shells by the sea shore, but the shells she sells are surely seashells.",
+    "My mother bought a big blue balloon for the baby.",
+    "When the sunlight strikes raindrops in the air, they act as a prism and form a rainbow.",
+    "Please call Stella and ask her to bring these things with her from the store.",
+    "I would like a cup of coffee with milk, and maybe a muffin, please.",
+    "Remember to meet me at the museum on Monday morning at nine.",
+};
+
+struct Voice {
+  std::string name;
+  int rate;
+};
+const std::vector<Voice> kRecordingVoices = {
+    {"en-us+f3", 140}, {"en+m3", 200}, {"en-gb-scotland", 160}, {"en-us+m1", 230}};
+const Voice kAlignedVoice = {"en", 175};
+
+// A take: samples and the true start of each phoneme.
+struct Take {
+  std::vector<float> samples;
+  std::vector<EspeakPhoneme> phonemes;
+};
+
+void Append(Take& take, const EspeakUtterance& u, double gap_seconds, int rate) {
+  take.samples.resize(take.samples.size() + static_cast<size_t>(gap_seconds * rate), 0.0f);
+  const double offset = double(take.samples.size()) / rate;
+  for (const EspeakPhoneme& p : u.phonemes) take.phonemes.push_back({p.start + offset, p.name});
+  take.samples.insert(take.samples.end(), u.samples.begin(), u.samples.end());
+}
+
+// White noise at `snr_db` below the mean power of the speech (its non-zero samples).
+void AddNoise(std::vector<float>& samples, double snr_db, unsigned seed) {
+  double power = 0;
+  size_t count = 0;
+  for (float s : samples) {
+    if (std::abs(s) > 1e-4f) {
+      power += double(s) * s;
+      ++count;
+    }
+  }
+  if (count == 0) return;
+  const double sd = std::sqrt(power / count / std::pow(10.0, snr_db / 10));
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, sd);
+  for (float& s : samples) s = static_cast<float>(std::clamp(s + noise(random), -1.0, 1.0));
+}
+
+// Pairs (reference index, take index) of equal phonemes in a minimal edit alignment.
+std::vector<std::pair<size_t, size_t>> MatchedPhonemes(const std::vector<EspeakPhoneme>& a,
+                                                       const std::vector<EspeakPhoneme>& b) {
+  const size_t n = a.size(), m = b.size();
+  std::vector<std::vector<int>> cost(n + 1, std::vector<int>(m + 1, 0));
+  for (size_t i = 0; i <= n; ++i) cost[i][0] = int(i);
+  for (size_t j = 0; j <= m; ++j) cost[0][j] = int(j);
+  for (size_t i = 1; i <= n; ++i) {
+    for (size_t j = 1; j <= m; ++j) {
+      const int same = a[i - 1].name == b[j - 1].name ? 0 : 1;
+      cost[i][j] = std::min({cost[i - 1][j - 1] + same, cost[i - 1][j] + 1, cost[i][j - 1] + 1});
+    }
+  }
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = n, j = m; i > 0 && j > 0;) {
+    const int same = a[i - 1].name == b[j - 1].name ? 0 : 1;
+    if (cost[i][j] == cost[i - 1][j - 1] + same) {
+      if (same == 0) pairs.emplace_back(i - 1, j - 1);
+      --i;
+      --j;
+    } else if (cost[i][j] == cost[i - 1][j] + 1) {
+      --i;
+    } else {
+      --j;
+    }
+  }
+  return pairs;
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * double(v.size() - 1) + 0.5)];
+}
+
+struct Result {
+  std::vector<double> errors;  // seconds
+  double worst_cost = 0;
+};
+
+// Aligns `text` to `take`, adding each matched boundary's error to `result`.
+void Measure(const std::string& text, const Take& take, int rate, Result& result) {
+  const EspeakUtterance reference =
+      omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
+  const omokage::AlignedSpeech aligned =
+      omokage::AlignToReference(take.samples, rate, reference, rate, "take");
+  result.worst_cost = std::max(result.worst_cost, aligned.cost);
+  for (const auto& [k, l] : MatchedPhonemes(reference.phonemes, take.phonemes)) {
+    if (k == 0) continue;  // the first start is the recording's start by construction
+    result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
+    if (std::getenv("SHOW") && result.errors.back() > 0.05) {
+      std::printf("    %-6s after %-6s true %.3f aligned %.3f (ref %.3f)\n",
+                  reference.phonemes[k].name.c_str(), reference.phonemes[k - 1].name.c_str(),
+                  take.phonemes[l].start, aligned.starts[k], reference.phonemes[k].start);
+    }
+  }
+}
+
+// The cost of aligning `text` to a take of other words (or the error that refuses it).
+std::string WrongTextCost(const std::string& text, const Take& take, int rate) {
+  const EspeakUtterance reference =
+      omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
+  try {
+    char cost[32];
+    std::snprintf(cost, sizeof cost, "%.2f",
+                  omokage::AlignToReference(take.samples, rate, reference, rate, "take").cost);
+    return cost;
+  } catch (const omokage::InputError& e) {
+    return "refused";
+  }
+}
+
+void Report(const std::string& what, const Result& r) {
+  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f\n",
+              what.c_str(), r.errors.size(), 1000 * Quantile(r.errors, 0.5),
+              1000 * Quantile(r.errors, 0.9), r.worst_cost);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double snr_db = argc > 1 ? std::atof(argv[1]) : 20;
+  const int rate = omokage::EspeakSampleRate();
+  Result all;
+  unsigned seed = 1;
+  for (const Voice& voice : kRecordingVoices) {
+    Result r;
+    for (const std::string& sentence : kSentences) {
+      Take take;
+      Append(take, omokage::EspeakSpeak(sentence, voice.name, voice.rate, std::nullopt), 0.3, rate);
+      take.samples.resize(take.samples.size() + rate / 4, 0.0f);
+      AddNoise(take.samples, snr_db, seed++);
+      Measure(sentence, take, rate, r);
+      if (std::getenv("WRONG")) {
+        const std::string& other = kSentences[(&sentence - kSentences.data() + 1) % kSentences.size()];
+        std::printf("  wrong text: %s\n", WrongTextCost(other, take, rate).c_str());
+      }
+    }
+    Report(voice.name + " @" + std::to_string(voice.rate), r);
+    all.errors.insert(all.errors.end(), r.errors.begin(), r.errors.end());
+    all.worst_cost = std::max(all.worst_cost, r.worst_cost);
+  }
+  Report("all sentences", all);
+
+  // A minute-long take: every sentence twice, each said apart with a pause after it, and
+  // the whole text aligned at once.
+  const Voice& voice = kRecordingVoices[0];
+  Take take;
+  std::string text;
+  for (int round = 0; round < 2; ++round) {
+    for (size_t i = 0; i < kSentences.size(); ++i) {
+      const std::string& sentence = kSentences[(i * 3 + round) % kSentences.size()];
+      Append(take, omokage::EspeakSpeak(sentence, voice.name, voice.rate, std::nullopt),
+             0.3 + 0.1 * double(i % 5), rate);
+      text += sentence + " ";
+    }
+  }
+  AddNoise(take.samples, snr_db, seed++);
+  const double minutes = double(take.samples.size()) / rate / 60;
+  Result paragraph;
+  const auto start = std::chrono::steady_clock::now();
+  Measure(text, take, rate, paragraph);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Report("minute take, " + voice.name, paragraph);
+  std::printf("speed: %.2f s to align %.2f min of audio (%.2f s per minute), SNR %.0f dB\n",
+              seconds, minutes, seconds / minutes, snr_db);
+  return 0;
+}
