@@ -36,6 +36,10 @@ int SpeechFrames(const SpeechFeatures& f) {
   return static_cast<int>(std::count(f.silent.begin(), f.silent.end(), false));
 }
 
+int FirstSpeech(const SpeechFeatures& f) {
+  return static_cast<int>(std::find(f.silent.begin(), f.silent.end(), false) - f.silent.begin());
+}
+
 // A recording with no speech: all quiet, or as loud everywhere as noise is.
 bool HasSpeech(const SpeechFeatures& f) {
   std::vector<float> sorted = f.energy_db;
@@ -126,16 +130,23 @@ bool AbsorbPause(const EspeakUtterance& reference, double ps, double pe,
   return taker.has_value();
 }
 
+// `lead`: how much longer the recording's opening silence is than the reference's.
 void MapPhonemes(const EspeakUtterance& reference, int reference_rate, const EdgeMap& map,
-                 double recording_seconds, AlignedSpeech& aligned) {
+                 double recording_seconds, double lead, AlignedSpeech& aligned) {
   const double reference_seconds = double(reference.samples.size()) / reference_rate;
   const size_t n = reference.phonemes.size();
   std::vector<double> starts(n + 1);
   for (size_t k = 0; k < n; ++k) {
     const double t = std::min(reference.phonemes[k].start, reference_seconds);
-    starts[k] = k == 0 ? 0.0 : std::clamp(map.Map(t), 0.0, recording_seconds);
+    starts[k] = std::clamp(map.Map(t), 0.0, recording_seconds);
   }
   starts[n] = recording_seconds;
+  // Silence that opens the recording, beyond the little espeak-ng's speech opens with, is
+  // before the first phoneme (the path holds it on the reference's first frames).
+  if (lead > starts[0]) {
+    starts[0] = std::min(lead, recording_seconds);
+    for (size_t k = 1; k <= n; ++k) starts[k] = std::max(starts[k], starts[0]);
+  }
   std::vector<std::pair<double, double>> inserted;
   for (const auto& [ps, pe] : map.pauses) {
     if (!AbsorbPause(reference, ps, pe, starts)) inserted.emplace_back(ps, pe);
@@ -206,7 +217,9 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
     throw InputError(os.str());
   }
   const double recording_seconds = double(recording.size()) / recording_rate;
-  MapPhonemes(reference, reference_rate, MapOf(path, ref.Frames()), recording_seconds, aligned);
+  const double lead = (FirstSpeech(rec) - FirstSpeech(ref)) * kFeatureHop;
+  MapPhonemes(reference, reference_rate, MapOf(path, ref.Frames()), recording_seconds, lead,
+              aligned);
   return aligned;
 }
 

@@ -1,7 +1,10 @@
 // The `speech:` list of a timeline. Rules beyond the contract:
-//   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
+//   - a line is either spoken text {time, text, voice, rate, pitch}, a recording
 //     {time, audio: FILE.wav, timing: FILE, timing_fps: FPS} (see timing_file.h and
-//     cue_files.h for its formats; timing_fps only for a Moho switch file);
+//     cue_files.h for its formats; timing_fps only for a Moho switch file), or a
+//     recording with its transcript {time, audio: FILE.wav, text, voice, rate, pitch},
+//     whose timing comes from aligning the text to it (alignment.h), so it has no
+//     timing: and no timing_fps:;
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
@@ -72,23 +75,24 @@ void ReadVoice(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line
   if (entry["pitch"]) line.pitch = yaml.Integer(entry["pitch"], "pitch", 0, 100);
 }
 
-// A recorded line: the WAV and timing file must exist and be readable now.
+// A recorded line: the WAV and timing file must exist and be readable now. With a
+// transcript (`aligned`), the WAV only: its timing comes from the text.
 void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
-                   double* seconds, int* rate) {
+                   double* seconds, int* rate, bool aligned) {
   for (const char* key : {"voice", "rate", "pitch"}) {
-    if (entry[key]) {
+    if (entry[key] && !aligned) {
       throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                       " applies to text lines only; remove it from "
                                                       "this recorded (audio:) line");
     }
   }
-  if (!entry["timing"]) {
+  if (!entry["timing"] && !aligned) {
     throw InputError(yaml.Loc(entry),
-                     "a recorded line needs timing: FILE too (when each "
-                     "phoneme or viseme is said; see the README)");
+                     "a recorded line needs timing: FILE too (when each phoneme or viseme is "
+                     "said), or text: \"WHAT IS SAID\" to align its words to the recording");
   }
   line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
-  line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
+  if (!aligned) line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
   WavInfo info;
   try {
     info = ReadWavInfo(line.audio_file);
@@ -99,6 +103,9 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
     throw InputError(yaml.Loc(entry["audio"]),
                      "the WAV file " + line.audio_file + " is empty; record some speech");
   }
+  *seconds = info.Duration();
+  *rate = info.sample_rate;
+  if (aligned) return;
   if (entry["timing_fps"]) {
     line.timing_fps = yaml.Number(entry["timing_fps"], "timing_fps (frames per second)", 1, 1000);
   }
@@ -114,8 +121,21 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
                      "timing_fps counts the frames of a Moho switch file (.dat), and " +
                          line.timing_file + " is not one; remove timing_fps");
   }
-  *seconds = info.Duration();
-  *rate = info.sample_rate;
+}
+
+// A recording with its transcript is aligned: a timing file would say the same twice.
+void CheckAlignedKeys(const YAML::Node& entry, const YamlReader& yaml) {
+  if (entry["timing"]) {
+    throw InputError(yaml.Loc(entry["timing"]),
+                     "this line has text: and timing: for its recording; keep one: timing: "
+                     "FILE says when each sound is said, text: has it found by aligning the "
+                     "words to the recording");
+  }
+  if (entry["timing_fps"]) {
+    throw InputError(yaml.Loc(entry["timing_fps"]),
+                     "timing_fps counts the frames of a Moho switch file (timing:), and this "
+                     "line aligns its text instead; remove timing_fps");
+  }
 }
 
 SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds, int* rate) {
@@ -141,13 +161,12 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
   }
   const bool text = static_cast<bool>(entry["text"]);
   const bool audio = static_cast<bool>(entry["audio"]);
-  if (text == audio) {
-    throw InputError(
-        line.loc,
-        text ? "a speech line has both text: and audio:; keep one (spoken text, or a recording "
-               "with its timing file)"
-             : "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with timing: FILE)");
+  if (!text && !audio) {
+    throw InputError(line.loc,
+                     "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with "
+                     "timing: FILE or with the text it says)");
   }
+  if (text && audio) CheckAlignedKeys(entry, yaml);
   *seconds = 0;
   *rate = 0;
   if (text) {
@@ -163,16 +182,15 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
                            " (about 10 minutes of speech); split it into several lines");
     }
     for (const char* key : {"timing", "timing_fps"}) {
-      if (entry[key]) {
+      if (entry[key] && !audio) {
         throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                    " applies to recorded (audio:) lines only; "
                                                    "remove it from this text line");
       }
     }
     ReadVoice(entry, yaml, line);
-  } else {
-    ReadRecording(entry, yaml, line, seconds, rate);
   }
+  if (audio) ReadRecording(entry, yaml, line, seconds, rate, text);
   return line;
 }
 

@@ -16,9 +16,13 @@ struct SpeechLine {
   std::optional<int> rate;   ///< words per minute (espeak-ng), default when absent
   std::optional<int> pitch;  ///< 0..100 (espeak-ng), default when absent
   std::string audio_file;    ///< recorded mode: a WAV file (resolved path), else empty
-  std::string timing_file;   ///< recorded mode: phoneme/viseme timing file, else empty
+  std::string timing_file;   ///< recorded mode: phoneme/viseme timing file; empty when the
+                             ///< recording's timing comes from aligning `text` to it
   double timing_fps = 24;    ///< recorded mode: the frame rate of a Moho (.dat) timing file
   FileLoc loc;               ///< where the line is in the timeline, for errors
+
+  /// A recording whose phonemes come from its transcript (`text`), not a timing file.
+  bool IsAligned() const { return !audio_file.empty() && timing_file.empty(); }
 };
 
 }  // namespace omokage
@@ -37,7 +41,8 @@ inline constexpr double kMaxSpeechStart = 86400;
 
 /// The `speech:` list of a timeline: each entry's time, text, voice, rate, pitch (or a
 /// recorded `audio:` WAV with its `timing:` file, paths relative to `timeline_file`, and
-/// `timing_fps:` for a Moho switch file's frames).
+/// `timing_fps:` for a Moho switch file's frames; or a recorded `audio:` WAV with the
+/// `text:` it says, and the voice, rate and pitch espeak-ng aligns it with).
 /// Throws InputError with the entry's file:line:col on bad entries.
 std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech,
                                          const std::string& timeline_file);

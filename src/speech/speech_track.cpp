@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "speech/alignment.h"
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
@@ -15,6 +17,7 @@ namespace {
 struct Utterance {
   std::vector<float> samples;          // #S at the track's rate
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
+  std::optional<LineAlignment> alignment;  // a recording's transcript: how well it matched
 };
 
 // Linear interpolation from `from` Hz to `to` Hz: espeak-ng's speech carries little above
@@ -61,7 +64,13 @@ Utterance Recorded(const SpeechLine& line) {
   Utterance u;
   WavInfo info;
   u.samples = ReadWavMono(line.audio_file, &info);
-  u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
+  if (line.IsAligned()) {
+    AlignedSpeech aligned = AlignTranscript(u.samples, info.sample_rate, line);
+    u.phonemes = std::move(aligned.phonemes);
+    u.alignment = LineAlignment{line.loc, aligned.cost, aligned.confidence};
+  } else {
+    u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
+  }
   return u;
 }
 
@@ -105,6 +114,7 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
     for (const auto& p : u.phonemes) {
       track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
     }
+    if (u.alignment) track.alignments.push_back(*u.alignment);
     previous = line;
   }
   track.end_time = sound.Seconds();

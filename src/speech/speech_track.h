@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "speech/speech_line.h"
+#include "util/error.h"
 #include "util/sound.h"
 
 namespace omokage {
@@ -18,17 +19,26 @@ struct PhonemeEvent {
   std::string phoneme;  ///< espeak-ng mnemonic ("a", "@", "m", "_:"), or a viseme name
 };
 
+/// How well a recording's transcript was aligned to it (docs/method.md, "Alignment").
+struct LineAlignment {
+  FileLoc loc;             ///< the line in the timeline
+  double cost = 0;         ///< mean normalised feature distance where both speak
+  double confidence = 0;   ///< 0..1: 1 - cost / the largest cost accepted
+};
+
 /// The voice of every speech line, mixed into one mono track that starts at video time 0.
 struct SpeechTrack {
   Sound sound;                         ///< one span per line; sample 0 at time 0
   std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
   double end_time = 0;                 ///< seconds: the end of the last line's audio
+  std::vector<LineAlignment> alignments;  ///< one per recording with a transcript, in time order
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);
-/// recorded lines read their WAV and timing file. When recorded lines exist, the track
-/// takes their sample rate and text lines are resampled to it. Throws InputError at a
-/// line's location when it starts before the previous line has finished speaking.
+/// recorded lines read their WAV and timing file, or align their text to the WAV
+/// (alignment.h). When recorded lines exist, the track takes their sample rate and text
+/// lines are resampled to it. Throws InputError at a line's location when it starts
+/// before the previous line has finished speaking, or when its text cannot be aligned.
 SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines);
 
 /// The viseme names, in the order of the table in visemes.cpp ("rest" = no mouth shape).

@@ -120,11 +120,10 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
       omokage::AlignToReference(take.samples, rate, reference, rate, "take");
   result.worst_cost = std::max(result.worst_cost, aligned.cost);
   for (const auto& [k, l] : MatchedPhonemes(reference.phonemes, take.phonemes)) {
-    if (k == 0) continue;  // the first start is the recording's start by construction
     result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
     if (std::getenv("SHOW") && result.errors.back() > 0.05) {
       std::printf("    %-6s after %-6s true %.3f aligned %.3f (ref %.3f)\n",
-                  reference.phonemes[k].name.c_str(), reference.phonemes[k - 1].name.c_str(),
+                  reference.phonemes[k].name.c_str(), k > 0 ? reference.phonemes[k - 1].name.c_str() : "-",
                   take.phonemes[l].start, aligned.starts[k], reference.phonemes[k].start);
     }
   }
