@@ -36,10 +36,6 @@ int SpeechFrames(const SpeechFeatures& f) {
   return static_cast<int>(std::count(f.silent.begin(), f.silent.end(), false));
 }
 
-int FirstSpeech(const SpeechFeatures& f) {
-  return static_cast<int>(std::find(f.silent.begin(), f.silent.end(), false) - f.silent.begin());
-}
-
 // A recording with no speech: all quiet, or as loud everywhere as noise is.
 bool HasSpeech(const SpeechFeatures& f) {
   std::vector<float> sorted = f.energy_db;
@@ -50,14 +46,44 @@ bool HasSpeech(const SpeechFeatures& f) {
   return at(0.95) > kQuietDb && at(0.95) - at(0.10) > kContrastDb;
 }
 
+bool IsPause(const std::string& phoneme) { return !phoneme.empty() && phoneme[0] == '_'; }
+
+// The reference's frames that are silent within a pause of the text ("_", "_:"), where
+// a longer pause of the recording is no surprise (unlike inside a stop's closure).
+std::vector<bool> PauseFrames(const EspeakUtterance& reference,
+                              const SpeechFeatures& features) {
+  std::vector<bool> pauses(features.Frames(), false);
+  size_t k = 0;
+  for (int t = 0; t < features.Frames(); ++t) {
+    const double centre = t * kFeatureHop + kFeatureWindow / 2;
+    while (k + 1 < reference.phonemes.size() && reference.phonemes[k + 1].start <= centre) ++k;
+    pauses[t] = features.silent[t] && IsPause(reference.phonemes[k].name);
+  }
+  return pauses;
+}
+
+// The reference with a pause frame before and after it: the silence that opens and
+// closes the recording is held there, not inside the first or last word.
+void AddEndPauses(SpeechFeatures& f, std::vector<bool>& pauses) {
+  f.values.insert(f.values.begin(), f.dims, 0.0f);
+  f.values.insert(f.values.end(), f.dims, 0.0f);
+  f.energy_db.insert(f.energy_db.begin(), -120.0f);
+  f.energy_db.push_back(-120.0f);
+  f.silent.insert(f.silent.begin(), true);
+  f.silent.push_back(true);
+  pauses.insert(pauses.begin(), true);
+  pauses.push_back(true);
+}
+
 // Piecewise-linear map from reference frame edges to recording frame edges, and the
 // recording's pauses, read from a warping path.
 struct EdgeMap {
-  std::vector<double> rec_edge;  // reference edge j -> recording edge, j = 0..N
+  std::vector<double> rec_edge;  // reference edge j -> recording edge, j = 0..N (padded)
   std::vector<std::pair<double, double>> pauses;  // recording seconds [start, end)
 
   double Map(double ref_seconds) const {
-    const double x = std::clamp(EdgeOf(ref_seconds), 0.0, double(rec_edge.size() - 1));
+    // Edge 0 of the reference's own frames is edge 1 of the padded ones (AddEndPauses).
+    const double x = std::clamp(EdgeOf(ref_seconds) + 1, 1.0, double(rec_edge.size() - 2));
     const auto j = std::min(static_cast<size_t>(x), rec_edge.size() - 2);
     const double f = x - double(j);
     return EdgeTime(rec_edge[j] * (1 - f) + rec_edge[j + 1] * f);
@@ -111,8 +137,6 @@ std::vector<PhonemeEvent> WithPauses(const std::vector<PhonemeEvent>& events,
   return out;
 }
 
-bool IsPause(const std::string& phoneme) { return !phoneme.empty() && phoneme[0] == '_'; }
-
 // Moves the phoneme starts `starts` (with the end last) out of a recording pause
 // [ps, pe): a pause phoneme of the text that meets it takes it whole, and is true when
 // one did; otherwise the phonemes inside start after it (and it becomes a "_" of its own).
@@ -130,9 +154,8 @@ bool AbsorbPause(const EspeakUtterance& reference, double ps, double pe,
   return taker.has_value();
 }
 
-// `lead`: how much longer the recording's opening silence is than the reference's.
 void MapPhonemes(const EspeakUtterance& reference, int reference_rate, const EdgeMap& map,
-                 double recording_seconds, double lead, AlignedSpeech& aligned) {
+                 double recording_seconds, AlignedSpeech& aligned) {
   const double reference_seconds = double(reference.samples.size()) / reference_rate;
   const size_t n = reference.phonemes.size();
   std::vector<double> starts(n + 1);
@@ -141,12 +164,6 @@ void MapPhonemes(const EspeakUtterance& reference, int reference_rate, const Edg
     starts[k] = std::clamp(map.Map(t), 0.0, recording_seconds);
   }
   starts[n] = recording_seconds;
-  // Silence that opens the recording, beyond the little espeak-ng's speech opens with, is
-  // before the first phoneme (the path holds it on the reference's first frames).
-  if (lead > starts[0]) {
-    starts[0] = std::min(lead, recording_seconds);
-    for (size_t k = 1; k <= n; ++k) starts[k] = std::max(starts[k], starts[0]);
-  }
   std::vector<std::pair<double, double>> inserted;
   for (const auto& [ps, pe] : map.pauses) {
     if (!AbsorbPause(reference, ps, pe, starts)) inserted.emplace_back(ps, pe);
@@ -192,11 +209,14 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
                      "; they must be within a factor of 3 of each other (is this the take of "
                      "this text? rate: sets espeak-ng's speed)");
   }
+  std::vector<bool> pauses = PauseFrames(reference, ref);
+  SpeechFeatures padded = ref;
+  AddEndPauses(padded, pauses);
   WarpPath path;
   for (double warp : kWarps) {
     const SpeechFeatures warped =
         warp == 1 ? rec : ComputeSpeechFeatures(recording, recording_rate, top_hz, warp);
-    WarpPath p = WarpFeatures(warped, ref);
+    WarpPath p = WarpFeatures(warped, padded, pauses);
     if (!p.cells.empty() && (path.cells.empty() || p.speech_cost < path.speech_cost)) {
       path = std::move(p);
     }
@@ -217,9 +237,7 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
     throw InputError(os.str());
   }
   const double recording_seconds = double(recording.size()) / recording_rate;
-  const double lead = (FirstSpeech(rec) - FirstSpeech(ref)) * kFeatureHop;
-  MapPhonemes(reference, reference_rate, MapOf(path, ref.Frames()), recording_seconds, lead,
-              aligned);
+  MapPhonemes(reference, reference_rate, MapOf(path, padded.Frames()), recording_seconds, aligned);
   return aligned;
 }
 

@@ -28,25 +28,30 @@ struct Frames {
   int dims = 0;
   std::vector<float> values;
   std::vector<bool> silent;
+  std::vector<bool> pause;  // silent, and where a pause may be lengthened cheaply
   int Count() const { return static_cast<int>(silent.size()); }
   const float* Row(int t) const { return values.data() + size_t(t) * dims; }
 };
 
-Frames FromFeatures(const SpeechFeatures& f) { return {f.dims, f.values, f.silent}; }
+Frames FromFeatures(const SpeechFeatures& f, const std::vector<bool>& pause) {
+  return {f.dims, f.values, f.silent, pause};
+}
 
-// Frames averaged in twos; a pair is silent when both are.
+// Frames averaged in twos; a pair is silent (a pause) when both are.
 Frames Halved(const Frames& f) {
   Frames h;
   h.dims = f.dims;
   const int n = (f.Count() + 1) / 2;
   h.values.resize(size_t(n) * f.dims);
   h.silent.resize(n);
+  h.pause.resize(n);
   for (int t = 0; t < n; ++t) {
     const int a = 2 * t, b = std::min(2 * t + 1, f.Count() - 1);
     for (int c = 0; c < f.dims; ++c) {
       h.values[size_t(t) * f.dims + c] = 0.5f * (f.Row(a)[c] + f.Row(b)[c]);
     }
     h.silent[t] = f.silent[a] && f.silent[b];
+    h.pause[t] = f.pause[a] && f.pause[b];
   }
   return h;
 }
@@ -163,7 +168,7 @@ WarpPath Solve(const Frames& rec, const Frames& ref, const Band& band) {
       // A pause is longer or shorter where the other side pauses too (cheap, as matching
       // silence is), or is inserted where it speaks.
       if (rec.silent[i]) {
-        consider(kHoldPause, total_at(i - 1, j), ref.silent[j] ? kSilentMatch : kPauseCost);
+        consider(kHoldPause, total_at(i - 1, j), ref.pause[j] ? kSilentMatch : kPauseCost);
       }
       if (ref.silent[j]) {
         consider(kSkipPause, total_at(i, j - 1), rec.silent[i] ? kSilentMatch : kPauseCost);
@@ -183,7 +188,7 @@ WarpPath Solve(const Frames& rec, const Frames& ref, const Band& band) {
     for (int k = 0; k < covered; ++k) {
       const int ci = shape.rec > 1 ? i - k : i, cj = shape.ref > 1 ? j - k : j;
       // Only a pause the reference has no silence for is the recording's own.
-      const bool pause = step == kHoldPause && !ref.silent[cj];
+      const bool pause = step == kHoldPause && !ref.pause[cj];
       path.cells.push_back({ci, cj, pause});
       if (!pause && step != kSkipPause && !rec.silent[ci] && !ref.silent[cj]) {
         speech_sum += Local(rec, ci, ref, cj);
@@ -216,9 +221,14 @@ WarpPath WarpLevels(const Frames& rec, const Frames& ref) {
 
 }  // namespace
 
-WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference) {
-  if (recording.Frames() == 0 || reference.Frames() == 0) return {};
-  return WarpLevels(FromFeatures(recording), FromFeatures(reference));
+WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference,
+                      const std::vector<bool>& reference_pauses) {
+  if (recording.Frames() == 0 || reference.Frames() == 0 ||
+      int(reference_pauses.size()) != reference.Frames()) {
+    return {};
+  }
+  return WarpLevels(FromFeatures(recording, recording.silent),
+                    FromFeatures(reference, reference_pauses));
 }
 
 }  // namespace omokage

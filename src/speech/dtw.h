@@ -12,7 +12,7 @@ namespace omokage {
 struct WarpCell {
   int rec = 0;
   int ref = 0;
-  bool pause = false;  ///< a silent recording frame held while the reference speaks
+  bool pause = false;  ///< a silent recording frame held where the reference has no pause
 };
 
 /// The cheapest path from both first frames to both last frames.
@@ -29,10 +29,13 @@ inline constexpr int kMaxSlope = 3;
 
 /// Warps `recording` onto `reference`: steps of slope 1/3 to 3 where both speak, and
 /// pauses (a recording frame held on one reference frame, or a reference frame skipped)
-/// where the recording, or the reference, is silent. Solved coarse to fine: the full
+/// where the recording, or the reference, is silent. A pause is cheap where both pause
+/// (`reference_pauses`, one per reference frame: silent and in a pause of the text, not
+/// in a stop's closure), dearer where it is inserted into speech. Solved coarse to fine: the full
 /// problem on frames averaged in twos until they are few, then at each finer level only
 /// within a band around the coarser path, so memory and time grow with the length, not
 /// its square. Returns an empty path when no path fits the slopes.
-WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference);
+WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference,
+                      const std::vector<bool>& reference_pauses);
 
 }  // namespace omokage

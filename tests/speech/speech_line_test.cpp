@@ -83,14 +83,53 @@ TEST_F(SpeechLineTest, RateAndPitchOutOfRangeAreErrors) {
             std::string::npos);
 }
 
-TEST_F(SpeechLineTest, TextAndAudioTogetherOrNeitherAreErrors) {
+TEST_F(SpeechLineTest, TextWithTimingOrNeitherAreErrors) {
   EXPECT_NE(ParseError("speech:\n  - {time: 0}\n").detail().find("needs text"), std::string::npos);
   WriteWavMono((dir_ / "a.wav").string(), Tone(22050, 0.5), 22050);
   Write("a.txt", "0 mouth_a\n");
-  EXPECT_NE(ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, timing: a.txt}\n")
-                .detail()
-                .find("both"),
+  // A recording's timing comes from a timing file or from its text, not both.
+  const InputError both =
+      ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, timing: a.txt}\n");
+  EXPECT_EQ(both.loc().line, 2);
+  EXPECT_EQ(both.loc().column, 47);
+  EXPECT_NE(both.detail().find("text: and timing:"), std::string::npos) << both.what();
+  const InputError fps =
+      ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, timing_fps: 30}\n");
+  EXPECT_EQ(fps.loc().column, 51);
+  EXPECT_NE(fps.detail().find("remove timing_fps"), std::string::npos) << fps.what();
+  // A recording alone says neither.
+  const InputError alone = ParseError("speech:\n  - {time: 0, audio: a.wav}\n");
+  EXPECT_NE(alone.detail().find("needs timing: FILE"), std::string::npos) << alone.what();
+  EXPECT_NE(alone.detail().find("or text:"), std::string::npos) << alone.what();
+}
+
+TEST_F(SpeechLineTest, RecordingWithTextIsAlignedWithTheLinesVoice) {
+  WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
+  const auto lines = Parse(
+      "speech:\n  - {time: 1, audio: a.wav, text: \"Hi there.\", voice: en-us, rate: 150}\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(lines[0].IsAligned());
+  EXPECT_EQ(std::filesystem::path(lines[0].audio_file), dir_ / "a.wav");
+  EXPECT_TRUE(lines[0].timing_file.empty());
+  EXPECT_EQ(lines[0].text, "Hi there.");
+  EXPECT_EQ(lines[0].voice, "en-us");
+  EXPECT_EQ(lines[0].rate, 150);
+  // The text rules of text lines hold, and the WAV must be there.
+  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav, text: \" \"}\n").detail().find("empty text"),
             std::string::npos);
+  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav, text: hi, voice: elvish}\n")
+                .detail()
+                .find("unknown voice"),
+            std::string::npos);
+  const InputError missing = ParseError("speech:\n  - {time: 1, audio: b.wav, text: hi}\n");
+  EXPECT_EQ(missing.loc().column, 22);
+  EXPECT_NE(missing.detail().find("does not exist"), std::string::npos) << missing.what();
+  // Its length counts when lines may not overlap.
+  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav, text: hi}\n  - {time: 1.3, text: b}\n")
+                .detail()
+                .find("still speaking until 1.5 s"),
+            std::string::npos);
+  EXPECT_FALSE(Parse("speech:\n  - {time: 1, text: hi}\n")[0].IsAligned());
 }
 
 TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {

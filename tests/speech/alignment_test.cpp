@@ -1,0 +1,199 @@
+// Recordings with their transcripts: espeak-ng's phonemes of the text, warped onto a
+// take said by another voice at another speed, drive the mouth (docs/method.md,
+// "Alignment").
+#include "speech/alignment.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "speech/speech_track.h"
+#include "speech/visemes.h"
+#include "recorded_take.h"
+#include "speech_test_util.h"
+
+namespace omokage {
+namespace {
+
+using testing::Take;
+double Weight(const MouthShape& m, const std::string& viseme) {
+  for (const auto& [name, w] : m.visemes) {
+    if (name == viseme) return w;
+  }
+  return 0;
+}
+
+class AlignmentTest : public SpeechTest {
+ protected:
+  // The speech track of a timeline whose one line is `take` (written as take.wav) with
+  // `text`, starting at `time`; the line's voice is espeak-ng's en at its default rate.
+  SpeechTrack AlignedTrack(const Take& take, const std::string& text, double time) const {
+    take.Write((dir_ / "take.wav").string());
+    const std::string yaml = "speech:\n  - {time: " + std::to_string(time) +
+                             ", audio: take.wav, text: \"" + text + "\"}\n";
+    return SynthesizeSpeech(Parse(yaml));
+  }
+};
+
+TEST_F(AlignmentTest, PhonemesFollowAnotherVoiceAtAnotherSpeed) {
+  const std::string text = "Please call Stella and ask her to bring these things with her.";
+  Take take;
+  take.Say(text, "en-us+f3", 140, 0.4).Silence(0.3);
+  const SpeechTrack track = AlignedTrack(take, text, 2.0);
+  ASSERT_EQ(track.sound.spans.size(), 1u);
+  EXPECT_EQ(track.sound.spans[0].first, 2 * EspeakSampleRate());
+  EXPECT_EQ(track.sound.spans[0].samples.size(), take.samples.size());  // the take itself
+  size_t matched = 0;
+  const double error = testing::MedianStartError(track.phonemes, take, 2.0, &matched);
+  EXPECT_GT(matched, take.phonemes.size() * 7 / 10);
+  EXPECT_LT(error, 0.060) << matched << " phonemes matched";
+  // espeak-ng's own timing, unaligned, is far off: the take is slower and starts later.
+  std::vector<PhonemeEvent> unaligned;
+  const EspeakUtterance own = EspeakSpeak(text, "en", std::nullopt, std::nullopt);
+  for (size_t k = 0; k < own.phonemes.size(); ++k) {
+    unaligned.push_back({2.0 + own.phonemes[k].start, 2.0 + own.phonemes[k].start + 0.01,
+                         own.phonemes[k].name});
+  }
+  EXPECT_GT(testing::MedianStartError(unaligned, take, 2.0, &matched), 0.15);
+  // Sorted, not overlapping, within the take; and how well it matched is kept.
+  for (size_t i = 0; i < track.phonemes.size(); ++i) {
+    EXPECT_LT(track.phonemes[i].start, track.phonemes[i].end);
+    EXPECT_GE(track.phonemes[i].start, 2.0);
+    EXPECT_LE(track.phonemes[i].end, track.end_time + 1e-9);
+    if (i > 0) {
+      EXPECT_LE(track.phonemes[i - 1].end, track.phonemes[i].start + 1e-9);
+    }
+  }
+  ASSERT_EQ(track.alignments.size(), 1u);
+  EXPECT_EQ(track.alignments[0].loc.line, 2);
+  EXPECT_LT(track.alignments[0].cost, kMaxAlignmentCost);
+  EXPECT_GT(track.alignments[0].confidence, 0.05);
+}
+
+TEST_F(AlignmentTest, MouthClosesOnTheRecordingsBilabials) {
+  const std::string text = "My mother bought a big blue balloon for the baby.";
+  Take take;
+  take.Say(text, "en+f3", 130, 0.3).Silence(0.2);
+  const double time = 0.5;
+  const SpeechTrack track = AlignedTrack(take, text, time);
+  if (std::getenv("SHOW")) {
+    for (const auto& e : track.phonemes) std::printf("%s %.3f-%.3f\n", e.phoneme.c_str(), e.start - time, e.end - time);
+    for (const auto& p : take.phonemes) std::printf("   truth %s %.3f\n", p.name.c_str(), p.start);
+  }
+  // The phonemes both the take and the text have (espeak-ng drops a "b" of "big blue"
+  // at one speed and not at another).
+  int bilabials = 0, vowels = 0;
+  for (const auto& [event, k] : testing::SamePhonemes(track.phonemes, take.phonemes)) {
+    const VisemeTarget v = VisemeOf(take.phonemes[k].name);
+    const double start = time + take.phonemes[k].start, end = time + take.End(k);
+    if (v.viseme == "mouth_m") {
+      double closed = 0;
+      for (double t = start; t <= end; t += 0.005) {
+        closed = std::max(closed, Weight(MouthShapeAt(track, t), "mouth_m"));
+      }
+      EXPECT_GT(closed, 0.5) << take.phonemes[k].name << " at " << start;
+      ++bilabials;
+    } else if ((v.viseme == "mouth_a" || v.viseme == "mouth_o") && v.strength >= 1 &&
+               end - start > 0.06) {
+      EXPECT_LT(Weight(MouthShapeAt(track, 0.5 * (start + end)), "mouth_m"), 0.3)
+          << take.phonemes[k].name << " at " << start;
+      ++vowels;
+    }
+  }
+  EXPECT_GE(bilabials, 7);
+  EXPECT_GE(vowels, 2);
+}
+
+TEST_F(AlignmentTest, SilenceInsideTheRecordingRestsTheMouth) {
+  // Said as two phrases with a long pause the text does not mark, over noise at 20 dB.
+  Take take;
+  take.Say("Hello there", "en+m3", 160, 0.2).Silence(0.1);
+  const double gap_start = double(take.samples.size()) / EspeakSampleRate();
+  take.Silence(0.8);
+  const size_t second = take.phonemes.size();
+  take.Say("my good friend", "en+m3", 160).Silence(0.2).Noise(20);
+  const double time = 1.0;
+  const SpeechTrack track = AlignedTrack(take, "Hello there my good friend", time);
+  if (std::getenv("SHOW")) {
+    for (const auto& e : track.phonemes) std::printf("%s %.3f-%.3f\n", e.phoneme.c_str(), e.start - time, e.end - time);
+    for (const auto& p : take.phonemes) std::printf("   truth %s %.3f\n", p.name.c_str(), p.start);
+  }
+  for (double t = gap_start + 0.2; t < gap_start + 0.7; t += 0.01) {
+    EXPECT_LT(MouthShapeAt(track, time + t).amount, 0.05) << t;
+  }
+  // The second phrase starts where it is said, not where the text's pace would put it.
+  const PhonemeEvent* first_after = nullptr;
+  for (const PhonemeEvent& e : track.phonemes) {
+    if (e.start > time + gap_start + 0.3 && e.phoneme == take.phonemes[second].name) {
+      first_after = &e;
+      break;
+    }
+  }
+  ASSERT_NE(first_after, nullptr);
+  EXPECT_NEAR(first_after->start, time + take.phonemes[second].start, 0.05);
+  EXPECT_GT(MouthShapeAt(track, time + take.phonemes[second + 1].start + 0.03).amount, 0.5);
+}
+
+TEST_F(AlignmentTest, ARecordingAtAnotherRateAligns) {
+  // A 16 kHz take: the features' bands are in hertz, the same for both.
+  Take take;
+  take.Say("Remember to meet me at the museum.", "en-us+m1", 200, 0.25).Silence(0.2);
+  std::vector<float> resampled;
+  const int hz = EspeakSampleRate();
+  for (size_t i = 0;; ++i) {
+    const double x = double(i) * hz / 16000;
+    const auto j = static_cast<size_t>(x);
+    if (j + 1 >= take.samples.size()) break;
+    resampled.push_back(static_cast<float>(take.samples[j] * (j + 1 - x) + take.samples[j + 1] * (x - j)));
+  }
+  const AlignedSpeech aligned = AlignToReference(
+      resampled, 16000, EspeakSpeak("Remember to meet me at the museum.", "en", 175, std::nullopt),
+      hz, "take.wav");
+  size_t matched = 0;
+  EXPECT_LT(testing::MedianStartError(aligned.phonemes, take, 0, &matched), 0.06);
+  EXPECT_GT(matched, take.phonemes.size() / 2);
+}
+
+// Bad takes: each an InputError that says why, never a silent fallback.
+TEST_F(AlignmentTest, TakesThatCannotBeAlignedAreErrors) {
+  const std::string text = "When the sunlight strikes raindrops in the air, they form a rainbow.";
+  const EspeakUtterance reference = EspeakSpeak(text, "en", 175, std::nullopt);
+  const int hz = EspeakSampleRate();
+  const auto error = [&](const std::vector<float>& samples, const EspeakUtterance& ref) {
+    try {
+      AlignToReference(samples, hz, ref, hz, "take.wav");
+    } catch (const InputError& e) {
+      EXPECT_TRUE(e.loc().file.empty());  // the caller names the line
+      return e.detail();
+    }
+    ADD_FAILURE() << "aligned";
+    return std::string();
+  };
+  EXPECT_NE(error(std::vector<float>(3 * hz, 0.0f), reference).find("no speech"),
+            std::string::npos);
+  Take noise;
+  noise.Silence(3);
+  std::mt19937 random(3);
+  std::normal_distribution<float> white(0, 0.05f);
+  for (float& s : noise.samples) s = white(random);
+  EXPECT_NE(error(noise.samples, reference).find("no speech"), std::string::npos);
+  Take take;
+  take.Say(text, "en-us+f3", 150, 0.2);
+  std::vector<float> cut(take.samples.begin(), take.samples.begin() + hz * 2 / 5);  // 0.2 s said
+  EXPECT_NE(error(cut, reference).find("within a factor of 3"), std::string::npos);
+  EXPECT_NE(error(take.samples, EspeakSpeak("...", "en", 175, std::nullopt))
+                .find("nothing espeak-ng says"),
+            std::string::npos);
+  // A take of other words of about the same length matches badly.
+  Take other;
+  other.Say("Please call Stella and ask her to bring these things with her from the store.",
+            "en-us+f3", 160, 0.2);
+  EXPECT_NE(error(other.samples, reference).find("does not sound like the text"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace omokage
