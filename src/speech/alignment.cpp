@@ -185,10 +185,8 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
                                const std::string& recording_name) {
   const double top_hz =
       std::min(kTopHz, 0.45 * std::min(recording_rate, reference_rate) / kLargestWarp);
-  const SpeechFeatures ref = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz);
-  const int ref_speech = SpeechFrames(ref);
-  if (reference.phonemes.empty() || reference.samples.empty() || !HasSpeech(ref) ||
-      ref_speech == 0) {
+  const SpeechFeatures own = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz);
+  if (reference.phonemes.empty() || reference.samples.empty() || !HasSpeech(own)) {
     throw InputError(
         "the text has nothing espeak-ng says (only spaces or punctuation?), so there is "
         "nothing to align to " + recording_name + "; write the words that are said");
@@ -199,6 +197,12 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
                      " has no speech in it (silence or steady noise only) to align the text "
                      "to; give the take of this line");
   }
+  // Silence in both at the same depth under their loudness: a soft sound the recording's
+  // noise hides is silent in the reference too.
+  const double depth = rec.silence_db - Loudness(rec.energy_db);
+  const SpeechFeatures ref = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz, 1,
+                                                   Loudness(own.energy_db) + depth);
+  const int ref_speech = std::max(SpeechFrames(ref), 1);
   AlignedSpeech aligned;
   aligned.speech_ratio = double(SpeechFrames(rec)) / ref_speech;
   if (aligned.speech_ratio < 1.0 / kMaxSlope || aligned.speech_ratio > kMaxSlope) {
@@ -215,7 +219,8 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
   WarpPath path;
   for (double warp : kWarps) {
     const SpeechFeatures warped =
-        warp == 1 ? rec : ComputeSpeechFeatures(recording, recording_rate, top_hz, warp);
+        warp == 1 ? rec
+                  : ComputeSpeechFeatures(recording, recording_rate, top_hz, warp, rec.silence_db);
     WarpPath p = WarpFeatures(warped, padded, pauses);
     if (!p.cells.empty() && (path.cells.empty() || p.speech_cost < path.speech_cost)) {
       path = std::move(p);

@@ -13,7 +13,8 @@
 namespace omokage {
 
 /// The largest mean feature distance (over the frames where both speak) accepted as a
-/// match: the same text said by two voices scores about 0.6–0.8, other words above 1.
+/// match: the same text said by espeak-ng's other voices scores 0.4–0.85 (with noise at
+/// 20 dB or less), other words of about the same length 1.04 and more (docs/performance.md).
 inline constexpr double kMaxAlignmentCost = 1.0;
 
 /// A pause in the recording at least this long (seconds) that the text has no pause for

@@ -129,6 +129,13 @@ void Delta(SpeechFeatures& f, int from, int to) {
 
 }  // namespace
 
+double Loudness(const std::vector<float>& energy_db) {
+  if (energy_db.empty()) return kSilentDb;
+  std::vector<float> sorted = energy_db;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[static_cast<size_t>(0.95 * double(sorted.size() - 1))];
+}
+
 double SilenceThreshold(const std::vector<float>& energy_db) {
   if (energy_db.empty()) return 0;
   std::vector<float> sorted = energy_db;
@@ -138,7 +145,8 @@ double SilenceThreshold(const std::vector<float>& energy_db) {
 }
 
 SpeechFeatures ComputeSpeechFeatures(const std::vector<float>& samples, int sample_rate,
-                                     double top_hz, double warp) {
+                                     double top_hz, double warp,
+                                     std::optional<double> silence_db) {
   const int window = static_cast<int>(std::lround(kFeatureWindow * sample_rate));
   const int fft_size = NextPowerOfTwo(window);
   const double hop = kFeatureHop * sample_rate;  // fractional: frame k starts at round(k * hop)
@@ -183,9 +191,9 @@ SpeechFeatures ComputeSpeechFeatures(const std::vector<float>& samples, int samp
       f.values[size_t(t) * f.dims + c] = static_cast<float>(sum);
     }
   }
-  const double threshold = SilenceThreshold(f.energy_db);
+  f.silence_db = silence_db ? *silence_db : SilenceThreshold(f.energy_db);
   f.silent.resize(frames);
-  for (int t = 0; t < frames; ++t) f.silent[t] = f.energy_db[t] < threshold;
+  for (int t = 0; t < frames; ++t) f.silent[t] = f.energy_db[t] < f.silence_db;
   for (int c = 0; c < kCepstra; ++c) NormaliseColumn(f, c);
   for (int c = 0; c < kCepstra; ++c) {
     Delta(f, c, kCepstra + c);

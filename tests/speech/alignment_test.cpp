@@ -5,8 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -79,10 +78,6 @@ TEST_F(AlignmentTest, MouthClosesOnTheRecordingsBilabials) {
   take.Say(text, "en+f3", 130, 0.3).Silence(0.2);
   const double time = 0.5;
   const SpeechTrack track = AlignedTrack(take, text, time);
-  if (std::getenv("SHOW")) {
-    for (const auto& e : track.phonemes) std::printf("%s %.3f-%.3f\n", e.phoneme.c_str(), e.start - time, e.end - time);
-    for (const auto& p : take.phonemes) std::printf("   truth %s %.3f\n", p.name.c_str(), p.start);
-  }
   // The phonemes both the take and the text have (espeak-ng drops a "b" of "big blue"
   // at one speed and not at another).
   int bilabials = 0, vowels = 0;
@@ -117,10 +112,6 @@ TEST_F(AlignmentTest, SilenceInsideTheRecordingRestsTheMouth) {
   take.Say("my good friend", "en+m3", 160).Silence(0.2).Noise(20);
   const double time = 1.0;
   const SpeechTrack track = AlignedTrack(take, "Hello there my good friend", time);
-  if (std::getenv("SHOW")) {
-    for (const auto& e : track.phonemes) std::printf("%s %.3f-%.3f\n", e.phoneme.c_str(), e.start - time, e.end - time);
-    for (const auto& p : take.phonemes) std::printf("   truth %s %.3f\n", p.name.c_str(), p.start);
-  }
   for (double t = gap_start + 0.2; t < gap_start + 0.7; t += 0.01) {
     EXPECT_LT(MouthShapeAt(track, time + t).amount, 0.05) << t;
   }

@@ -6,8 +6,13 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "speech/cue_files.h"
+#include "speech/visemes.h"
+#include "recorded_take.h"
 #include "speech_test_util.h"
 
 namespace omokage {
@@ -69,6 +74,75 @@ TEST_F(SpeechCliTest, BadSpeechLinesExitTwoWithOneLocatedLine) {
   EXPECT_NE(folder.err.find(":8:24: the WAV file "), std::string::npos) << folder.err;
   EXPECT_NE(folder.err.find("folder.wav is a folder; give the WAV file's path"), std::string::npos)
       << folder.err;
+}
+
+
+// A recording with its text: `omokage cues` aligns it, and the closed-mouth cues fall on
+// the take's own bilabials (its voice and speed are not the aligned voice's).
+TEST_F(SpeechCliTest, CuesOfAnAlignedRecordingCloseTheMouthOnItsBilabials) {
+  testing::Take take;
+  take.Say("Mama bought a map.", "en-us+f3", 140, 0.3).Silence(0.2);
+  take.Write((dir_ / "take.wav").string());
+  const std::string path = Write(
+      "t.yaml", std::string(kHead) + "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
+  const std::string cues = (dir_ / "cues.tsv").string();
+  const CommandResult run = Omokage("cues " + path + " -o " + cues);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::vector<std::pair<double, std::string>> read;
+  std::ifstream in(cues);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    double seconds = 0;
+    std::string shape;
+    if (fields >> seconds >> shape) read.emplace_back(seconds, shape);
+  }
+  const std::string closed = CueShapeOf(CueShapes::kRhubarb, VisemeTarget{"mouth_m", 1.0});
+  int bilabials = 0;
+  for (const EspeakPhoneme& p : take.phonemes) {
+    if (VisemeOf(p.name).viseme != "mouth_m") continue;
+    ++bilabials;
+    const double when = 0.5 + p.start;
+    bool found = false;
+    for (const auto& [seconds, shape] : read) found = found || (shape == closed && std::abs(seconds - when) < 0.05);
+    EXPECT_TRUE(found) << p.name << " said at " << when << " s has no " << closed << " cue near it";
+  }
+  EXPECT_EQ(bilabials, 5);
+}
+
+// Takes their text cannot be aligned to: exit 2, one line naming the timeline's line.
+TEST_F(SpeechCliTest, UnalignableRecordingsExitTwoNamingTheLine) {
+  const int hz = EspeakSampleRate();
+  WriteWavMono((dir_ / "silent.wav").string(), std::vector<float>(2 * hz, 0.0f), hz);
+  testing::Take take;
+  take.Say("a", "en-us+f3", 140, 0.1);
+  take.samples.resize(static_cast<size_t>(0.3 * hz));  // 0.2 s said after 0.1 s of silence
+  take.Write((dir_ / "short.wav").string());
+  testing::Take hello;
+  hello.Say("Hello there.", "en-us+f3", 140, 0.1);
+  hello.Write((dir_ / "hello.wav").string());
+  const std::string long_text =
+      "When the sunlight strikes raindrops in the air, they act as a prism and form a rainbow.";
+  const std::string path = (dir_ / "t.yaml").string();
+  for (const auto& [line, why] : std::vector<std::pair<std::string, std::string>>{
+           {"{time: 0.5, audio: silent.wav, text: \"Hello there.\"}", "has no speech in it"},
+           {"{time: 0.5, audio: short.wav, text: \"" + long_text + "\"}", "within a factor of 3"},
+           {"{time: 0.5, audio: hello.wav, text: \"...\"}", "nothing espeak-ng says"}}) {
+    Write("t.yaml", std::string(kHead) + "speech:\n  - " + line + "\n");
+    const CommandResult run = Omokage("cues " + path + " -o " + (dir_ / "c.tsv").string());
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find("omokage: error: " + path + ":8:5: "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(why), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "c.tsv"));
+  }
+  // A timing file and a text for one recording: refused where it is read.
+  Write("a.txt", "0 mouth_a\n");
+  Write("t.yaml", std::string(kHead) +
+                      "speech:\n  - {time: 0.5, audio: hello.wav, text: hi, timing: a.txt}\n");
+  const CommandResult both = Omokage("check " + path);
+  EXPECT_EQ(both.status, 2) << both.err;
+  EXPECT_NE(both.err.find(path + ":8:53: this line has text: and timing:"), std::string::npos)
+      << both.err;
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ const std::vector<std::string> kSentences = {
     "Please call Stella and ask her to bring these things with her from the store.",
     "I would like a cup of coffee with milk, and maybe a muffin, please.",
     "Remember to meet me at the museum on Monday morning at nine.",
+    "Mama bought a map.",
 };
 
 struct Voice {
@@ -119,6 +120,7 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
   const omokage::AlignedSpeech aligned =
       omokage::AlignToReference(take.samples, rate, reference, rate, "take");
   result.worst_cost = std::max(result.worst_cost, aligned.cost);
+  if (std::getenv("WRONG")) std::printf("  right text: %.2f\n", aligned.cost);
   for (const auto& [k, l] : MatchedPhonemes(reference.phonemes, take.phonemes)) {
     result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
     if (std::getenv("SHOW") && result.errors.back() > 0.05) {
@@ -135,8 +137,9 @@ std::string WrongTextCost(const std::string& text, const Take& take, int rate) {
       omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
   try {
     char cost[32];
-    std::snprintf(cost, sizeof cost, "%.2f",
-                  omokage::AlignToReference(take.samples, rate, reference, rate, "take").cost);
+    const omokage::AlignedSpeech a =
+        omokage::AlignToReference(take.samples, rate, reference, rate, "take");
+    std::snprintf(cost, sizeof cost, "%.2f", a.cost);
     return cost;
   } catch (const omokage::InputError& e) {
     return "refused";
