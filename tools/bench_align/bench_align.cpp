@@ -1,15 +1,18 @@
 // Aligns espeak-ng's en voice at 175 words per minute to "recordings" of the same text by
 // other espeak-ng voices and rates, with white noise at 20 dB SNR, and compares each
 // phoneme boundary with the time the recording's own voice reported for it.
-//   bench_align [SNR_DB]
-// Prints, per voice and in all, the median and 90th-percentile boundary error, and the
-// alignment's speed on a minute-long take with pauses between its sentences (one core:
-// espeak-ng, features and warping all run in turn).
+//   bench_align [SNR_DB] [--show]
+// Prints, per voice and in all, the median and 90th-percentile boundary error (--show:
+// also each boundary off by more than 50 ms), how takes of other words fare (refused,
+// or the lowest cost accepted), and the alignment's speed on a minute-long take with
+// pauses between its sentences (one core: espeak-ng, features and warping run in turn).
+// The numbers are in docs/performance.md, "Alignment".
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -111,19 +114,27 @@ double Quantile(std::vector<double> v, double q) {
 struct Result {
   std::vector<double> errors;  // seconds
   double worst_cost = 0;
+  int refused = 0;  // takes of the right text that alignment refused
 };
+
+bool g_show = false;
 
 // Aligns `text` to `take`, adding each matched boundary's error to `result`.
 void Measure(const std::string& text, const Take& take, int rate, Result& result) {
   const EspeakUtterance reference =
       omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
-  const omokage::AlignedSpeech aligned =
-      omokage::AlignToReference(take.samples, rate, reference, rate, "take");
+  omokage::AlignedSpeech aligned;
+  try {
+    aligned = omokage::AlignToReference(take.samples, rate, reference, rate, "take");
+  } catch (const omokage::InputError& e) {
+    std::printf("  refused: %s\n", e.what());
+    ++result.refused;
+    return;
+  }
   result.worst_cost = std::max(result.worst_cost, aligned.cost);
-  if (std::getenv("WRONG")) std::printf("  right text: %.2f\n", aligned.cost);
   for (const auto& [k, l] : MatchedPhonemes(reference.phonemes, take.phonemes)) {
     result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
-    if (std::getenv("SHOW") && result.errors.back() > 0.05) {
+    if (g_show && result.errors.back() > 0.05) {
       std::printf("    %-6s after %-6s true %.3f aligned %.3f (ref %.3f)\n",
                   reference.phonemes[k].name.c_str(), k > 0 ? reference.phonemes[k - 1].name.c_str() : "-",
                   take.phonemes[l].start, aligned.starts[k], reference.phonemes[k].start);
@@ -131,33 +142,46 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
   }
 }
 
-// The cost of aligning `text` to a take of other words (or the error that refuses it).
-std::string WrongTextCost(const std::string& text, const Take& take, int rate) {
+// Takes aligned to other words than they say: how many were refused, and the lowest
+// cost of those that were not.
+struct OtherWords {
+  int takes = 0, refused = 0;
+  double lowest_cost = INFINITY;
+};
+
+void MeasureOtherWords(const std::string& text, const Take& take, int rate, OtherWords& result) {
   const EspeakUtterance reference =
       omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
+  ++result.takes;
   try {
-    char cost[32];
-    const omokage::AlignedSpeech a =
-        omokage::AlignToReference(take.samples, rate, reference, rate, "take");
-    std::snprintf(cost, sizeof cost, "%.2f", a.cost);
-    return cost;
-  } catch (const omokage::InputError& e) {
-    return "refused";
+    const double cost = omokage::AlignToReference(take.samples, rate, reference, rate, "take").cost;
+    result.lowest_cost = std::min(result.lowest_cost, cost);
+  } catch (const omokage::InputError&) {
+    ++result.refused;
   }
 }
 
 void Report(const std::string& what, const Result& r) {
-  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f\n",
+  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f%s\n",
               what.c_str(), r.errors.size(), 1000 * Quantile(r.errors, 0.5),
-              1000 * Quantile(r.errors, 0.9), r.worst_cost);
+              1000 * Quantile(r.errors, 0.9), r.worst_cost,
+              r.refused ? ("  (" + std::to_string(r.refused) + " refused)").c_str() : "");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double snr_db = argc > 1 ? std::atof(argv[1]) : 20;
+  double snr_db = 20;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--show") {
+      g_show = true;
+    } else {
+      snr_db = std::atof(argv[i]);
+    }
+  }
   const int rate = omokage::EspeakSampleRate();
   Result all;
+  OtherWords other_words;
   unsigned seed = 1;
   for (const Voice& voice : kRecordingVoices) {
     Result r;
@@ -167,16 +191,21 @@ int main(int argc, char** argv) {
       take.samples.resize(take.samples.size() + rate / 4, 0.0f);
       AddNoise(take.samples, snr_db, seed++);
       Measure(sentence, take, rate, r);
-      if (std::getenv("WRONG")) {
-        const std::string& other = kSentences[(&sentence - kSentences.data() + 1) % kSentences.size()];
-        std::printf("  wrong text: %s\n", WrongTextCost(other, take, rate).c_str());
-      }
+      const size_t next = (&sentence - kSentences.data() + 1) % kSentences.size();
+      MeasureOtherWords(kSentences[next], take, rate, other_words);
     }
     Report(voice.name + " @" + std::to_string(voice.rate), r);
     all.errors.insert(all.errors.end(), r.errors.begin(), r.errors.end());
     all.worst_cost = std::max(all.worst_cost, r.worst_cost);
+    all.refused += r.refused;
   }
   Report("all sentences", all);
+  std::printf("other words: %d takes aligned to the next sentence's text, %d refused",
+              other_words.takes, other_words.refused);
+  if (other_words.refused < other_words.takes) {
+    std::printf(", lowest cost accepted %.2f", other_words.lowest_cost);
+  }
+  std::printf(" (costs up to %.2f are accepted)\n", omokage::kMaxAlignmentCost);
 
   // A minute-long take: every sentence twice, each said apart with a pause after it, and
   // the whole text aligned at once.
@@ -185,7 +214,7 @@ int main(int argc, char** argv) {
   std::string text;
   for (int round = 0; round < 2; ++round) {
     for (size_t i = 0; i < kSentences.size(); ++i) {
-      const std::string& sentence = kSentences[(i * 3 + round) % kSentences.size()];
+      const std::string& sentence = kSentences[(i * 4 + round) % kSentences.size()];
       Append(take, omokage::EspeakSpeak(sentence, voice.name, voice.rate, std::nullopt),
              0.3 + 0.1 * double(i % 5), rate);
       text += sentence + " ";
@@ -199,7 +228,12 @@ int main(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Report("minute take, " + voice.name, paragraph);
-  std::printf("speed: %.2f s to align %.2f min of audio (%.2f s per minute), SNR %.0f dB\n",
-              seconds, minutes, seconds / minutes, snr_db);
+  const auto speak_start = std::chrono::steady_clock::now();
+  omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
+  const double speaking =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - speak_start).count();
+  std::printf("speed: %.2f s to align %.2f min of audio (%.2f s per minute; espeak-ng's "
+              "speech of the text %.2f s of it), SNR %.0f dB\n",
+              seconds, minutes, seconds / minutes, speaking, snr_db);
   return 0;
 }
