@@ -182,7 +182,7 @@ void MapPhonemes(const EspeakUtterance& reference, int reference_rate, const Edg
 
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
-                               const std::string& recording_name) {
+                               const std::string& recording_name, double max_cost) {
   const double top_hz =
       std::min(kTopHz, 0.45 * std::min(recording_rate, reference_rate) / kLargestWarp);
   const SpeechFeatures own = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz);
@@ -232,12 +232,12 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
                      "check that it is the take of this text");
   }
   aligned.cost = path.speech_cost;
-  aligned.confidence = std::clamp(1 - aligned.cost / kMaxAlignmentCost, 0.0, 1.0);
-  if (aligned.cost > kMaxAlignmentCost) {
+  aligned.confidence = std::clamp(1 - aligned.cost / max_cost, 0.0, 1.0);
+  if (aligned.cost > max_cost) {
     std::ostringstream os;
     os.precision(2);
     os << "the recording " << recording_name << " does not sound like the text (alignment cost "
-       << std::fixed << aligned.cost << ", at most " << kMaxAlignmentCost
+       << std::fixed << aligned.cost << ", at most " << max_cost
        << " matches); check that it is the take of this text and its language (voice:)";
     throw InputError(os.str());
   }

@@ -36,10 +36,11 @@ struct AlignedSpeech {
 /// `recording` (mono, `recording_rate` Hz), named `recording_name` in errors. Throws
 /// InputError without a location when it cannot: the text has nothing to say, the
 /// recording has no speech, its speech lasts less than a third or more than three times
-/// espeak-ng's, or the match costs more than kMaxAlignmentCost.
+/// espeak-ng's, or the match costs more than `max_cost`.
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
-                               const std::string& recording_name);
+                               const std::string& recording_name,
+                               double max_cost = kMaxAlignmentCost);
 
 /// Aligns the text of `line` (spoken by espeak-ng with the line's voice, rate and pitch)
 /// to `recording`, its audio file's samples at `recording_rate` Hz. Errors as

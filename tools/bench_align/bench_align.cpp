@@ -143,7 +143,7 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
 }
 
 // Takes aligned to other words than they say: how many were refused, and the lowest
-// cost of those that were not.
+// cost any of them had.
 struct OtherWords {
   int takes = 0, refused = 0;
   double lowest_cost = INFINITY;
@@ -154,10 +154,12 @@ void MeasureOtherWords(const std::string& text, const Take& take, int rate, Othe
       omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
   ++result.takes;
   try {
-    const double cost = omokage::AlignToReference(take.samples, rate, reference, rate, "take").cost;
+    const double cost =
+        omokage::AlignToReference(take.samples, rate, reference, rate, "take", INFINITY).cost;
     result.lowest_cost = std::min(result.lowest_cost, cost);
+    if (cost > omokage::kMaxAlignmentCost) ++result.refused;
   } catch (const omokage::InputError&) {
-    ++result.refused;
+    ++result.refused;  // for its length or silence, before any cost
   }
 }
 
@@ -200,12 +202,10 @@ int main(int argc, char** argv) {
     all.refused += r.refused;
   }
   Report("all sentences", all);
-  std::printf("other words: %d takes aligned to the next sentence's text, %d refused",
-              other_words.takes, other_words.refused);
-  if (other_words.refused < other_words.takes) {
-    std::printf(", lowest cost accepted %.2f", other_words.lowest_cost);
-  }
-  std::printf(" (costs up to %.2f are accepted)\n", omokage::kMaxAlignmentCost);
+  std::printf("other words: %d takes aligned to the next sentence's text, %d refused, "
+              "lowest cost %.2f (costs up to %.2f are accepted)\n",
+              other_words.takes, other_words.refused, other_words.lowest_cost,
+              omokage::kMaxAlignmentCost);
 
   // A minute-long take: every sentence twice, each said apart with a pause after it, and
   // the whole text aligned at once.
