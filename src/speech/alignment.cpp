@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -18,7 +19,7 @@ constexpr double kTopHz = 6000;
 // The recording's spectrum is read at these multiples of the reference's frequencies and
 // the best-matching one kept: voices differ by the length of their vocal tract.
 constexpr double kWarps[] = {0.88, 0.94, 1.0, 1.06, 1.12, 1.19};
-constexpr double kLargestWarp = 1.19;
+constexpr double kLargestWarp = kWarps[std::size(kWarps) - 1];
 
 // Time of a frame edge (edge e lies between frames e-1 and e): frame k's window covers
 // [k hop, k hop + window), and the hop-long middle of it is the frame's own time.
@@ -36,7 +37,8 @@ int SpeechFrames(const SpeechFeatures& f) {
   return static_cast<int>(std::count(f.silent.begin(), f.silent.end(), false));
 }
 
-// A recording with no speech: all quiet, or as loud everywhere as noise is.
+// Whether an utterance has speech in it: not when it is all quiet, nor when it is about
+// as loud everywhere (steady noise).
 bool HasSpeech(const SpeechFeatures& f) {
   std::vector<float> sorted = f.energy_db;
   std::sort(sorted.begin(), sorted.end());
@@ -178,6 +180,39 @@ void MapPhonemes(const EspeakUtterance& reference, int reference_rate, const Edg
   aligned.phonemes = WithPauses(events, inserted);
 }
 
+// Refuses a recording whose speech is too short or too long for the text to be aligned
+// within the warping's slopes.
+void CheckLengths(const SpeechFeatures& rec, const SpeechFeatures& ref,
+                  const std::string& recording_name, AlignedSpeech& aligned) {
+  const int ref_speech = std::max(SpeechFrames(ref), 1);
+  aligned.speech_ratio = double(SpeechFrames(rec)) / ref_speech;
+  if (aligned.speech_ratio >= 1.0 / kMaxSlope && aligned.speech_ratio <= kMaxSlope) return;
+  throw InputError("the recording " + recording_name + " has " +
+                   Seconds(SpeechFrames(rec) * kFeatureHop) +
+                   " of speech, but espeak-ng says the text in " +
+                   Seconds(ref_speech * kFeatureHop) +
+                   "; they must be within a factor of 3 of each other (is this the take of "
+                   "this text? rate: sets espeak-ng's speed)");
+}
+
+// The cheapest path over the frequency warps of the recording (`rec` is its unwarped
+// features), or an empty one when none fits.
+WarpPath BestWarp(const std::vector<float>& recording, int recording_rate, double top_hz,
+                  const SpeechFeatures& rec, const SpeechFeatures& ref,
+                  const std::vector<bool>& ref_pauses) {
+  WarpPath best;
+  for (double warp : kWarps) {
+    const SpeechFeatures warped =
+        warp == 1 ? rec
+                  : ComputeSpeechFeatures(recording, recording_rate, top_hz, warp, rec.silence_db);
+    WarpPath path = WarpFeatures(warped, ref, ref_pauses);
+    if (!path.cells.empty() && (best.cells.empty() || path.speech_cost < best.speech_cost)) {
+      best = std::move(path);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
@@ -202,30 +237,12 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
   const double depth = rec.silence_db - Loudness(rec.energy_db);
   const SpeechFeatures ref = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz, 1,
                                                    Loudness(own.energy_db) + depth);
-  const int ref_speech = std::max(SpeechFrames(ref), 1);
   AlignedSpeech aligned;
-  aligned.speech_ratio = double(SpeechFrames(rec)) / ref_speech;
-  if (aligned.speech_ratio < 1.0 / kMaxSlope || aligned.speech_ratio > kMaxSlope) {
-    throw InputError("the recording " + recording_name + " has " +
-                     Seconds(SpeechFrames(rec) * kFeatureHop) +
-                     " of speech, but espeak-ng says the text in " +
-                     Seconds(ref_speech * kFeatureHop) +
-                     "; they must be within a factor of 3 of each other (is this the take of "
-                     "this text? rate: sets espeak-ng's speed)");
-  }
+  CheckLengths(rec, ref, recording_name, aligned);
   std::vector<bool> pauses = PauseFrames(reference, ref);
   SpeechFeatures padded = ref;
   AddEndPauses(padded, pauses);
-  WarpPath path;
-  for (double warp : kWarps) {
-    const SpeechFeatures warped =
-        warp == 1 ? rec
-                  : ComputeSpeechFeatures(recording, recording_rate, top_hz, warp, rec.silence_db);
-    WarpPath p = WarpFeatures(warped, padded, pauses);
-    if (!p.cells.empty() && (path.cells.empty() || p.speech_cost < path.speech_cost)) {
-      path = std::move(p);
-    }
-  }
+  const WarpPath path = BestWarp(recording, recording_rate, top_hz, rec, padded, pauses);
   if (path.cells.empty()) {
     throw InputError("the speech of " + recording_name +
                      " cannot be matched to the text within the allowed changes of speed; "

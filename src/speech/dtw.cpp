@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace omokage {
 namespace {
@@ -125,69 +126,74 @@ struct StepShape {
 };
 constexpr StepShape kShapes[] = {{0, 0}, {1, 1}, {2, 1}, {3, 1}, {1, 2}, {1, 3}, {1, 0}, {0, 1}};
 
-WarpPath Solve(const Frames& rec, const Frames& ref, const Band& band) {
-  const int m = rec.Count(), n = ref.Count();
-  std::vector<float> total(band.cells, kInfinite);
-  std::vector<uint8_t> how(band.cells, kNone);
-  const auto total_at = [&](int i, int j) {
-    return band.Has(i, j) ? total[band.At(i, j)] : kInfinite;
+// The cumulative costs of a band's cells and the step that reached each.
+struct Table {
+  const Band& band;
+  std::vector<float> total;
+  std::vector<uint8_t> how;
+  explicit Table(const Band& b) : band(b), total(b.cells, kInfinite), how(b.cells, kNone) {}
+  float At(int i, int j) const { return band.Has(i, j) ? total[band.At(i, j)] : kInfinite; }
+};
+
+// The cheapest way into cell (i, j) from cells already filled: its cost and step.
+std::pair<float, uint8_t> BestStep(const Frames& rec, const Frames& ref, const Table& table,
+                                   int i, int j) {
+  const float d = Local(rec, i, ref, j);
+  float best = kInfinite;
+  uint8_t step = kNone;
+  const auto consider = [&](uint8_t s, float from, float cost) {
+    if (from + cost < best) {
+      best = from + cost;
+      step = s;
+    }
   };
-  for (int i = 0; i < m; ++i) {
-    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
-      const float d = Local(rec, i, ref, j);
-      float best = kInfinite;
-      uint8_t step = kNone;
-      const auto consider = [&](uint8_t s, float from, float cost) {
-        if (from + cost < best) {
-          best = from + cost;
-          step = s;
-        }
-      };
-      if (i == 0 && j == 0) {
-        best = 2 * d;
-        step = kStart;
-      }
-      // Symmetric weights: a step of (a, b) frames costs a + b times its cells' mean.
-      consider(k11, total_at(i - 1, j - 1), 2 * d);
-      if (i >= 2) {
-        const float d1 = Local(rec, i - 1, ref, j);
-        consider(k21, total_at(i - 2, j - 1), 1.5f * (d1 + d));
-        if (i >= 3) {
-          const float d2 = Local(rec, i - 2, ref, j);
-          consider(k31, total_at(i - 3, j - 1), (4.0f / 3) * (d2 + d1 + d));
-        }
-      }
-      if (j >= 2) {
-        const float d1 = Local(rec, i, ref, j - 1);
-        consider(k12, total_at(i - 1, j - 2), 1.5f * (d1 + d));
-        if (j >= 3) {
-          const float d2 = Local(rec, i, ref, j - 2);
-          consider(k13, total_at(i - 1, j - 3), (4.0f / 3) * (d2 + d1 + d));
-        }
-      }
-      // A pause is longer or shorter where the other side pauses too (cheap, as matching
-      // silence is), or is inserted where it speaks.
-      if (rec.silent[i]) {
-        consider(kHoldPause, total_at(i - 1, j), ref.pause[j] ? kSilentMatch : kPauseCost);
-      }
-      if (ref.silent[j]) {
-        consider(kSkipPause, total_at(i, j - 1), rec.silent[i] ? kSilentMatch : kPauseCost);
-      }
-      total[band.At(i, j)] = best;
-      how[band.At(i, j)] = step;
+  if (i == 0 && j == 0) {
+    best = 2 * d;
+    step = kStart;
+  }
+  // Symmetric weights: a step of (a, b) frames costs a + b times its cells' mean.
+  consider(k11, table.At(i - 1, j - 1), 2 * d);
+  if (i >= 2) {
+    const float d1 = Local(rec, i - 1, ref, j);
+    consider(k21, table.At(i - 2, j - 1), 1.5f * (d1 + d));
+    if (i >= 3) {
+      const float d2 = Local(rec, i - 2, ref, j);
+      consider(k31, table.At(i - 3, j - 1), (4.0f / 3) * (d2 + d1 + d));
     }
   }
+  if (j >= 2) {
+    const float d1 = Local(rec, i, ref, j - 1);
+    consider(k12, table.At(i - 1, j - 2), 1.5f * (d1 + d));
+    if (j >= 3) {
+      const float d2 = Local(rec, i, ref, j - 2);
+      consider(k13, table.At(i - 1, j - 3), (4.0f / 3) * (d2 + d1 + d));
+    }
+  }
+  // A pause is longer or shorter where the other side pauses too (cheap, as matching
+  // silence is), or is inserted where it speaks.
+  if (rec.silent[i]) {
+    consider(kHoldPause, table.At(i - 1, j), ref.pause[j] ? kSilentMatch : kPauseCost);
+  }
+  if (ref.silent[j]) {
+    consider(kSkipPause, table.At(i, j - 1), rec.silent[i] ? kSilentMatch : kPauseCost);
+  }
+  return {best, step};
+}
+
+// The path back from the last cell of a filled table, with its mean cost where both speak.
+WarpPath Trace(const Frames& rec, const Frames& ref, const Table& table) {
+  const int m = rec.Count(), n = ref.Count();
   WarpPath path;
-  if (!band.Has(m - 1, n - 1) || !std::isfinite(total_at(m - 1, n - 1))) return path;
+  if (!std::isfinite(table.At(m - 1, n - 1))) return path;
   double speech_sum = 0;
   for (int i = m - 1, j = n - 1;;) {
-    const uint8_t step = how[band.At(i, j)];
+    const uint8_t step = table.how[table.band.At(i, j)];
     const StepShape shape = kShapes[step];
     // The cells the step covers, last first: (i, j), then back along its longer side.
     const int covered = std::max({shape.rec, shape.ref, 1});
     for (int k = 0; k < covered; ++k) {
       const int ci = shape.rec > 1 ? i - k : i, cj = shape.ref > 1 ? j - k : j;
-      // Only a pause the reference has no silence for is the recording's own.
+      // Only a pause where the reference has none is the recording's own.
       const bool pause = step == kHoldPause && !ref.pause[cj];
       path.cells.push_back({ci, cj, pause});
       if (!pause && step != kSkipPause && !rec.silent[ci] && !ref.silent[cj]) {
@@ -202,6 +208,18 @@ WarpPath Solve(const Frames& rec, const Frames& ref, const Band& band) {
   std::reverse(path.cells.begin(), path.cells.end());
   path.speech_cost = path.speech_cells > 0 ? speech_sum / path.speech_cells : 0;
   return path;
+}
+
+WarpPath Solve(const Frames& rec, const Frames& ref, const Band& band) {
+  Table table(band);
+  for (int i = 0; i < rec.Count(); ++i) {
+    for (int j = band.lo[i]; j <= band.hi[i]; ++j) {
+      const auto [cost, step] = BestStep(rec, ref, table, i, j);
+      table.total[band.At(i, j)] = cost;
+      table.how[band.At(i, j)] = step;
+    }
+  }
+  return Trace(rec, ref, table);
 }
 
 WarpPath WarpLevels(const Frames& rec, const Frames& ref) {
