@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -146,6 +147,40 @@ TEST_F(AlignmentTest, ARecordingAtAnotherRateAligns) {
   size_t matched = 0;
   EXPECT_LT(testing::MedianStartError(aligned.phonemes, take, 0, &matched), 0.06);
   EXPECT_GT(matched, take.phonemes.size() / 2);
+}
+
+// A minute-long take with pauses between its sentences, aligned as one text: the warping
+// is solved coarse to fine, in seconds and bounded memory, and stays on time throughout.
+TEST_F(AlignmentTest, AMinuteAlignsInSecondsAndStaysOnTime) {
+  const std::vector<std::string> sentences = {
+      "The quick brown fox jumps over the lazy dog.",
+      "My mother bought a big blue balloon for the baby.",
+      "Please call Stella and ask her to bring these things with her from the store.",
+      "When the sunlight strikes raindrops in the air, they act as a prism."};
+  Take take;
+  std::string text;
+  while (double(take.samples.size()) / EspeakSampleRate() < 60) {
+    for (const std::string& sentence : sentences) {
+      take.Say(sentence, "en-us+f3", 150, 0.4);
+      text += sentence + " ";
+    }
+  }
+  take.Noise(20);
+  const EspeakUtterance reference = EspeakSpeak(text, "en", 175, std::nullopt);
+  const std::clock_t start = std::clock();  // this process's time: espeak-ng runs apart
+  const AlignedSpeech aligned =
+      AlignToReference(take.samples, EspeakSampleRate(), reference, EspeakSampleRate(), "take");
+  const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+  EXPECT_LT(seconds, 10.0);
+  size_t matched = 0;
+  EXPECT_LT(testing::MedianStartError(aligned.phonemes, take, 0, &matched), 0.03);
+  EXPECT_GT(matched, take.phonemes.size() * 7 / 10);
+  // The last sentence is as well placed as the first: nothing drifts.
+  std::vector<PhonemeEvent> tail(aligned.phonemes.end() - 30, aligned.phonemes.end());
+  Take last;
+  last.phonemes.assign(take.phonemes.end() - 30, take.phonemes.end());
+  EXPECT_LT(testing::MedianStartError(tail, last, 0, &matched), 0.03);
+  EXPECT_GT(matched, 15u);
 }
 
 // Bad takes: each an InputError that says why, never a silent fallback.
