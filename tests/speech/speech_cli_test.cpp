@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +108,31 @@ TEST_F(SpeechCliTest, CuesOfAnAlignedRecordingCloseTheMouthOnItsBilabials) {
     EXPECT_TRUE(found) << p.name << " said at " << when << " s has no " << closed << " cue near it";
   }
   EXPECT_EQ(bilabials, 5);
+}
+
+// Through the renderer: the aligned line is the video's voice, and the frame data names
+// the line while it speaks.
+TEST_F(SpeechCliTest, RenderSpeaksAnAlignedRecording) {
+  testing::Take take;
+  take.Say("Mama bought a map.", "en-us+f3", 140, 0.3).Silence(0.2);
+  take.Write((dir_ / "take.wav").string());
+  const std::string path = Write(
+      "t.yaml", std::string(kHead) +
+                    "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
+  const std::string video = (dir_ / "out.mp4").string(), data = (dir_ / "out.jsonl").string();
+  const CommandResult run = Omokage("render " + path + " -o " + video + " --data " + data);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_GT(std::filesystem::file_size(video), 1000u);
+  std::ifstream in(data);
+  int speaking = 0, frames = 0;
+  for (std::string line; std::getline(in, line); ++frames) {
+    if (line.find("\"speech\": \"Mama bought a map.\"") != std::string::npos) ++speaking;
+  }
+  // At 10 fps the video lasts until the take ends, and the line speaks all along it.
+  const double seconds = double(take.samples.size()) / EspeakSampleRate();
+  EXPECT_GE(frames, std::ceil((0.5 + seconds) * 10));
+  EXPECT_LE(frames, std::ceil((0.5 + seconds) * 10) + 1);
+  EXPECT_NEAR(speaking, seconds * 10, 1.0);
 }
 
 // Takes their text cannot be aligned to: exit 2, one line naming the timeline's line.
