@@ -213,11 +213,29 @@ WarpPath BestWarp(const std::vector<float>& recording, int recording_rate, doubl
   return best;
 }
 
+// Refuses a match beyond `limits`: other words than the text, or no likeness at all.
+void CheckMatch(const AlignedSpeech& aligned, const AlignmentLimits& limits,
+                const std::string& recording_name) {
+  if (aligned.excess <= limits.max_excess && aligned.cost <= limits.max_cost) return;
+  std::ostringstream os;
+  os.precision(2);
+  os << std::fixed << "the recording " << recording_name << " does not sound like the text ";
+  if (aligned.excess > limits.max_excess) {
+    os << "(its sounds come in another order: excess cost " << aligned.excess << ", at most "
+       << limits.max_excess << " matches)";
+  } else {
+    os << "(alignment cost " << aligned.cost << ", at most " << limits.max_cost << " matches)";
+  }
+  os << "; check that it is the take of this text and its language (voice:)";
+  throw InputError(os.str());
+}
+
 }  // namespace
 
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
-                               const std::string& recording_name, double max_cost) {
+                               const std::string& recording_name,
+                               const AlignmentLimits& limits) {
   const double top_hz =
       std::min(kTopHz, 0.45 * std::min(recording_rate, reference_rate) / kLargestWarp);
   const SpeechFeatures own = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz);
@@ -249,15 +267,9 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
                      "check that it is the take of this text");
   }
   aligned.cost = path.speech_cost;
-  aligned.confidence = std::clamp(1 - aligned.cost / max_cost, 0.0, 1.0);
-  if (aligned.cost > max_cost) {
-    std::ostringstream os;
-    os.precision(2);
-    os << "the recording " << recording_name << " does not sound like the text (alignment cost "
-       << std::fixed << aligned.cost << ", at most " << max_cost
-       << " matches); check that it is the take of this text and its language (voice:)";
-    throw InputError(os.str());
-  }
+  aligned.excess = path.speech_cost - path.nearby_cost;
+  aligned.confidence = std::clamp(1 - aligned.excess / limits.max_excess, 0.0, 1.0);
+  CheckMatch(aligned, limits, recording_name);
   const double recording_seconds = double(recording.size()) / recording_rate;
   MapPhonemes(reference, reference_rate, MapOf(path, padded.Frames()), recording_seconds, aligned);
   return aligned;

@@ -12,10 +12,15 @@
 
 namespace omokage {
 
-/// The largest mean feature distance (over the frames where both speak) accepted as a
-/// match: the same text said by espeak-ng's other voices scores 0.4–0.85 (with noise at
-/// 20 dB or less), other words of about the same length 1.04 and more (docs/performance.md).
-inline constexpr double kMaxAlignmentCost = 1.0;
+/// When a recording matches its text (docs/performance.md, "Alignment"). The cost is the
+/// mean feature distance along the path where both speak; its excess is what the path
+/// loses to keeping the text's order, against each frame's best match within a second
+/// (WarpPath::nearby_cost). Another voice raises both, other words the excess: espeak-ng's
+/// other voices saying the text lose 0.01–0.14, saying other words 0.26 and more.
+struct AlignmentLimits {
+  double max_excess = 0.2;  ///< refused above: other words
+  double max_cost = 1.25;   ///< refused above: no likeness at all (other voices 0.3–0.95)
+};
 
 /// A pause in the recording at least this long (seconds) that the text has no pause for
 /// becomes a pause ("_", mouth at rest) of its own.
@@ -28,7 +33,8 @@ struct AlignedSpeech {
   /// phoneme of the reference, in its order, a start inside a pause moved to its end).
   std::vector<double> starts;
   double cost = 0;        ///< mean normalised feature distance where both speak
-  double confidence = 0;  ///< 1 - cost / kMaxAlignmentCost, in [0, 1]
+  double excess = 0;      ///< cost - the nearby best (AlignmentLimits)
+  double confidence = 0;  ///< 1 - excess / max_excess, in [0, 1]
   double speech_ratio = 0;  ///< seconds of speech in the recording per second of espeak-ng's
 };
 
@@ -36,11 +42,11 @@ struct AlignedSpeech {
 /// `recording` (mono, `recording_rate` Hz), named `recording_name` in errors. Throws
 /// InputError without a location when it cannot: the text has nothing to say, the
 /// recording has no speech, its speech lasts less than a third or more than three times
-/// espeak-ng's, or the match costs more than `max_cost`.
+/// espeak-ng's, or the match is beyond `limits`.
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
                                const std::string& recording_name,
-                               double max_cost = kMaxAlignmentCost);
+                               const AlignmentLimits& limits = {});
 
 /// Aligns the text of `line` (spoken by espeak-ng with the line's voice, rate and pitch)
 /// to `recording`, its audio file's samples at `recording_rate` Hz. Errors as

@@ -237,6 +237,24 @@ WarpPath WarpLevels(const Frames& rec, const Frames& ref) {
   return {};
 }
 
+double NearbyCost(const Frames& rec, const Frames& ref, const WarpPath& path) {
+  double sum = 0;
+  int count = 0;
+  for (const WarpCell& c : path.cells) {
+    if (c.pause || rec.silent[c.rec] || ref.silent[c.ref]) continue;
+    float best = kInfinite;
+    const int last = std::min(ref.Count() - 1, c.ref + kNearbyFrames);
+    for (int j = std::max(0, c.ref - kNearbyFrames); j <= last; ++j) {
+      if (!ref.silent[j]) best = std::min(best, Local(rec, c.rec, ref, j));
+    }
+    if (std::isfinite(best)) {
+      sum += best;
+      ++count;
+    }
+  }
+  return count ? sum / count : 0;
+}
+
 }  // namespace
 
 WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& reference,
@@ -245,8 +263,11 @@ WarpPath WarpFeatures(const SpeechFeatures& recording, const SpeechFeatures& ref
       int(reference_pauses.size()) != reference.Frames()) {
     return {};
   }
-  return WarpLevels(FromFeatures(recording, recording.silent),
-                    FromFeatures(reference, reference_pauses));
+  const Frames rec = FromFeatures(recording, recording.silent);
+  const Frames ref = FromFeatures(reference, reference_pauses);
+  WarpPath path = WarpLevels(rec, ref);
+  path.nearby_cost = NearbyCost(rec, ref, path);
+  return path;
 }
 
 }  // namespace omokage

@@ -20,7 +20,15 @@ struct WarpPath {
   std::vector<WarpCell> cells;  ///< in order; every recording and reference frame is in it
   double speech_cost = 0;       ///< mean feature distance over the cells where both speak
   int speech_cells = 0;         ///< how many cells that mean is over
+  /// The same mean with each of those recording frames matched to the reference frame
+  /// nearest in sound within kNearbyFrames of its cell, in any order: what the cost
+  /// would be if the order of sounds did not matter nearby. The same voice saying other
+  /// words loses much more to the path's order than saying the same words does.
+  double nearby_cost = 0;
 };
+
+/// How far (frames each way) nearby_cost looks for a better match: one second.
+inline constexpr int kNearbyFrames = 100;
 
 /// The slopes the path may take while both speak: between 1/kMaxSlope and kMaxSlope
 /// recording frames per reference frame. Silent frames of either side may be passed at

@@ -67,7 +67,7 @@ Utterance Recorded(const SpeechLine& line) {
   if (line.IsAligned()) {
     AlignedSpeech aligned = AlignTranscript(u.samples, info.sample_rate, line);
     u.phonemes = std::move(aligned.phonemes);
-    u.alignment = LineAlignment{line.loc, aligned.cost, aligned.confidence};
+    u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
   } else {
     u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
   }

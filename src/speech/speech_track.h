@@ -23,7 +23,8 @@ struct PhonemeEvent {
 struct LineAlignment {
   FileLoc loc;             ///< the line in the timeline
   double cost = 0;         ///< mean normalised feature distance where both speak
-  double confidence = 0;   ///< 0..1: 1 - cost / the largest cost accepted
+  double excess = 0;       ///< what the text's order costs beyond the nearby best match
+  double confidence = 0;   ///< 0..1: 1 - excess / the largest excess accepted
 };
 
 /// The voice of every speech line, mixed into one mono track that starts at video time 0.

@@ -69,7 +69,8 @@ TEST_F(AlignmentTest, PhonemesFollowAnotherVoiceAtAnotherSpeed) {
   }
   ASSERT_EQ(track.alignments.size(), 1u);
   EXPECT_EQ(track.alignments[0].loc.line, 2);
-  EXPECT_LT(track.alignments[0].cost, kMaxAlignmentCost);
+  EXPECT_LT(track.alignments[0].cost, AlignmentLimits().max_cost);
+  EXPECT_LT(track.alignments[0].excess, AlignmentLimits().max_excess);
   EXPECT_GT(track.alignments[0].confidence, 0.05);
 }
 

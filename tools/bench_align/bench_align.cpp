@@ -1,11 +1,13 @@
 // Aligns espeak-ng's en voice at 175 words per minute to "recordings" of the same text by
 // other espeak-ng voices and rates, with white noise at 20 dB SNR, and compares each
 // phoneme boundary with the time the recording's own voice reported for it.
-//   bench_align [SNR_DB] [--show]
+//   bench_align [SNR_DB] [--show] [--voice=NAME@RATE]
 // Prints, per voice and in all, the median and 90th-percentile boundary error (--show:
-// also each boundary off by more than 50 ms), how takes of other words fare (refused,
-// or the lowest cost accepted), and the alignment's speed on a minute-long take with
-// pauses between its sentences (one core: espeak-ng, features and warping run in turn).
+// also each boundary off by more than 50 ms) and the worst cost and excess (alignment.h),
+// how takes aligned to other words fare (how many are refused, their lowest cost and
+// excess), and the alignment's speed on a minute-long take with pauses between its
+// sentences (one core: espeak-ng, features and warping run in turn). --voice takes the
+// recordings with that one voice instead of the four.
 // The numbers are in docs/performance.md, "Alignment".
 #include <algorithm>
 #include <chrono>
@@ -42,7 +44,7 @@ struct Voice {
   std::string name;
   int rate;
 };
-const std::vector<Voice> kRecordingVoices = {
+std::vector<Voice> kRecordingVoices = {
     {"en-us+f3", 140}, {"en+m3", 200}, {"en-gb-scotland", 160}, {"en-us+m1", 230}};
 const Voice kAlignedVoice = {"en", 175};
 
@@ -113,7 +115,7 @@ double Quantile(std::vector<double> v, double q) {
 
 struct Result {
   std::vector<double> errors;  // seconds
-  double worst_cost = 0;
+  double worst_cost = 0, worst_excess = 0;
   int refused = 0;  // takes of the right text that alignment refused
 };
 
@@ -132,6 +134,7 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
     return;
   }
   result.worst_cost = std::max(result.worst_cost, aligned.cost);
+  result.worst_excess = std::max(result.worst_excess, aligned.excess);
   for (const auto& [k, l] : MatchedPhonemes(reference.phonemes, take.phonemes)) {
     result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
     if (g_show && result.errors.back() > 0.05) {
@@ -143,10 +146,10 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
 }
 
 // Takes aligned to other words than they say: how many were refused, and the lowest
-// cost any of them had.
+// cost and excess any of them had.
 struct OtherWords {
   int takes = 0, refused = 0;
-  double lowest_cost = INFINITY;
+  double lowest_cost = INFINITY, lowest_excess = INFINITY;
 };
 
 void MeasureOtherWords(const std::string& text, const Take& take, int rate, OtherWords& result) {
@@ -154,19 +157,21 @@ void MeasureOtherWords(const std::string& text, const Take& take, int rate, Othe
       omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
   ++result.takes;
   try {
-    const double cost =
-        omokage::AlignToReference(take.samples, rate, reference, rate, "take", INFINITY).cost;
-    result.lowest_cost = std::min(result.lowest_cost, cost);
-    if (cost > omokage::kMaxAlignmentCost) ++result.refused;
+    const omokage::AlignmentLimits none = {INFINITY, INFINITY}, limits;
+    const omokage::AlignedSpeech a =
+        omokage::AlignToReference(take.samples, rate, reference, rate, "take", none);
+    result.lowest_cost = std::min(result.lowest_cost, a.cost);
+    result.lowest_excess = std::min(result.lowest_excess, a.excess);
+    if (a.cost > limits.max_cost || a.excess > limits.max_excess) ++result.refused;
   } catch (const omokage::InputError&) {
     ++result.refused;  // for its length or silence, before any cost
   }
 }
 
 void Report(const std::string& what, const Result& r) {
-  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f%s\n",
+  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f excess %.2f%s\n",
               what.c_str(), r.errors.size(), 1000 * Quantile(r.errors, 0.5),
-              1000 * Quantile(r.errors, 0.9), r.worst_cost,
+              1000 * Quantile(r.errors, 0.9), r.worst_cost, r.worst_excess,
               r.refused ? ("  (" + std::to_string(r.refused) + " refused)").c_str() : "");
 }
 
@@ -177,6 +182,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--show") {
       g_show = true;
+    } else if (std::string(argv[i]).rfind("--voice=", 0) == 0) {
+      const std::string v = std::string(argv[i]).substr(8);
+      kRecordingVoices = {{v.substr(0, v.find('@')), std::atoi(v.substr(v.find('@') + 1).c_str())}};
     } else {
       snr_db = std::atof(argv[i]);
     }
@@ -199,13 +207,15 @@ int main(int argc, char** argv) {
     Report(voice.name + " @" + std::to_string(voice.rate), r);
     all.errors.insert(all.errors.end(), r.errors.begin(), r.errors.end());
     all.worst_cost = std::max(all.worst_cost, r.worst_cost);
+    all.worst_excess = std::max(all.worst_excess, r.worst_excess);
     all.refused += r.refused;
   }
   Report("all sentences", all);
+  const omokage::AlignmentLimits limits;
   std::printf("other words: %d takes aligned to the next sentence's text, %d refused, "
-              "lowest cost %.2f (costs up to %.2f are accepted)\n",
+              "lowest cost %.2f excess %.2f (accepted: cost up to %.2f, excess up to %.2f)\n",
               other_words.takes, other_words.refused, other_words.lowest_cost,
-              omokage::kMaxAlignmentCost);
+              other_words.lowest_excess, limits.max_cost, limits.max_excess);
 
   // A minute-long take: every sentence twice, each said apart with a pause after it, and
   // the whole text aligned at once.
