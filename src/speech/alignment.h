@@ -16,7 +16,8 @@ namespace omokage {
 /// mean feature distance along the path where both speak; its excess is what the path
 /// loses to keeping the text's order, against each frame's best match within a second
 /// (WarpPath::nearby_cost). Another voice raises both, other words the excess: espeak-ng's
-/// other voices saying the text lose 0.01–0.14, saying other words 0.26 and more.
+/// other voices saying the text lose 0.01–0.14, saying other words 0.26 and more (0.17
+/// under noise at 10 dB SNR).
 struct AlignmentLimits {
   double max_excess = 0.2;  ///< refused above: other words
   double max_cost = 1.25;   ///< refused above: no likeness at all (other voices 0.3–0.95)

@@ -74,6 +74,23 @@ TEST_F(AlignmentTest, PhonemesFollowAnotherVoiceAtAnotherSpeed) {
   EXPECT_GT(track.alignments[0].confidence, 0.05);
 }
 
+// Voices far from the aligned one (another synthesizer, a whisper) are not taken for
+// other words: what refuses those is the order of the sounds, not their likeness.
+TEST_F(AlignmentTest, VeryDifferentVoicesStillAlign) {
+  const std::string text = "I would like a cup of coffee with milk, and maybe a muffin.";
+  const EspeakUtterance reference = EspeakSpeak(text, "en", 175, std::nullopt);
+  for (const char* voice : {"en-us+klatt4", "en+whisper"}) {
+    Take take;
+    take.Say(text, voice, 150, 0.3).Silence(0.2).Noise(20);
+    const AlignedSpeech aligned =
+        AlignToReference(take.samples, EspeakSampleRate(), reference, EspeakSampleRate(), "t");
+    EXPECT_LT(aligned.excess, AlignmentLimits().max_excess / 2) << voice;
+    size_t matched = 0;
+    EXPECT_LT(testing::MedianStartError(aligned.phonemes, take, 0, &matched), 0.03) << voice;
+    EXPECT_GT(matched, take.phonemes.size() / 2) << voice;
+  }
+}
+
 TEST_F(AlignmentTest, MouthClosesOnTheRecordingsBilabials) {
   const std::string text = "My mother bought a big blue balloon for the baby.";
   Take take;
