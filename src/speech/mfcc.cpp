@@ -33,8 +33,8 @@ class RealFft {
     if (av_tx_init(&context_, &transform_, AV_TX_FLOAT_RDFT, 0, size, &scale, 0) < 0) {
       throw Failure("cannot set up an FFT of " + std::to_string(size) + " points (libavutil)");
     }
-    in_ = static_cast<float*>(av_malloc(sizeof(float) * size));
-    out_ = static_cast<float*>(av_malloc(sizeof(float) * (size + 2)));
+    in_ = static_cast<float*>(av_mallocz(sizeof(float) * size));
+    out_ = static_cast<float*>(av_mallocz(sizeof(float) * (size + 2)));
     if (in_ == nullptr || out_ == nullptr) throw Failure("out of memory for an FFT");
   }
   ~RealFft() {
@@ -45,9 +45,13 @@ class RealFft {
   RealFft(const RealFft&) = delete;
   RealFft& operator=(const RealFft&) = delete;
 
+  /// The `size` samples to transform.
   float* Input() { return in_; }
   /// The power of bins 0..size/2 of Input().
   void Power(std::vector<float>& power) {
+    // FFmpeg 5.1's real transform never writes the last bin's imaginary part (always 0):
+    // left as the heap had it, a NaN there once made a whole utterance's features NaN.
+    std::fill(out_, out_ + size_ + 2, 0.0f);
     transform_(context_, out_, in_, sizeof(float));
     power.resize(size_ / 2 + 1);
     for (int k = 0; k <= size_ / 2; ++k) {

@@ -1,14 +1,15 @@
 // The `speech:` list of a timeline. Rules beyond the contract:
 //   - a line is either spoken text {time, text, voice, rate, pitch}, a recording
-//     {time, audio: FILE.wav, timing: FILE, timing_fps: FPS} (see timing_file.h and
-//     cue_files.h for its formats; timing_fps only for a Moho switch file), or a
-//     recording with its transcript {time, audio: FILE.wav, text, voice, rate, pitch},
-//     whose timing comes from aligning the text to it (alignment.h), so it has no
-//     timing: and no timing_fps:;
+//     {time, audio: FILE, timing: FILE, timing_fps: FPS} (any audio file libav reads,
+//     audio_file.h; see timing_file.h and cue_files.h for the timing formats; timing_fps
+//     only for a Moho switch file), or a recording with its transcript {time, audio:
+//     FILE, text, voice, rate, pitch}, whose timing comes from aligning the text to it
+//     (alignment.h), so it has no timing: and no timing_fps:;
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
-//   - every recording has the same sample rate.
+//   - the recordings last at most kMaxRecordingSeconds together (their rates may differ:
+//     the track resamples them, speech_track.h).
 #include "speech/speech_line.h"
 
 #include <yaml-cpp/yaml.h>
@@ -19,9 +20,9 @@
 #include <optional>
 #include <sstream>
 
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
-#include "speech/wav_file.h"
 #include "util/yaml_read.h"
 #include "util/did_you_mean.h"
 
@@ -75,10 +76,10 @@ void ReadVoice(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line
   if (entry["pitch"]) line.pitch = yaml.Integer(entry["pitch"], "pitch", 0, 100);
 }
 
-// A recorded line: the WAV and timing file must exist and be readable now. With a
-// transcript (`aligned`), the WAV only: its timing comes from the text.
+// A recorded line: the audio and timing file must exist and be readable now. With a
+// transcript (`aligned`), the audio file only: its timing comes from the text.
 void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
-                   double* seconds, int* rate, bool aligned) {
+                   double* seconds, bool aligned) {
   for (const char* key : {"voice", "rate", "pitch"}) {
     if (entry[key] && !aligned) {
       throw InputError(yaml.Loc(entry[key]), std::string(key) +
@@ -93,18 +94,17 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
   }
   line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
   if (!aligned) line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
-  WavInfo info;
+  AudioInfo info;
   try {
-    info = ReadWavInfo(line.audio_file);
+    info = ReadAudioInfo(line.audio_file);
   } catch (const InputError& e) {
     throw InputError(yaml.Loc(entry["audio"]), e.detail());
   }
   if (info.frames == 0) {
     throw InputError(yaml.Loc(entry["audio"]),
-                     "the WAV file " + line.audio_file + " is empty; record some speech");
+                     "the recording " + line.audio_file + " holds no sound; record some speech");
   }
   *seconds = info.Duration();
-  *rate = info.sample_rate;
   if (aligned) return;
   if (entry["timing_fps"]) {
     line.timing_fps = yaml.Number(entry["timing_fps"], "timing_fps (frames per second)", 1, 1000);
@@ -138,7 +138,7 @@ void CheckAlignedKeys(const YAML::Node& entry, const YamlReader& yaml) {
   }
 }
 
-SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds, int* rate) {
+SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds) {
   if (!entry.IsMap()) {
     throw InputError(
         yaml.Loc(entry),
@@ -163,12 +163,11 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
   const bool audio = static_cast<bool>(entry["audio"]);
   if (!text && !audio) {
     throw InputError(line.loc,
-                     "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with "
+                     "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE with "
                      "timing: FILE or with the text it says)");
   }
   if (text && audio) CheckAlignedKeys(entry, yaml);
   *seconds = 0;
-  *rate = 0;
   if (text) {
     line.text = yaml.String(entry["text"], "text");
     if (line.text.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -190,7 +189,7 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
     }
     ReadVoice(entry, yaml, line);
   }
-  if (audio) ReadRecording(entry, yaml, line, seconds, rate, text);
+  if (audio) ReadRecording(entry, yaml, line, seconds, text);
   return line;
 }
 
@@ -209,12 +208,11 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
     double seconds;  // a recording's length, 0 for text
   };
   std::vector<Parsed> parsed;
-  int recording_rate = 0;
+  double recorded_seconds = 0;
   size_t text_bytes = 0;
   for (const auto& entry : speech) {
     double seconds = 0;
-    int rate = 0;
-    parsed.push_back({ReadLine(entry, yaml, &seconds, &rate), seconds});
+    parsed.push_back({ReadLine(entry, yaml, &seconds), seconds});
     text_bytes += parsed.back().line.text.size();
     if (text_bytes > kMaxSpeechTextBytes) {
       throw InputError(yaml.Loc(entry),
@@ -223,16 +221,13 @@ std::vector<SpeechLine> ParseSpeechLines(const YAML::Node& speech, const std::st
                            " bytes of text (about 50 minutes of speech, which is held in "
                            "memory); make the video of several timelines");
     }
-    if (rate == 0) continue;
-    if (recording_rate == 0) {
-      recording_rate = rate;
-    } else if (rate != recording_rate) {
+    recorded_seconds += seconds;
+    if (recorded_seconds > kMaxRecordingSeconds) {
       throw InputError(yaml.Loc(entry["audio"]),
-                       "the WAV file " + parsed.back().line.audio_file + " is at " +
-                           std::to_string(rate) + " Hz but an earlier recording is at " +
-                           std::to_string(recording_rate) +
-                           " Hz; convert it, e.g. ffmpeg -i IN -ar " +
-                           std::to_string(recording_rate) + " OUT.wav");
+                       "with this one the recordings last more than " +
+                           std::to_string(int(kMaxRecordingSeconds)) +
+                           " s together (their sound is held in memory); make the video of "
+                           "several timelines");
     }
   }
   std::stable_sort(parsed.begin(), parsed.end(),

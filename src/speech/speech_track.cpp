@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "speech/alignment.h"
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/timing_file.h"
-#include "speech/wav_file.h"
 
 namespace omokage {
 namespace {
@@ -19,6 +19,10 @@ struct Utterance {
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
   std::optional<LineAlignment> alignment;  // a recording's transcript: how well it matched
 };
+
+// The highest rate of a track (docs/contract.md, "Speech"): speech carries little above
+// 10 kHz, and the track is held in memory.
+constexpr int kMaxTrackRate = 48000;
 
 // Linear interpolation from `from` Hz to `to` Hz: espeak-ng's speech carries little above
 // 5 kHz, so this is enough to join it to a recording's rate.
@@ -60,12 +64,13 @@ Utterance Spoken(const SpeechLine& line, int rate) {
   return u;
 }
 
-Utterance Recorded(const SpeechLine& line) {
+Utterance Recorded(const SpeechLine& line, int rate) {
   Utterance u;
-  WavInfo info;
-  u.samples = ReadWavMono(line.audio_file, &info);
+  AudioInfo info;
+  u.samples = ReadAudioMono(line.audio_file, rate, &info);
   if (line.IsAligned()) {
-    AlignedSpeech aligned = AlignTranscript(u.samples, info.sample_rate, line);
+    // Aligned at the track's rate: the features' bands are in hertz, whatever the rate.
+    AlignedSpeech aligned = AlignTranscript(u.samples, rate, line);
     u.phonemes = std::move(aligned.phonemes);
     u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
   } else {
@@ -74,11 +79,22 @@ Utterance Recorded(const SpeechLine& line) {
   return u;
 }
 
+// The recordings' own rate when they share one (up to kMaxTrackRate), else kMaxTrackRate;
+// espeak-ng's when there are none.
 int TrackRate(const std::vector<SpeechLine>& lines) {
+  int shared = 0;
   for (const auto& line : lines) {
-    if (!line.audio_file.empty()) return ReadWavInfo(line.audio_file).sample_rate;
+    if (line.audio_file.empty()) continue;
+    int rate = 0;
+    try {
+      rate = ReadAudioHeader(line.audio_file).sample_rate;
+    } catch (const InputError& e) {
+      throw e.WithFileIfMissing(line.loc);
+    }
+    if (shared != 0 && rate != shared) return kMaxTrackRate;
+    shared = rate;
   }
-  return EspeakSampleRate();
+  return shared == 0 ? EspeakSampleRate() : std::min(shared, kMaxTrackRate);
 }
 
 }  // namespace
@@ -96,7 +112,8 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
   for (const SpeechLine* line : order) {
     Utterance u;
     try {
-      u = line->audio_file.empty() ? Spoken(*line, sound.sample_rate) : Recorded(*line);
+      u = line->audio_file.empty() ? Spoken(*line, sound.sample_rate)
+                                   : Recorded(*line, sound.sample_rate);
     } catch (const InputError& e) {
       throw e.WithFileIfMissing(line->loc);
     }

@@ -36,10 +36,11 @@ struct SpeechTrack {
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);
-/// recorded lines read their WAV and timing file, or align their text to the WAV
-/// (alignment.h). When recorded lines exist, the track takes their sample rate and text
-/// lines are resampled to it. Throws InputError at a line's location when it starts
-/// before the previous line has finished speaking, or when its text cannot be aligned.
+/// recorded lines read their audio file (audio_file.h) and timing file, or align their
+/// text to the recording (alignment.h). The track's rate is the recordings' when they all
+/// share one of at most 48 kHz, else 48 kHz, and espeak-ng's without recordings; every
+/// line is resampled to it. Throws InputError at a line's location when it starts before
+/// the previous line has finished speaking, or when its text cannot be aligned.
 SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines);
 
 /// The viseme names, in the order of the table in visemes.cpp ("rest" = no mouth shape).
