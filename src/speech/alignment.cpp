@@ -235,9 +235,11 @@ void CheckMatch(const AlignedSpeech& aligned, const AlignmentLimits& limits,
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
                                const std::string& recording_name,
-                               const AlignmentLimits& limits) {
+                               const AlignmentLimits& limits, int source_rate) {
+  const int recorded_rate =
+      source_rate > 0 ? std::min(source_rate, recording_rate) : recording_rate;
   const double top_hz =
-      std::min(kTopHz, 0.45 * std::min(recording_rate, reference_rate) / kLargestWarp);
+      std::min(kTopHz, 0.45 * std::min(recorded_rate, reference_rate) / kLargestWarp);
   const SpeechFeatures own = ComputeSpeechFeatures(reference.samples, reference_rate, top_hz);
   if (reference.phonemes.empty() || reference.samples.empty() || !HasSpeech(own)) {
     throw InputError(
@@ -276,10 +278,10 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
 }
 
 AlignedSpeech AlignTranscript(const std::vector<float>& recording, int recording_rate,
-                              const SpeechLine& line) {
+                              const SpeechLine& line, int source_rate) {
   const EspeakUtterance reference = EspeakSpeak(line.text, line.voice, line.rate, line.pitch);
   return AlignToReference(recording, recording_rate, reference, EspeakSampleRate(),
-                          line.audio_file);
+                          line.audio_file, {}, source_rate);
 }
 
 }  // namespace omokage

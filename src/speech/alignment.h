@@ -43,16 +43,18 @@ struct AlignedSpeech {
 /// `recording` (mono, `recording_rate` Hz), named `recording_name` in errors. Throws
 /// InputError without a location when it cannot: the text has nothing to say, the
 /// recording has no speech, its speech lasts less than a third or more than three times
-/// espeak-ng's, or the match is beyond `limits`.
+/// espeak-ng's, or the match is beyond `limits`. `source_rate`, when not 0, is the rate
+/// the recording was made at before it was resampled to `recording_rate`: the features
+/// use no band above what it holds.
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
                                const std::string& recording_name,
-                               const AlignmentLimits& limits = {});
+                               const AlignmentLimits& limits = {}, int source_rate = 0);
 
 /// Aligns the text of `line` (spoken by espeak-ng with the line's voice, rate and pitch)
-/// to `recording`, its audio file's samples at `recording_rate` Hz. Errors as
-/// AlignToReference.
+/// to `recording`, its audio file's samples at `recording_rate` Hz (the file itself at
+/// `source_rate`). Errors as AlignToReference.
 AlignedSpeech AlignTranscript(const std::vector<float>& recording, int recording_rate,
-                              const SpeechLine& line);
+                              const SpeechLine& line, int source_rate);
 
 }  // namespace omokage

@@ -69,8 +69,9 @@ Utterance Recorded(const SpeechLine& line, int rate) {
   AudioInfo info;
   u.samples = ReadAudioMono(line.audio_file, rate, &info);
   if (line.IsAligned()) {
-    // Aligned at the track's rate: the features' bands are in hertz, whatever the rate.
-    AlignedSpeech aligned = AlignTranscript(u.samples, rate, line);
+    // Aligned at the track's rate (the features' bands are in hertz), in the bands the
+    // file itself holds.
+    AlignedSpeech aligned = AlignTranscript(u.samples, rate, line, info.sample_rate);
     u.phonemes = std::move(aligned.phonemes);
     u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
   } else {

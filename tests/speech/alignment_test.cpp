@@ -147,18 +147,50 @@ TEST_F(AlignmentTest, SilenceInsideTheRecordingRestsTheMouth) {
   EXPECT_GT(MouthShapeAt(track, time + take.phonemes[second + 1].start + 0.03).amount, 0.5);
 }
 
+// Linear interpolation of `in` from `from` Hz to `to` Hz (a test's stand-in for a file
+// recorded at another rate).
+std::vector<float> Resampled(const std::vector<float>& in, int from, int to) {
+  std::vector<float> out;
+  for (size_t i = 0;; ++i) {
+    const double x = double(i) * from / to;
+    const auto j = static_cast<size_t>(x);
+    if (j + 1 >= in.size()) break;
+    out.push_back(static_cast<float>(in[j] * (j + 1 - x) + in[j + 1] * (x - j)));
+  }
+  return out;
+}
+
+// Two recordings at different rates (8 kHz and espeak-ng's 22 050 Hz) in one timeline:
+// the track is at 48 kHz, and both lines align on its clock.
+TEST_F(AlignmentTest, RecordingsAtDifferentRatesAlignInOneTrack) {
+  const std::string first = "Remember to meet me at the museum.";
+  const std::string second = "Please call Stella and ask her to bring these things.";
+  Take low, high;
+  low.Say(first, "en-us+m1", 190, 0.25).Silence(0.2);
+  high.Say(second, "en-us+f3", 150, 0.25).Silence(0.2);
+  WriteWavMono((dir_ / "low.wav").string(), Resampled(low.samples, EspeakSampleRate(), 8000),
+               8000);
+  high.Write((dir_ / "high.wav").string());
+  const SpeechTrack track = SynthesizeSpeech(Parse(
+      "speech:\n  - {time: 0.5, audio: low.wav, text: \"" + first +
+      "\"}\n  - {time: 4, audio: high.wav, text: \"" + second + "\"}\n"));
+  EXPECT_EQ(track.sound.sample_rate, 48000);
+  ASSERT_EQ(track.alignments.size(), 2u);
+  std::vector<PhonemeEvent> early, late;
+  for (const PhonemeEvent& e : track.phonemes) (e.start < 4 ? early : late).push_back(e);
+  size_t matched = 0;
+  EXPECT_LT(testing::MedianStartError(early, low, 0.5, &matched), 0.04);
+  EXPECT_GT(matched, low.phonemes.size() / 2);
+  EXPECT_LT(testing::MedianStartError(late, high, 4, &matched), 0.04);
+  EXPECT_GT(matched, high.phonemes.size() / 2);
+}
+
 TEST_F(AlignmentTest, ARecordingAtAnotherRateAligns) {
   // A 16 kHz take: the features' bands are in hertz, the same for both.
   Take take;
   take.Say("Remember to meet me at the museum.", "en-us+m1", 200, 0.25).Silence(0.2);
-  std::vector<float> resampled;
   const int hz = EspeakSampleRate();
-  for (size_t i = 0;; ++i) {
-    const double x = double(i) * hz / 16000;
-    const auto j = static_cast<size_t>(x);
-    if (j + 1 >= take.samples.size()) break;
-    resampled.push_back(static_cast<float>(take.samples[j] * (j + 1 - x) + take.samples[j + 1] * (x - j)));
-  }
+  const std::vector<float> resampled = Resampled(take.samples, hz, 16000);
   const AlignedSpeech aligned = AlignToReference(
       resampled, 16000, EspeakSpeak("Remember to meet me at the museum.", "en", 175, std::nullopt),
       hz, "take.wav");
