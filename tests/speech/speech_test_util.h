@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -17,7 +18,8 @@ class SpeechTest : public ::testing::Test {
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           (std::string("omokage-speech-") + info->test_suite_name() + "-" + info->name());
+           (std::string("omokage-speech-") + info->test_suite_name() + "-" + info->name() +
+            "-p" + std::to_string(::getpid()));  // test runs of other build trees at once
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
