@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
 #include "speech/alignment.h"
 #include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
+#include "speech/phoneme_recognition.h"
 #include "speech/timing_file.h"
 
 namespace omokage {
@@ -18,6 +20,7 @@ struct Utterance {
   std::vector<float> samples;          // #S at the track's rate
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
   std::optional<LineAlignment> alignment;  // a recording's transcript: how well it matched
+  std::string note;                    // how the timing was obtained (SpeechTrack::notes)
 };
 
 // The highest rate of a track (docs/contract.md, "Speech"): speech carries little above
@@ -61,7 +64,17 @@ Utterance Spoken(const SpeechLine& line, int rate) {
         i + 1 < spoken.phonemes.size() ? std::min(spoken.phonemes[i + 1].start, seconds) : seconds;
     if (end > start) u.phonemes.push_back({start, end, spoken.phonemes[i].name});
   }
+  u.note = "spoken by espeak-ng (voice " + line.voice + "), its own phoneme timing";
   return u;
+}
+
+// How an aligned line's timing was obtained, and how well it matched (alignment.h).
+std::string AlignmentNote(const SpeechLine& line, const AlignedSpeech& aligned) {
+  char figures[96];
+  std::snprintf(figures, sizeof figures, "cost %.2f, excess %.2f, confidence %.2f",
+                aligned.cost, aligned.excess, aligned.confidence);
+  return "timing aligned from its text, said by espeak-ng (voice " + line.voice + "): " +
+         figures;
 }
 
 Utterance Recorded(const SpeechLine& line, int rate) {
@@ -74,9 +87,18 @@ Utterance Recorded(const SpeechLine& line, int rate) {
     AlignedSpeech aligned = AlignTranscript(u.samples, rate, line, info.sample_rate);
     u.phonemes = std::move(aligned.phonemes);
     u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
-  } else {
-    u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
+    u.note = AlignmentNote(line, aligned);
+    return u;
   }
+  if (line.timing_file.empty()) {
+    HeardTiming heard =
+        TimingFromAudio(ReadAudioMono(line.audio_file, kRecognitionRate), line.language);
+    u.phonemes = std::move(heard.phonemes);
+    u.note = std::move(heard.note);
+    return u;
+  }
+  u.phonemes = ReadTimingFile(line.timing_file, info.Duration(), line.timing_fps);
+  u.note = "timing from the file " + line.timing_file;
   return u;
 }
 
@@ -133,6 +155,7 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
       track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
     }
     if (u.alignment) track.alignments.push_back(*u.alignment);
+    track.notes.push_back(line->loc.ToString() + ": " + u.note);
     previous = line;
   }
   track.end_time = sound.Seconds();

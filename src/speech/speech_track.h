@@ -33,6 +33,9 @@ struct SpeechTrack {
   std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
   double end_time = 0;                 ///< seconds: the end of the last line's audio
   std::vector<LineAlignment> alignments;  ///< one per recording with a transcript, in time order
+  /// One per line, in time order: "FILE:LINE:COL: " and how its timing was obtained
+  /// (spoken, from its timing file, recognised, or the mouth-opening model), for `check`.
+  std::vector<std::string> notes;
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);

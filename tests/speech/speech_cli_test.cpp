@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -135,6 +136,25 @@ TEST_F(SpeechCliTest, RenderSpeaksAnAlignedRecording) {
   EXPECT_GE(frames, std::ceil((0.5 + seconds) * 10));
   EXPECT_LE(frames, std::ceil((0.5 + seconds) * 10) + 1);
   EXPECT_NEAR(speaking, seconds * 10, 1.0);
+}
+
+// `check` aligns the line too, and says how well it matched.
+TEST_F(SpeechCliTest, CheckNotesHowWellAnAlignedLineMatched) {
+  testing::Take take;
+  take.Say("Mama bought a map.", "en-us+f3", 140, 0.3).Silence(0.2);
+  take.Write((dir_ / "take.wav").string());
+  const std::string path = Write(
+      "t.yaml", std::string(kHead) +
+                    "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
+  FILE* pipe = popen((std::string(OMOKAGE_BINARY) + " check " + path + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
+  EXPECT_EQ(pclose(pipe), 0) << out;
+  const std::regex note(":8:5: timing aligned from its text, said by espeak-ng \\(voice en\\): "
+                        "cost 0\\.[0-9]{2}, excess 0\\.[01][0-9], confidence 0\\.[0-9]{2}");
+  EXPECT_TRUE(std::regex_search(out, note)) << out;
 }
 
 // Takes their text cannot be aligned to: exit 2, one line naming the timeline's line.

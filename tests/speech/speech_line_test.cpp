@@ -97,10 +97,12 @@ TEST_F(SpeechLineTest, TextWithTimingOrNeitherAreErrors) {
       ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, timing_fps: 30}\n");
   EXPECT_EQ(fps.loc().column, 51);
   EXPECT_NE(fps.detail().find("remove timing_fps"), std::string::npos) << fps.what();
-  // A recording alone says neither.
-  const InputError alone = ParseError("speech:\n  - {time: 0, audio: a.wav}\n");
-  EXPECT_NE(alone.detail().find("needs timing: FILE"), std::string::npos) << alone.what();
-  EXPECT_NE(alone.detail().find("or text:"), std::string::npos) << alone.what();
+  // A recording with its text is said by its voice: a recognised line's language is not
+  // for it.
+  const InputError language =
+      ParseError("speech:\n  - {time: 0, text: hi, audio: a.wav, language: fr}\n");
+  EXPECT_EQ(language.loc().column, 49);
+  EXPECT_NE(language.detail().find("give voice"), std::string::npos) << language.what();
 }
 
 TEST_F(SpeechLineTest, RecordingWithTextIsAlignedWithTheLinesVoice) {
@@ -130,6 +132,8 @@ TEST_F(SpeechLineTest, RecordingWithTextIsAlignedWithTheLinesVoice) {
                 .find("still speaking until 1.5 s"),
             std::string::npos);
   EXPECT_FALSE(Parse("speech:\n  - {time: 1, text: hi}\n")[0].IsAligned());
+  WriteWavMono((dir_ / "long.wav").string(), Tone(16000, 3), 16000);
+  EXPECT_FALSE(Parse("speech:\n  - {time: 1, audio: long.wav}\n")[0].IsAligned());  // heard
 }
 
 TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {
@@ -141,15 +145,20 @@ TEST_F(SpeechLineTest, MissingWavIsAnErrorAtItsKey) {
   EXPECT_NE(e.detail().find("nowhere.wav: no such file"), std::string::npos) << e.what();
 }
 
-TEST_F(SpeechLineTest, RecordedLinesResolvePathsAndNeedTiming) {
+TEST_F(SpeechLineTest, RecordedLinesResolvePathsWithOrWithoutTiming) {
   WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
   Write("a.txt", "0 rest\n0.1 m\n0.2 a\n");
   const auto lines = Parse("speech:\n  - {time: 1, audio: a.wav, timing: a.txt}\n");
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(std::filesystem::path(lines[0].audio_file), dir_ / "a.wav");
   EXPECT_EQ(std::filesystem::path(lines[0].timing_file), dir_ / "a.txt");
-  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav}\n").detail().find("timing"),
-            std::string::npos);
+  // Without timing: heard in the recording (phoneme_recognition.h), in its language.
+  const auto alone = Parse("speech:\n  - {time: 1, audio: a.wav, language: fr}\n");
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(alone[0].audio_file), dir_ / "a.wav");
+  EXPECT_TRUE(alone[0].timing_file.empty());
+  EXPECT_EQ(alone[0].language, "fr");
+  EXPECT_EQ(Parse("speech:\n  - {time: 1, audio: a.wav}\n")[0].language, "en");
 }
 
 // The track resamples every recording to one rate (speech_track.h), so rates may differ.
