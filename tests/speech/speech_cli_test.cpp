@@ -22,25 +22,6 @@ namespace {
 
 using SpeechCliTest = SpeechTest;
 
-struct CommandResult {
-  int status = -1;
-  std::string err;
-};
-
-// Runs omokage with `args`, capturing stderr.
-CommandResult Omokage(const std::string& args) {
-  const std::string command = std::string(OMOKAGE_BINARY) + " " + args + " 2>&1 >/dev/null";
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.err.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
 constexpr char kHead[] =
     "format: omokage-timeline/1\n"
     "actor: builtin:synthetic\n"
@@ -146,12 +127,9 @@ TEST_F(SpeechCliTest, CheckNotesHowWellAnAlignedLineMatched) {
   const std::string path = Write(
       "t.yaml", std::string(kHead) +
                     "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
-  FILE* pipe = popen((std::string(OMOKAGE_BINARY) + " check " + path + " 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  std::array<char, 4096> buffer;
-  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) out.append(buffer.data(), n);
-  EXPECT_EQ(pclose(pipe), 0) << out;
+  const CommandResult run = Omokage("check " + path, /*with_stdout=*/true);
+  EXPECT_EQ(run.status, 0) << run.err;
+  const std::string& out = run.err;
   const std::regex note(":8:5: timing aligned from its text, said by espeak-ng \\(voice en\\): "
                         "cost 0\\.[0-9]{2}, excess 0\\.[01][0-9], confidence 0\\.[0-9]{2}");
   EXPECT_TRUE(std::regex_search(out, note)) << out;
