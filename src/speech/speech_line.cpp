@@ -1,9 +1,12 @@
 // The `speech:` list of a timeline. Rules beyond the contract:
-//   - a line is either spoken text {time, text, voice, rate, pitch} or a recording
+//   - a line is either spoken text {time, text, voice, rate, pitch}, a recording
 //     {time, audio: FILE, timing: FILE, timing_fps: FPS} (any audio file libav reads,
 //     audio_file.h; see timing_file.h and cue_files.h for the timing formats; timing_fps
-//     only for a Moho switch file), or a recording alone {time, audio: FILE, language:
-//     TAG} whose timing is heard in it (phoneme_recognition.h);
+//     only for a Moho switch file), a recording with its transcript {time, audio: FILE,
+//     text, voice, rate, pitch}, whose timing comes from aligning the text to it
+//     (alignment.h), so it has no timing:, timing_fps: or language:, or a recording alone
+//     {time, audio: FILE, language: TAG} whose timing is heard in it
+//     (phoneme_recognition.h);
 //   - lines may be listed in any order, but no two may start at the same time, and a
 //     recording must end before the next line starts (one mouth says one thing at a
 //     time; text lines are checked the same way once spoken, in SynthesizeSpeech);
@@ -112,17 +115,24 @@ void ReadRecordingAlone(const YAML::Node& entry, const YamlReader& yaml, SpeechL
   *seconds = info.Duration();
 }
 
-// A recorded line: the audio and timing file must exist and be readable now.
+// A recorded line: the audio and timing file must exist and be readable now. With a
+// transcript (`aligned`), the audio file only: its timing comes from the text.
 void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& line,
-                   double* seconds) {
+                   double* seconds, bool aligned) {
   for (const char* key : {"voice", "rate", "pitch"}) {
-    if (entry[key]) {
+    if (entry[key] && !aligned) {
       throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                       " applies to text lines only; remove it from "
                                                       "this recorded (audio:) line");
     }
   }
-  if (!entry["timing"]) {
+  if (entry["language"] && aligned) {
+    throw InputError(yaml.Loc(entry["language"]),
+                     "language applies to a recording alone (its phonemes are heard in it); "
+                     "this line's text is said by its voice:, so give voice: instead (e.g. "
+                     "voice: fr)");
+  }
+  if (!entry["timing"] && !aligned) {
     ReadRecordingAlone(entry, yaml, line, seconds);
     return;
   }
@@ -132,7 +142,7 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
                      "in it); remove it, or remove timing: to have them heard");
   }
   line.audio_file = Resolved(yaml.String(entry["audio"], "audio"), yaml.file());
-  line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
+  if (!aligned) line.timing_file = Resolved(yaml.String(entry["timing"], "timing"), yaml.file());
   AudioInfo info;
   try {
     info = ReadAudioInfo(line.audio_file);
@@ -143,6 +153,8 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
     throw InputError(yaml.Loc(entry["audio"]),
                      "the recording " + line.audio_file + " holds no sound; record some speech");
   }
+  *seconds = info.Duration();
+  if (aligned) return;
   if (entry["timing_fps"]) {
     line.timing_fps = yaml.Number(entry["timing_fps"], "timing_fps (frames per second)", 1, 1000);
   }
@@ -158,7 +170,21 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
                      "timing_fps counts the frames of a Moho switch file (.dat), and " +
                          line.timing_file + " is not one; remove timing_fps");
   }
-  *seconds = info.Duration();
+}
+
+// A recording with its transcript is aligned: a timing file would say the same twice.
+void CheckAlignedKeys(const YAML::Node& entry, const YamlReader& yaml) {
+  if (entry["timing"]) {
+    throw InputError(yaml.Loc(entry["timing"]),
+                     "this line has text: and timing: for its recording; keep one: timing: "
+                     "FILE says when each sound is said, text: has it found by aligning the "
+                     "words to the recording");
+  }
+  if (entry["timing_fps"]) {
+    throw InputError(yaml.Loc(entry["timing_fps"]),
+                     "timing_fps counts the frames of a Moho switch file (timing:), and this "
+                     "line aligns its text instead; remove timing_fps");
+  }
 }
 
 SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* seconds) {
@@ -184,13 +210,12 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
   }
   const bool text = static_cast<bool>(entry["text"]);
   const bool audio = static_cast<bool>(entry["audio"]);
-  if (text == audio) {
-    throw InputError(
-        line.loc,
-        text ? "a speech line has both text: and audio:; keep one (spoken text, or a recording "
-               "with its timing file)"
-             : "a speech line needs text: \"WHAT IS SAID\" (or audio: FILE.wav with timing: FILE)");
+  if (!text && !audio) {
+    throw InputError(line.loc,
+                     "a speech line needs text: \"WHAT IS SAID\" or audio: FILE (a "
+                     "recording, with timing: FILE, with the text it says, or alone)");
   }
+  if (text && audio) CheckAlignedKeys(entry, yaml);
   *seconds = 0;
   if (text) {
     line.text = yaml.String(entry["text"], "text");
@@ -205,16 +230,15 @@ SpeechLine ReadLine(const YAML::Node& entry, const YamlReader& yaml, double* sec
                            " (about 10 minutes of speech); split it into several lines");
     }
     for (const char* key : {"timing", "timing_fps", "language"}) {
-      if (entry[key]) {
+      if (entry[key] && !audio) {
         throw InputError(yaml.Loc(entry[key]), std::string(key) +
                                                    " applies to recorded (audio:) lines only; "
                                                    "remove it from this text line");
       }
     }
     ReadVoice(entry, yaml, line);
-  } else {
-    ReadRecording(entry, yaml, line, seconds);
   }
+  if (audio) ReadRecording(entry, yaml, line, seconds, text);
   return line;
 }
 

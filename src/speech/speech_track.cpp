@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "speech/alignment.h"
 #include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/phoneme_recognition.h"
@@ -16,6 +19,7 @@ namespace {
 struct Utterance {
   std::vector<float> samples;          // #S at the track's rate
   std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
+  std::optional<LineAlignment> alignment;  // a recording's transcript: how well it matched
   std::string note;                    // how the timing was obtained (SpeechTrack::notes)
 };
 
@@ -64,10 +68,28 @@ Utterance Spoken(const SpeechLine& line, int rate) {
   return u;
 }
 
+// How an aligned line's timing was obtained, and how well it matched (alignment.h).
+std::string AlignmentNote(const SpeechLine& line, const AlignedSpeech& aligned) {
+  char figures[96];
+  std::snprintf(figures, sizeof figures, "cost %.2f, excess %.2f, confidence %.2f",
+                aligned.cost, aligned.excess, aligned.confidence);
+  return "timing aligned from its text, said by espeak-ng (voice " + line.voice + "): " +
+         figures;
+}
+
 Utterance Recorded(const SpeechLine& line, int rate) {
   Utterance u;
   AudioInfo info;
   u.samples = ReadAudioMono(line.audio_file, rate, &info);
+  if (line.IsAligned()) {
+    // Aligned at the track's rate (the features' bands are in hertz), in the bands the
+    // file itself holds.
+    AlignedSpeech aligned = AlignTranscript(u.samples, rate, line, info.sample_rate);
+    u.phonemes = std::move(aligned.phonemes);
+    u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
+    u.note = AlignmentNote(line, aligned);
+    return u;
+  }
   if (line.timing_file.empty()) {
     HeardTiming heard =
         TimingFromAudio(ReadAudioMono(line.audio_file, kRecognitionRate), line.language);
@@ -132,6 +154,7 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
     for (const auto& p : u.phonemes) {
       track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
     }
+    if (u.alignment) track.alignments.push_back(*u.alignment);
     track.notes.push_back(line->loc.ToString() + ": " + u.note);
     previous = line;
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "speech/speech_line.h"
+#include "util/error.h"
 #include "util/sound.h"
 
 namespace omokage {
@@ -18,21 +19,31 @@ struct PhonemeEvent {
   std::string phoneme;  ///< espeak-ng mnemonic ("a", "@", "m", "_:"), or a viseme name
 };
 
+/// How well a recording's transcript was aligned to it (docs/method.md, "Alignment").
+struct LineAlignment {
+  FileLoc loc;             ///< the line in the timeline
+  double cost = 0;         ///< mean normalised feature distance where both speak
+  double excess = 0;       ///< what the text's order costs beyond the nearby best match
+  double confidence = 0;   ///< 0..1: 1 - excess / the largest excess accepted
+};
+
 /// The voice of every speech line, mixed into one mono track that starts at video time 0.
 struct SpeechTrack {
   Sound sound;                         ///< one span per line; sample 0 at time 0
   std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
   double end_time = 0;                 ///< seconds: the end of the last line's audio
+  std::vector<LineAlignment> alignments;  ///< one per recording with a transcript, in time order
   /// One per line, in time order: "FILE:LINE:COL: " and how its timing was obtained
   /// (spoken, from its timing file, recognised, or the mouth-opening model), for `check`.
   std::vector<std::string> notes;
 };
 
 /// The voice track of `lines` (any order): text lines are spoken by espeak-ng (22050 Hz);
-/// recorded lines read their audio file (audio_file.h) and timing file. The track's rate
-/// is the recordings' when they all share one of at most 48 kHz, else 48 kHz, and
-/// espeak-ng's without recordings; every line is resampled to it. Throws InputError at a
-/// line's location when it starts before the previous line has finished speaking.
+/// recorded lines read their audio file (audio_file.h) and timing file, or align their
+/// text to the recording (alignment.h). The track's rate is the recordings' when they all
+/// share one of at most 48 kHz, else 48 kHz, and espeak-ng's without recordings; every
+/// line is resampled to it. Throws InputError at a line's location when it starts before
+/// the previous line has finished speaking, or when its text cannot be aligned.
 SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines);
 
 /// The viseme names, in the order of the table in visemes.cpp ("rest" = no mouth shape).
