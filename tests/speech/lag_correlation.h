@@ -1,5 +1,6 @@
 // Pearson correlation of two series at a lag, for lip-sync checks (loudness against
-// mouth opening). Header-only: the test build compiles *_test.cpp files only.
+// mouth opening). Header-only: the test build compiles *_test.cpp files only, and the
+// lip-sync benchmark (tools/bench_lipsync) measures with it too.
 #pragma once
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 
 namespace omokage::testing {
 
-/// Correlation of a[i] and b[i + lag] over the indices both have.
+/// Correlation of a[i] and b[i + lag] over the indices both have; 0 when either is flat.
 inline double LagCorrelation(const std::vector<double>& a, const std::vector<double>& b,
                              int lag) {
   double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
@@ -19,7 +20,7 @@ inline double LagCorrelation(const std::vector<double>& a, const std::vector<dou
     ++n;
   }
   const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-  return cov / std::sqrt(va * vb);
+  return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0;  // a flat series follows nothing
 }
 
 }  // namespace omokage::testing

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "lag_correlation.h"
 #include "speech/espeak_voice.h"
 #include "speech/mouth_opening.h"
 #include "speech/speech_track.h"
@@ -53,18 +54,6 @@ double Opening(const MouthShape& m) {
   return Weight(m, "mouth_a") + Weight(m, "mouth_e") + Weight(m, "mouth_o");
 }
 
-double Correlation(const std::vector<double>& a, const std::vector<double>& b, int lag) {
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  int n = 0;
-  for (int i = std::max(0, -lag); i < int(a.size()) && i + lag < int(b.size()); ++i) {
-    const double x = a[i], y = b[i + lag];
-    sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
-    ++n;
-  }
-  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-  return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0;
-}
-
 // The best correlation of the opening (10 ms frames) with `envelope` within +-40 ms.
 double BestCorrelation(const SpeechTrack& track, const std::vector<double>& envelope) {
   std::vector<double> opening;
@@ -73,7 +62,7 @@ double BestCorrelation(const SpeechTrack& track, const std::vector<double>& enve
   }
   double best = -1;
   for (int lag = -kLagFrames; lag <= kLagFrames; ++lag) {
-    best = std::max(best, Correlation(envelope, opening, lag));
+    best = std::max(best, testing::LagCorrelation(envelope, opening, lag));
   }
   return best;
 }
