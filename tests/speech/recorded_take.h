@@ -1,6 +1,6 @@
-// Takes for the alignment tests: espeak-ng speech by another voice than the aligned
-// one, standing in for a recording, with the true start of each of its phonemes.
-// Header-only: the test build compiles *_test.cpp files only.
+// Takes for the alignment tests and benchmark (tools/bench_align): espeak-ng speech by
+// another voice than the aligned one, standing in for a recording, with the true start
+// of each of its phonemes. Header-only: the test build compiles *_test.cpp files only.
 #pragma once
 
 #include <algorithm>
@@ -35,8 +35,8 @@ struct Take {
     samples.resize(samples.size() + static_cast<size_t>(seconds * EspeakSampleRate()), 0.0f);
     return *this;
   }
-  /// White noise `snr_db` below the speech's mean power (fixed seed).
-  Take& Noise(double snr_db) {
+  /// White noise `snr_db` below the speech's mean power (from `seed`).
+  Take& Noise(double snr_db, unsigned seed = 7) {
     double power = 0;
     size_t count = 0;
     for (float s : samples) {
@@ -45,7 +45,7 @@ struct Take {
         ++count;
       }
     }
-    std::mt19937 random(7);
+    std::mt19937 random(seed);
     std::normal_distribution<double> noise(0, std::sqrt(power / std::max<size_t>(count, 1) /
                                                         std::pow(10.0, snr_db / 10)));
     for (float& s : samples) s = static_cast<float>(std::clamp(s + noise(random), -1.0, 1.0));

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "recorded_take.h"
 #include "speech/alignment.h"
 #include "speech/espeak_voice.h"
 #include "util/error.h"
@@ -48,35 +49,7 @@ std::vector<Voice> kRecordingVoices = {
     {"en-us+f3", 140}, {"en+m3", 200}, {"en-gb-scotland", 160}, {"en-us+m1", 230}};
 const Voice kAlignedVoice = {"en", 175};
 
-// A take: samples and the true start of each phoneme.
-struct Take {
-  std::vector<float> samples;
-  std::vector<EspeakPhoneme> phonemes;
-};
-
-void Append(Take& take, const EspeakUtterance& u, double gap_seconds, int rate) {
-  take.samples.resize(take.samples.size() + static_cast<size_t>(gap_seconds * rate), 0.0f);
-  const double offset = double(take.samples.size()) / rate;
-  for (const EspeakPhoneme& p : u.phonemes) take.phonemes.push_back({p.start + offset, p.name});
-  take.samples.insert(take.samples.end(), u.samples.begin(), u.samples.end());
-}
-
-// White noise at `snr_db` below the mean power of the speech (its non-zero samples).
-void AddNoise(std::vector<float>& samples, double snr_db, unsigned seed) {
-  double power = 0;
-  size_t count = 0;
-  for (float s : samples) {
-    if (std::abs(s) > 1e-4f) {
-      power += double(s) * s;
-      ++count;
-    }
-  }
-  if (count == 0) return;
-  const double sd = std::sqrt(power / count / std::pow(10.0, snr_db / 10));
-  std::mt19937 random(seed);
-  std::normal_distribution<double> noise(0, sd);
-  for (float& s : samples) s = static_cast<float>(std::clamp(s + noise(random), -1.0, 1.0));
-}
+using omokage::testing::Take;
 
 // Pairs (reference index, take index) of equal phonemes in a minimal edit alignment.
 std::vector<std::pair<size_t, size_t>> MatchedPhonemes(const std::vector<EspeakPhoneme>& a,
@@ -197,9 +170,7 @@ int main(int argc, char** argv) {
     Result r;
     for (const std::string& sentence : kSentences) {
       Take take;
-      Append(take, omokage::EspeakSpeak(sentence, voice.name, voice.rate, std::nullopt), 0.3, rate);
-      take.samples.resize(take.samples.size() + rate / 4, 0.0f);
-      AddNoise(take.samples, snr_db, seed++);
+      take.Say(sentence, voice.name, voice.rate, 0.3).Silence(0.25).Noise(snr_db, seed++);
       Measure(sentence, take, rate, r);
       const size_t next = (&sentence - kSentences.data() + 1) % kSentences.size();
       MeasureOtherWords(kSentences[next], take, rate, other_words);
@@ -225,12 +196,11 @@ int main(int argc, char** argv) {
   for (int round = 0; round < 2; ++round) {
     for (size_t i = 0; i < kSentences.size(); ++i) {
       const std::string& sentence = kSentences[(i * 4 + round) % kSentences.size()];
-      Append(take, omokage::EspeakSpeak(sentence, voice.name, voice.rate, std::nullopt),
-             0.3 + 0.1 * double(i % 5), rate);
+      take.Say(sentence, voice.name, voice.rate, 0.3 + 0.1 * double(i % 5));
       text += sentence + " ";
     }
   }
-  AddNoise(take.samples, snr_db, seed++);
+  take.Noise(snr_db, seed++);
   const double minutes = double(take.samples.size()) / rate / 60;
   Result paragraph;
   const auto start = std::chrono::steady_clock::now();
