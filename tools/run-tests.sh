@@ -10,6 +10,7 @@ run_suite() {
   local build_dir
   build_dir=$(bash tools/build.sh "$@")
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$PWD/tests/lsan-suppressions.txt" \
     ctest --test-dir "$build_dir" -j "$(nproc)" --output-on-failure --timeout 900
 }
 
