@@ -18,6 +18,8 @@ extern "C" {
 
 #include "util/libav_handles.h"
 
+#include "lag_correlation.h"
+
 namespace omokage::testing {
 
 /// Whether this libavcodec has the encoder `name` ("flac", "libmp3lame", "libvorbis",
@@ -139,16 +141,7 @@ inline BestLag BestCorrelation(const std::vector<float>& a, const std::vector<fl
                                int max_lag) {
   BestLag best;
   for (int lag = -max_lag; lag <= max_lag; ++lag) {
-    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-    long n = 0;
-    for (long i = std::max(0, -lag); i < long(a.size()) && i + lag < long(b.size()); ++i) {
-      const double x = a[i], y = b[i + lag];
-      sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
-      ++n;
-    }
-    if (n < 2) continue;
-    const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-    const double r = va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0;
+    const double r = LagCorrelation(a, b, lag);
     if (r > best.correlation) best = {r, lag};
   }
   return best;
