@@ -39,3 +39,6 @@ target_link_libraries(engine_tests PRIVATE opencv_imgcodecs)
 omokage_stage_tests(landmarks omokage_landmarks)
 omokage_stage_tests(quality omokage_synthetic)
 omokage_stage_tests(app omokage_app)
+
+# Every C++ file laid out as .clang-format says.
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

@@ -19,6 +19,7 @@ packages=(
   pocketsphinx-testdata                 # tests and benchmarks: real recorded English speech
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   clang libclang-rt-14-dev              # fuzzing: libFuzzer (tools/fuzz.sh)
+  clang-format                          # tests: the layout check of every C++ file (tools/check-format.sh)
   parallel                              # GNU parallel: renders over several machines (tools/render-parallel.sh)
 )
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "util/error.h"
+#include "util/file_io.h"
 
 namespace omokage {
 namespace fs = std::filesystem;

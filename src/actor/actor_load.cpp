@@ -44,13 +44,15 @@ class ManifestLoader {
     CheckFormat(yaml_.Required(root, keys, "format", "format: omokage-actor/1"));
     actor_.manifest_file = path_;
     actor_.name = keys.count("name") ? Text(keys.at("name"), "name") : DefaultName();
-    actor_.point_count = Int(yaml_.Required(root, keys, "points", "points: N (feature points per photo)"),
-                             "points", 1, kMaxPoints);
+    actor_.point_count =
+        Int(yaml_.Required(root, keys, "points", "points: N (feature points per photo)"), "points",
+            1, kMaxPoints);
     ReadStable(yaml_.Required(root, keys, "stable", "stable: [i, j, ...] (representative points)"));
     if (keys.count("reference")) ReadReference(keys.at("reference"));
     if (keys.count("outline")) ReadOutline(keys.at("outline"));
     ReadTriangles(yaml_.Required(root, keys, "triangles", "triangles: mesh.tri"));
-    ReadViews(yaml_.Required(root, keys, "views", "views: [{image: ..., points: ..., expression: ...}]"));
+    ReadViews(
+        yaml_.Required(root, keys, "views", "views: [{image: ..., points: ..., expression: ...}]"));
     CheckTrianglesHaveArea();
     return std::move(actor_);
   }
@@ -74,8 +76,10 @@ class ManifestLoader {
     const std::string format = node.IsScalar() ? node.Scalar() : "";
     if (format == kFormat) return;
     if (format.rfind("omokage-timeline/", 0) == 0) {
-      Fail(node, "this is a timeline (" + format + "), not an actor manifest; give the actor's "
-                 "manifest (format: " + kFormat + ")");
+      Fail(node, "this is a timeline (" + format +
+                     "), not an actor manifest; give the actor's "
+                     "manifest (format: " +
+                     kFormat + ")");
     }
     Fail(node, "unknown format '" + format + "'; this omokage reads actor manifests of format " +
                    kFormat);
@@ -109,11 +113,14 @@ class ManifestLoader {
   }
 
   void ReadStable(const YAML::Node& node) {
-    if (!node.IsSequence()) Fail(node, "stable must be a list of point indices, e.g. [36, 45, 30, 0, 16]");
+    if (!node.IsSequence())
+      Fail(node, "stable must be a list of point indices, e.g. [36, 45, 30, 0, 16]");
     std::set<int> seen;
     for (size_t i = 0; i < node.size(); ++i) {
-      const int index = Int(node[i], "stable[" + std::to_string(i) + "]", 0, actor_.point_count - 1);
-      if (!seen.insert(index).second) Fail(node[i], "stable point " + std::to_string(index) + " is listed twice; list each once");
+      const int index =
+          Int(node[i], "stable[" + std::to_string(i) + "]", 0, actor_.point_count - 1);
+      if (!seen.insert(index).second)
+        Fail(node[i], "stable point " + std::to_string(index) + " is listed twice; list each once");
       actor_.stable.push_back(index);
     }
     if (actor_.stable.size() < 4) {
@@ -133,8 +140,8 @@ class ManifestLoader {
       const YAML::Node list = keys.at(part);
       const std::string what = std::string("outline.") + part;
       if (!list.IsSequence()) Fail(list, what + " must be a list of point indices, e.g. [83, 84]");
-      std::vector<int>& into = part == std::string("head") ? actor_.silhouettes.head
-                                                           : actor_.silhouettes.body;
+      std::vector<int>& into =
+          part == std::string("head") ? actor_.silhouettes.head : actor_.silhouettes.body;
       for (size_t i = 0; i < list.size(); ++i) {
         const int index =
             Int(list[i], what + "[" + std::to_string(i) + "]", 0, actor_.point_count - 1);
@@ -163,9 +170,11 @@ class ManifestLoader {
       if (given[s]) Fail(entry.first, "reference gives point " + std::to_string(index) + " twice");
       const YAML::Node& xyz = entry.second;
       if (!xyz.IsSequence() || xyz.size() != 3) {
-        Fail(xyz, "reference " + std::to_string(index) + " must be [x, y, z] (three numbers, pixels)");
+        Fail(xyz,
+             "reference " + std::to_string(index) + " must be [x, y, z] (three numbers, pixels)");
       }
-      for (int k = 0; k < 3; ++k) reference(s, k) = Number(xyz[k], "reference " + std::to_string(index));
+      for (int k = 0; k < 3; ++k)
+        reference(s, k) = Number(xyz[k], "reference " + std::to_string(index));
       given[s] = true;
     }
     for (size_t s = 0; s < given.size(); ++s) {
@@ -185,7 +194,8 @@ class ManifestLoader {
       for (size_t i = 0; i < node.size(); ++i) {
         const YAML::Node& t = node[i];
         const std::string what = "triangles[" + std::to_string(i) + "]";
-        if (!t.IsSequence() || t.size() != 3) Fail(t, what + " must be three point indices [a, b, c]");
+        if (!t.IsSequence() || t.size() != 3)
+          Fail(t, what + " must be three point indices [a, b, c]");
         Triangle triangle;
         for (int k = 0; k < 3; ++k) triangle[k] = Int(t[k], what, -kMaxPoints, kMaxPoints);
         actor_.triangles.push_back(triangle);
@@ -194,7 +204,8 @@ class ManifestLoader {
     } else {
       Fail(node, "triangles must be a mesh file name or a list of [a, b, c]");
     }
-    if (actor_.triangles.empty()) Fail(node, "the mesh has no triangles; list at least one 'a b c'");
+    if (actor_.triangles.empty())
+      Fail(node, "the mesh has no triangles; list at least one 'a b c'");
     for (size_t i = 0; i < actor_.triangles.size(); ++i) CheckTriangle(i);
   }
 
@@ -210,7 +221,8 @@ class ManifestLoader {
       }
     }
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      throw InputError(triangle_locs_[i], text + " repeats a point; a triangle needs three different points");
+      throw InputError(triangle_locs_[i],
+                       text + " repeats a point; a triangle needs three different points");
     }
   }
 
@@ -224,7 +236,8 @@ class ManifestLoader {
     for (size_t i = 0; i < node.size(); ++i) {
       const YAML::Node& item = node[i];
       const std::string where = "views[" + std::to_string(i) + "].";
-      if (!item.IsMap()) Fail(item, "views[" + std::to_string(i) + "] must be a map {image, points, expression}");
+      if (!item.IsMap())
+        Fail(item, "views[" + std::to_string(i) + "] must be a map {image, points, expression}");
       const auto keys = yaml_.Keys(item, "views[" + std::to_string(i) + "]",
                                    {"image", "points", "expression", "matte"});
       ActorView view;
@@ -283,9 +296,8 @@ class ManifestLoader {
   // The photos, decoded in parallel (PNG decoding dominated an actor's loading time);
   // the first unreadable one in manifest order is the error.
   void DecodeImages() {
-    ParallelFor(images_.size(), [&](size_t i) {
-      actor_.views[i].image = ReadImageFile(images_[i].file);
-    });
+    ParallelFor(images_.size(),
+                [&](size_t i) { actor_.views[i].image = ReadImageFile(images_[i].file); });
     for (size_t i = 0; i < images_.size(); ++i) {
       if (actor_.views[i].image.empty()) {
         Fail(images_[i].node, "cannot read the image '" + actor_.views[i].image_file + "' (" +
@@ -330,9 +342,10 @@ class ManifestLoader {
         if (area > 1e-9 * scale && area > 1e-12) has_area = true;
       }
       if (!has_area) {
-        throw InputError(triangle_locs_[i], "triangle " + std::to_string(t[0]) + " " +
-                                                std::to_string(t[1]) + " " + std::to_string(t[2]) +
-                                                " has zero area in every photo; remove it or fix its points");
+        throw InputError(triangle_locs_[i],
+                         "triangle " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
+                             std::to_string(t[2]) +
+                             " has zero area in every photo; remove it or fix its points");
       }
     }
   }

@@ -5,9 +5,9 @@
 #include <map>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 
 namespace omokage {
@@ -86,7 +86,8 @@ std::string ManifestText(const Actor& actor, const std::vector<ViewFiles>& files
   for (size_t i = 0; i < actor.views.size(); ++i) {
     out << YAML::BeginMap << YAML::Key << "image" << YAML::Value << files[i].image;
     out << YAML::Key << "points" << YAML::Value << files[i].points;
-    out << YAML::Key << "expression" << YAML::Value << actor.expressions.at(actor.views[i].expression);
+    out << YAML::Key << "expression" << YAML::Value
+        << actor.expressions.at(actor.views[i].expression);
     if (!files[i].matte.empty()) out << YAML::Key << "matte" << YAML::Value << files[i].matte;
     out << YAML::EndMap;
   }
@@ -98,9 +99,10 @@ std::string ManifestText(const Actor& actor, const std::vector<ViewFiles>& files
 }  // namespace
 
 void SaveActor(const Actor& actor, const std::string& dir) {
-  if (actor.reference && actor.reference->rows() != static_cast<Eigen::Index>(actor.stable.size())) {
-    throw Failure("actor reference has " + std::to_string(actor.reference->rows()) +
-                  " rows for " + std::to_string(actor.stable.size()) + " stable points");
+  if (actor.reference &&
+      actor.reference->rows() != static_cast<Eigen::Index>(actor.stable.size())) {
+    throw Failure("actor reference has " + std::to_string(actor.reference->rows()) + " rows for " +
+                  std::to_string(actor.stable.size()) + " stable points");
   }
   const std::vector<ViewFiles> files = ViewFileNames(actor);
   std::error_code ec;

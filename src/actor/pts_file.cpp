@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "util/file_io.h"
 #include "util/error.h"
+#include "util/file_io.h"
 
 namespace omokage {
 namespace {
@@ -70,18 +70,19 @@ class PtsParser {
       if (line.tokens[0].text == "}") {
         if (line.tokens.size() > 1) Fail(line, line.tokens[1], "unexpected text after '}'");
         if (count < n_points_) {
-          Fail(line, line.tokens[0], "n_points says " + std::to_string(n_points_) +
-                                         " but the file lists " + std::to_string(count) +
-                                         " points; fix n_points or add the missing points");
+          Fail(line, line.tokens[0],
+               "n_points says " + std::to_string(n_points_) + " but the file lists " +
+                   std::to_string(count) + " points; fix n_points or add the missing points");
         }
         ++next_;
         ExpectOnlyBlankLines();
         return points;
       }
       if (count == n_points_) {
-        Fail(line, line.tokens[0], "more points than n_points (" + std::to_string(n_points_) +
-                                       "); fix n_points or remove the extra lines, and end "
-                                       "the list with '}'");
+        Fail(line, line.tokens[0],
+             "more points than n_points (" + std::to_string(n_points_) +
+                 "); fix n_points or remove the extra lines, and end "
+                 "the list with '}'");
       }
       points.row(count++) = ParsePoint(line);
     }
@@ -105,9 +106,10 @@ class PtsParser {
       if (key.text == "{") {
         if (line.tokens.size() > 1) Fail(line, line.tokens[1], "unexpected text after '{'");
         if (!have_version || !have_count) {
-          Fail(line, key, std::string("missing '") + (have_version ? "n_points" : "version") +
-                              ":' line before '{'; a .pts file starts with 'version: 1' and "
-                              "'n_points: N'");
+          Fail(line, key,
+               std::string("missing '") + (have_version ? "n_points" : "version") +
+                   ":' line before '{'; a .pts file starts with 'version: 1' and "
+                   "'n_points: N'");
         }
         ++next_;
         return;
@@ -115,15 +117,16 @@ class PtsParser {
       const bool is_version = key.text.rfind("version:", 0) == 0;
       const bool is_count = key.text.rfind("n_points:", 0) == 0;
       if (!is_version && !is_count) {
-        Fail(line, key, "expected 'version: 1', 'n_points: N' or '{', got '" + key.text +
-                            "'; is this an iBUG .pts file?");
+        Fail(line, key,
+             "expected 'version: 1', 'n_points: N' or '{', got '" + key.text +
+                 "'; is this an iBUG .pts file?");
       }
       const std::string value = HeaderValue(line);
       const Token& value_token = line.tokens.back();
       if (is_version) {
         if (value != "1" && value != "1.0") {
-          Fail(line, value_token, "unknown .pts version '" + value +
-                                      "'; only version 1 (iBUG 300-W) is read");
+          Fail(line, value_token,
+               "unknown .pts version '" + value + "'; only version 1 (iBUG 300-W) is read");
         }
         have_version = true;
       } else {
@@ -154,8 +157,9 @@ class PtsParser {
     const char* end = value.data() + value.size();
     auto [ptr, ec] = std::from_chars(value.data(), end, count);
     if (ec != std::errc() || ptr != end || count < 1 || count > kMaxPoints) {
-      Fail(line, token, "n_points must be a whole number from 1 to " +
-                            std::to_string(kMaxPoints) + ", got '" + value + "'");
+      Fail(line, token,
+           "n_points must be a whole number from 1 to " + std::to_string(kMaxPoints) + ", got '" +
+               value + "'");
     }
     return static_cast<int>(count);
   }
@@ -163,8 +167,8 @@ class PtsParser {
   Eigen::RowVector2d ParsePoint(const Line& line) const {
     if (line.tokens.size() != 2) {
       Fail(line, line.tokens[std::min<size_t>(line.tokens.size() - 1, 2)],
-           "a point line has exactly two numbers 'x y', got " +
-               std::to_string(line.tokens.size()) + " fields");
+           "a point line has exactly two numbers 'x y', got " + std::to_string(line.tokens.size()) +
+               " fields");
     }
     Eigen::RowVector2d point;
     for (int i = 0; i < 2; ++i) point[i] = ParseCoordinate(line, line.tokens[i]);
@@ -181,13 +185,16 @@ class PtsParser {
     const char* end = text.data() + text.size();
     auto [ptr, ec] = std::from_chars(text.data(), end, value);
     if (text.empty() || ec != std::errc() || ptr != end) {
-      Fail(line, token, "'" + token.text + "' is not a number; write coordinates as decimals "
-                                            "in pixels, e.g. '101.5 220.25'");
+      Fail(line, token,
+           "'" + token.text +
+               "' is not a number; write coordinates as decimals "
+               "in pixels, e.g. '101.5 220.25'");
     }
     if (std::isnan(value)) {
       if (!allow_nan_) {
-        Fail(line, token, "nan coordinate; every point of an actor's photo must be marked "
-                          "(nan marks hidden points only in --sample files)");
+        Fail(line, token,
+             "nan coordinate; every point of an actor's photo must be marked "
+             "(nan marks hidden points only in --sample files)");
       }
       return std::numeric_limits<double>::quiet_NaN();
     }

@@ -11,8 +11,8 @@
 
 namespace omokage {
 
-const std::set<std::string> kPoseAndExpressionOptions = {
-    "yaw", "pitch", "roll", "sample", "expression", "blink", "gaze"};
+const std::set<std::string> kPoseAndExpressionOptions = {"yaw",        "pitch", "roll", "sample",
+                                                         "expression", "blink", "gaze"};
 
 bool ParsedArgs::Has(const std::string& name) const {
   return values.count(name) > 0 || flags.count(name) > 0;
@@ -62,7 +62,8 @@ ParsedArgs ParseArgs(const std::string& command, const Args& args,
   ParsedArgs parsed;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
-    const bool is_option = (arg.size() > 2 && arg.rfind("--", 0) == 0) || arg == "-o" || arg == "-h";
+    const bool is_option =
+        (arg.size() > 2 && arg.rfind("--", 0) == 0) || arg == "-o" || arg == "-h";
     if (!is_option) {
       parsed.positional.push_back(arg);
       continue;
@@ -99,14 +100,15 @@ std::pair<int, int> ParseSize(const std::string& option, const std::string& text
   int w = 0, h = 0;
   char x = 0, extra = 0;
   const int read = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra);
-  const bool square = read == 1 && !text.empty() &&
-                      text.find_first_not_of("0123456789") == std::string::npos;
+  const bool square =
+      read == 1 && !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
   if (square) h = w;
   if (!(square || (read == 3 && (x == 'x' || x == 'X'))) || w < 1 || h < 1 || w > 16384 ||
       h > 16384) {
     throw InputError("--" + option +
                      " wants WIDTHxHEIGHT (or N for N by N) with each in 1..16384, e.g. 512x512; "
-                     "got '" + text + "'");
+                     "got '" +
+                     text + "'");
   }
   return {w, h};
 }
@@ -122,9 +124,8 @@ std::string Shortest(double number) {
 
 }  // namespace
 
-std::vector<double> ParseNumberList(const std::string& option, const std::string& text,
-                                    double low, double high, size_t max_count,
-                                    const std::string& example) {
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text, double low,
+                                    double high, size_t max_count, const std::string& example) {
   std::vector<double> numbers;
   std::stringstream in(text);
   std::string item;
@@ -134,8 +135,8 @@ std::vector<double> ParseNumberList(const std::string& option, const std::string
     if (item.empty() || *end != '\0' || !(number >= low && number <= high) ||
         numbers.size() >= max_count) {
       throw InputError("--" + option + " wants up to " + std::to_string(max_count) +
-                       " numbers within " + Shortest(low) + ".." + Shortest(high) +
-                       " like " + example + "; got '" + Printable(text) + "'");
+                       " numbers within " + Shortest(low) + ".." + Shortest(high) + " like " +
+                       example + "; got '" + Printable(text) + "'");
     }
     numbers.push_back(number);
   }

@@ -15,8 +15,9 @@ namespace omokage {
 /// The parsed arguments of one subcommand.
 struct ParsedArgs {
   std::vector<std::string> positional;
-  std::map<std::string, std::string> values;  ///< "--name VALUE" or "--name=VALUE"; key without "--"
-  std::set<std::string> flags;                ///< "--name"
+  std::map<std::string, std::string>
+      values;                   ///< "--name VALUE" or "--name=VALUE"; key without "--"
+  std::set<std::string> flags;  ///< "--name"
 
   bool Has(const std::string& name) const;
   std::optional<std::string> Get(const std::string& name) const;
@@ -37,9 +38,8 @@ std::pair<int, int> ParseSize(const std::string& option, const std::string& text
 
 /// "A,B,C" -> {A, B, C}: finite numbers within [low, high], at most `max_count` of them,
 /// else InputError naming --`option` and showing `example`.
-std::vector<double> ParseNumberList(const std::string& option, const std::string& text,
-                                    double low, double high, size_t max_count,
-                                    const std::string& example);
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text, double low,
+                                    double high, size_t max_count, const std::string& example);
 
 /// Value options of POSE and EXPR (docs/contract.md, "POSE and EXPR"): yaw, pitch, roll,
 /// sample, expression, blink, gaze.

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "actor/actor_folder.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "landmarks/actor_builder.h"
-#include "actor/actor_folder.h"
 #include "landmarks/review_sheet.h"
 #include "util/error.h"
 #include "util/image_file.h"

@@ -5,7 +5,6 @@
 #include <iostream>
 #include <string>
 
-#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
@@ -13,6 +12,7 @@
 #include "landmarks/landmark_detector.h"
 #include "landmarks/person_outline.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/input_file.h"
 #include "util/output_file.h"
@@ -88,8 +88,8 @@ int RunActorPoints(const Args& args) {
       ibug68 ? face.points : AddPersonOutline(image, ExtendIbugPoints(face.points));
   WriteOutputFile(*output, FormatPts(points));
   std::cerr << "omokage: wrote " << *output << ": " << points.rows() << " points"
-            << (ibug68 ? " (iBUG 68)" : " (iBUG 68, the forehead arc and the person's outline)") << " of " << photo
-            << "\n";
+            << (ibug68 ? " (iBUG 68)" : " (iBUG 68, the forehead arc and the person's outline)")
+            << " of " << photo << "\n";
   return 0;
 }
 

@@ -3,18 +3,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
 #include "actor/actor_file.h"
-#include "engine/face_engine.h"
-#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "engine/face_engine.h"
 #include "landmarks/review_sheet.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 
 namespace omokage {
@@ -56,8 +55,8 @@ cv::Mat TurnedViews(const Actor& actor, const std::vector<double>& turns, int wi
                cv::INTER_AREA);
     char label[32];
     std::snprintf(label, sizeof label, "yaw %g", yaw);
-    cv::putText(shown, label, cv::Point(8, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7,
-                cv::Scalar::all(255), 2, cv::LINE_AA);
+    cv::putText(shown, label, cv::Point(8, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar::all(255),
+                2, cv::LINE_AA);
     row.push_back(shown);
   }
   cv::Mat out;
@@ -76,15 +75,15 @@ cv::Mat Below(const cv::Mat& sheet, const cv::Mat& views) {
 }  // namespace
 
 int RunActorSheet(const Args& args) {
-  const ParsedArgs parsed =
-      ParseArgs("actor sheet", args, {"output", "tile", "turns"}, {"help"});
+  const ParsedArgs parsed = ParseArgs("actor sheet", args, {"output", "tile", "turns"}, {"help"});
   if (parsed.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
   }
   if (parsed.positional.size() != 1) {
-    throw InputError("actor sheet: give one actor folder or manifest (see 'omokage actor sheet "
-                     "--help')");
+    throw InputError(
+        "actor sheet: give one actor folder or manifest (see 'omokage actor sheet "
+        "--help')");
   }
   const auto output = parsed.Get("output");
   if (!output) throw InputError("actor sheet: -o SHEET.png is missing");

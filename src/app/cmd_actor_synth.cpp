@@ -7,16 +7,16 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "util/file_io.h"
+#include "actor/actor_folder.h"
 #include "actor/pts_file.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
-#include "actor/actor_folder.h"
 #include "engine/eyelids.h"
 #include "synthetic/synthetic_actor.h"
 #include "synthetic/truth_comparison.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/output_file.h"
 
@@ -137,22 +137,24 @@ int RunSheet(const std::string& path) {
     Pose pose;
     ExpressionMix mix;
     const char* label;
-  } kTruths[] = {{{-30, 20, 0}, {}, "y-30 p20"},     {{0, 0, 0}, {}, "frontal"},
-                 {{30, -20, 0}, {}, "y30 p-20"},     {{0, 0, 0}, {{"smiling", 1}}, "smiling"},
-                 {{15, 0, 0}, {{"smiling", 0.5}, {"neutral", 0.5}}, "half smile"},
-                 {{0, 0, 0}, {{"angry", 1}}, "angry"},
-                 {{-15, 10, 0}, {{"surprised", 1}}, "surprised"},
-                 {{20, 0, 10}, {{"mouth_a", 1}}, "A, roll 10"},
-                 {{0, 0, 0}, {{"mouth_o", 1}}, "O"},
-                 {{-45, 0, 0}, {}, "yaw -45"},
-                 {{0, 0, 0}, {{"mouth_f", 1}}, "F"},
-                 {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"},
-                 {{0, 0, 0}, {{"sad", 1}}, "sad"},
-                 {{10, 5, 0}, {{"afraid", 1}}, "afraid"},
-                 {{-10, 0, 0}, {{"disgusted", 1}}, "disgusted"},
-                 {{20, 0, 0}, {{"eyes_left", 1}, {"eyes_down", 0.5}, {"neutral", -0.5}},
-                  "gaze -15,-7.5"},
-                 {{-20, 5, 0}, {{"eyes_right", 1.33}, {"neutral", -0.33}}, "gaze 20,0"}};
+  } kTruths[] = {
+      {{-30, 20, 0}, {}, "y-30 p20"},
+      {{0, 0, 0}, {}, "frontal"},
+      {{30, -20, 0}, {}, "y30 p-20"},
+      {{0, 0, 0}, {{"smiling", 1}}, "smiling"},
+      {{15, 0, 0}, {{"smiling", 0.5}, {"neutral", 0.5}}, "half smile"},
+      {{0, 0, 0}, {{"angry", 1}}, "angry"},
+      {{-15, 10, 0}, {{"surprised", 1}}, "surprised"},
+      {{20, 0, 10}, {{"mouth_a", 1}}, "A, roll 10"},
+      {{0, 0, 0}, {{"mouth_o", 1}}, "O"},
+      {{-45, 0, 0}, {}, "yaw -45"},
+      {{0, 0, 0}, {{"mouth_f", 1}}, "F"},
+      {{10, 0, 0}, {{"neutral", 0.5}, {"blink", 0.5}}, "half blink"},
+      {{0, 0, 0}, {{"sad", 1}}, "sad"},
+      {{10, 5, 0}, {{"afraid", 1}}, "afraid"},
+      {{-10, 0, 0}, {{"disgusted", 1}}, "disgusted"},
+      {{20, 0, 0}, {{"eyes_left", 1}, {"eyes_down", 0.5}, {"neutral", -0.5}}, "gaze -15,-7.5"},
+      {{-20, 5, 0}, {{"eyes_right", 1.33}, {"neutral", -0.33}}, "gaze 20,0"}};
   int col = 0;
   for (const auto& t : kTruths) {
     if (col >= columns) break;
@@ -204,8 +206,8 @@ int RunQualitySheet(const std::string& path) {
     const TruthComparison result = CompareWithTruth(actor, engine, c.pose, c.mix);
     // The whole frame: the person reaches its bottom.
     const cv::Rect face(0, 0, result.truth.image.cols, result.truth.image.rows);
-    cv::Mat error = ErrorPicture(result.synthesized, result.truth.image,
-                                 result.truth.mask | result.coverage);
+    cv::Mat error =
+        ErrorPicture(result.synthesized, result.truth.image, result.truth.mask | result.coverage);
     char psnr[32];
     std::snprintf(psnr, sizeof psnr, "%.1f dB", result.person_psnr);
     const cv::Mat tiles[3] = {Thumbnail(result.truth.image(face), kThumb, c.label),
@@ -242,17 +244,18 @@ int RunActorSynth(const Args& raw) {
   if (const auto sheet = args.Get("quality-sheet")) return RunQualitySheet(*sheet);
   if (args.Has("truth")) {
     if (args.Has("out") || args.Has("views")) {
-      throw InputError("actor synth: --truth renders one view; --out and --views are for the actor");
+      throw InputError(
+          "actor synth: --truth renders one view; --out and --views are for the actor");
     }
     return RunTruth(args, size);
   }
   const auto out = args.Get("out");
   if (!out) {
-    throw InputError("actor synth needs --out DIR (the actor) or --truth (a true view); see --help");
+    throw InputError(
+        "actor synth needs --out DIR (the actor) or --truth (a true view); see --help");
   }
-  for (const char* name :
-       {"output", "points", "mask", "yaw", "pitch", "roll", "expression", "blink", "gaze",
-        "sample"}) {
+  for (const char* name : {"output", "points", "mask", "yaw", "pitch", "roll", "expression",
+                           "blink", "gaze", "sample"}) {
     if (args.Has(name)) {
       throw InputError(std::string("actor synth: --") + name + " belongs with --truth, not --out");
     }

@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "geometry/pose.h"
 #include "render/check_timeline.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/yaml_read.h"
 
 namespace omokage {
@@ -51,12 +51,14 @@ constexpr const char* kUsage =
 // The value of the file's top-level `format:` key.
 std::string FormatOf(const std::string& path) {
   const std::string text = ReadWholeFile(path);
-  const std::string formats = std::string(kActorFormat) + " (an actor manifest) or " +
-                              kTimelineFormat + " (a timeline)";
+  const std::string formats =
+      std::string(kActorFormat) + " (an actor manifest) or " + kTimelineFormat + " (a timeline)";
   const YAML::Node root = ParseYaml(text, path);
   if (!root.IsMap() || !root["format"]) {
-    throw InputError(FileLoc{path, 1, 1}, "missing the 'format:' key; start the file with "
-                                          "'format: " + formats);
+    throw InputError(FileLoc{path, 1, 1},
+                     "missing the 'format:' key; start the file with "
+                     "'format: " +
+                         formats);
   }
   const YAML::Node format = root["format"];
   const YAML::Mark mark = format.Mark();

@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
 #include "engine/face_engine.h"
 #include "util/did_you_mean.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 
 namespace omokage {
@@ -36,7 +36,8 @@ constexpr char kUsage[] =
     "                          and --blink B: the eyelids, 0 open (default) .. 1 closed\n"
     "                          and --gaze YAW,PITCH: where the eyes look, degrees\n"
     "  -o, --output OUT.png    the image to write (.png or .jpg)\n"
-    "  --size WxH|N            canvas size, N for N by N (default: the actor's first photo's size)\n"
+    "  --size WxH|N            canvas size, N for N by N (default: the actor's first photo's "
+    "size)\n"
     "  --background COLOR|IMAGE|none  black (default), white, grey, #RRGGBB, R,G,B, an\n"
     "                          image file (resized to the canvas), e.g. the sample photo, or\n"
     "                          none: an RGBA PNG whose alpha is the person's matte\n"
@@ -47,8 +48,8 @@ constexpr char kUsage[] =
 // A colour by name, #RRGGBB or R,G,B (0..255 each); nullopt when `text` is none of these.
 std::optional<cv::Scalar> ParseColour(const std::string& text) {
   static const std::vector<std::pair<std::string, cv::Scalar>> kNamed = {
-      {"black", {0, 0, 0}},     {"white", {255, 255, 255}}, {"grey", {128, 128, 128}},
-      {"gray", {128, 128, 128}}, {"red", {0, 0, 255}},      {"green", {0, 128, 0}},
+      {"black", {0, 0, 0}},      {"white", {255, 255, 255}}, {"grey", {128, 128, 128}},
+      {"gray", {128, 128, 128}}, {"red", {0, 0, 255}},       {"green", {0, 128, 0}},
       {"blue", {255, 0, 0}}};
   for (const auto& [name, colour] : kNamed) {
     if (text == name) return colour;
@@ -76,7 +77,8 @@ Background ParseBackground(const std::string& text) {
     return background;
   }
   if (!std::filesystem::is_regular_file(text)) {
-    throw InputError("--background '" + text + "' is neither a colour (a name, #RRGGBB or "
+    throw InputError("--background '" + text +
+                     "' is neither a colour (a name, #RRGGBB or "
                      "R,G,B) nor an image file; give one of those");
   }
   background.image = ReadImageFile(text);
@@ -96,8 +98,7 @@ void SetTexture(const std::string& mode, const Actor& actor, FaceRequest& reques
   if (e < 0) {
     std::vector<std::string> names = {"blend", "nearest"};
     names.insert(names.end(), actor.expressions.begin(), actor.expressions.end());
-    throw InputError("--texture '" + mode + "' is unknown" +
-                     DidYouMeanHint(mode, names) +
+    throw InputError("--texture '" + mode + "' is unknown" + DidYouMeanHint(mode, names) +
                      " (one of: " + JoinedList(names) + ")");
   }
   request.texture = TextureMode::kSingleExpression;
@@ -116,8 +117,8 @@ void CheckImageName(const std::string& path) {
 int Threads(const ParsedArgs& parsed) {
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   const int threads = parsed.GetInt("threads").value_or(std::clamp(cores, 1, 8));
-  if (threads < 1 || threads > 256) throw InputError("--threads wants 1..256, got " +
-                                                     std::to_string(threads));
+  if (threads < 1 || threads > 256)
+    throw InputError("--threads wants 1..256, got " + std::to_string(threads));
   return threads;
 }
 
@@ -144,7 +145,8 @@ int RunFrame(const Args& args) {
   }
   const bool matte = parsed.Get("background") == "none";
   if (matte && OutputImageFormat(*output) != ".png") {
-    throw InputError("-o " + *output + ": --background none makes an RGBA picture, and JPEG "
+    throw InputError("-o " + *output +
+                     ": --background none makes an RGBA picture, and JPEG "
                      "has no alpha; give a .png name");
   }
   if (const auto bg = parsed.Get("background"); bg && !matte) {

@@ -59,19 +59,19 @@ int RunPoints(const Args& args) {
   const Eigen::Vector2d gaze = GazeFromArgs(parsed);
   const FaceGeometry geometry = BuildFaceGeometry(actor);
   const StableTarget target = TargetFromArgs(parsed, geometry);
-  const Eigen::MatrixX2d points =
-      geometry.Synthesize(target, BlinkGeometryWeights(EyelidsOf(actor),
-                                                       GazeGeometryWeights(GazeExpressionsOf(actor),
-                                                                           weights, gaze),
-                                                       blink));
+  const Eigen::MatrixX2d points = geometry.Synthesize(
+      target,
+      BlinkGeometryWeights(EyelidsOf(actor),
+                           GazeGeometryWeights(GazeExpressionsOf(actor), weights, gaze), blink));
   if (!points.allFinite()) {
-    throw Failure("the synthesized points are not finite; the actor's views may be nearly "
-                  "identical in direction");
+    throw Failure(
+        "the synthesized points are not finite; the actor's views may be nearly "
+        "identical in direction");
   }
   std::string json = "{\"points\": [";
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    json += (i ? ",\n  [" : "\n  [") + JsonNumber(points(i, 0)) + ", " + JsonNumber(points(i, 1)) +
-            "]";
+    json +=
+        (i ? ",\n  [" : "\n  [") + JsonNumber(points(i, 0)) + ", " + JsonNumber(points(i, 1)) + "]";
   }
   json += "\n]}\n";
   std::fwrite(json.data(), 1, json.size(), stdout);

@@ -15,19 +15,19 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/render_options.h"
-#include "util/file_io.h"
 #include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
 #include "render/subtitles.h"
 #include "render/turned_away.h"
+#include "timeline/output_name.h"
 #include "timeline/sweep.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/interrupt.h"
-#include "util/output_guard.h"
-#include "timeline/output_name.h"
 #include "util/output_file.h"
+#include "util/output_guard.h"
 #include "video/output_folder.h"
 
 namespace omokage {
@@ -113,8 +113,8 @@ std::pair<int, int> FrameRange(const FrameSpec& spec, int count) {
   const int b = spec.end.value_or(count);
   if (a >= b || b > count) {
     throw InputError("--frames " + spec.text + " is not a range within the video's " +
-                     std::to_string(count) + " frames; give A:B with 0 <= A < B <= " +
-                     std::to_string(count));
+                     std::to_string(count) +
+                     " frames; give A:B with 0 <= A < B <= " + std::to_string(count));
   }
   return {a, b};
 }
@@ -128,12 +128,14 @@ void CheckOutput(const std::string& path, OutputKind kind) {
 // What an output leaves out of a timeline, said before the work.
 void WarnAboutOutput(const Timeline& t, OutputKind kind) {
   if (kind == OutputKind::kPngFrames && !t.speech.empty()) {
-    Warn(t.file + ": a PNG sequence has no sound, so the speech is not heard (the mouth "
-                  "still moves); render a .mp4, .mov or .webm for the voice");
+    Warn(t.file +
+         ": a PNG sequence has no sound, so the speech is not heard (the mouth "
+         "still moves); render a .mp4, .mov or .webm for the voice");
   }
   if (kind == OutputKind::kMp4 && t.background_none) {
-    Warn(t.file + ": an MP4 has no alpha, so `background: none` shows black; render a .mov, "
-                  ".webm or frames/%05d.png for a transparent background");
+    Warn(t.file +
+         ": an MP4 has no alpha, so `background: none` shows black; render a .mov, "
+         ".webm or frames/%05d.png for a transparent background");
   }
 }
 
@@ -165,13 +167,15 @@ void CheckTruth(const std::optional<std::string>& data, bool truth, const Timeli
 void CheckNoSweepOptions(const ParsedArgs& args) {
   for (const char* option : {"jobs", "variation", "manifest"}) {
     if (args.Get(option)) {
-      throw InputError(std::string("--") + option + " is for a sweep (a timeline with a `sweep:` "
+      throw InputError(std::string("--") + option +
+                       " is for a sweep (a timeline with a `sweep:` "
                        "section, docs/sweeps.md); this timeline has none");
     }
   }
   if (args.Has("manifest-only")) {
-    throw InputError("--manifest-only is for a sweep (a timeline with a `sweep:` section); "
-                     "this timeline has none");
+    throw InputError(
+        "--manifest-only is for a sweep (a timeline with a `sweep:` section); "
+        "this timeline has none");
   }
 }
 
@@ -183,11 +187,10 @@ std::string DefaultOutput(const Timeline& t) {
 }  // namespace
 
 int RunRender(const Args& argv) {
-  const ParsedArgs args =
-      ParseArgs("render", argv,
-                {"output", "frames", "threads", "crf", "preset", "data", "subtitles", "jobs",
-                 "variation", "manifest"},
-                {"quiet", "help", "truth", "manifest-only"});
+  const ParsedArgs args = ParseArgs("render", argv,
+                                    {"output", "frames", "threads", "crf", "preset", "data",
+                                     "subtitles", "jobs", "variation", "manifest"},
+                                    {"quiet", "help", "truth", "manifest-only"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -240,9 +243,9 @@ int RunRender(const Args& argv) {
     WriteFrameData(frames, job.first_frame, job.end_frame, *data, args.Has("truth"));
   }
   if (status == 0 && subtitles) {
-    WriteFileAtomically(*subtitles, FormatSubtitles(SubtitleCues(frames, job.first_frame,
-                                                                 job.end_frame),
-                                                    *subtitles));
+    WriteFileAtomically(
+        *subtitles,
+        FormatSubtitles(SubtitleCues(frames, job.first_frame, job.end_frame), *subtitles));
   }
   return status;
 }

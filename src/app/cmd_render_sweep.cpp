@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "util/file_io.h"
 #include "app/render_options.h"
 #include "render/render_sweep.h"
 #include "render/sweep_manifest.h"
 #include "timeline/output_name.h"
 #include "timeline/sweep.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/file_name.h"
 #include "util/interrupt.h"
-#include "util/output_guard.h"
 #include "util/output_file.h"
+#include "util/output_guard.h"
 #include "video/output_folder.h"
 
 namespace omokage {
@@ -74,12 +74,15 @@ FramePattern DataPattern(const ParsedArgs& args, const Sweep& sweep, const Frame
 
 // --manifest, else the sweep's `manifest:`, else manifest.jsonl beside the videos.
 std::string ManifestPath(const ParsedArgs& args, const Sweep& sweep, const FramePattern& video) {
-  const std::string path = args.Get("manifest").value_or(
-      !sweep.manifest.empty() ? sweep.manifest : (fs::path(video.folder) / "manifest.jsonl").string());
+  const std::string path =
+      args.Get("manifest")
+          .value_or(!sweep.manifest.empty() ? sweep.manifest
+                                            : (fs::path(video.folder) / "manifest.jsonl").string());
   const std::string ext = LowerExtension(path);
   if (ext != ".jsonl" && ext != ".csv") {
-    throw InputError(FileLoc{path}, "--manifest writes JSON Lines or CSV; give a name ending "
-                                    "in .jsonl or .csv");
+    throw InputError(FileLoc{path},
+                     "--manifest writes JSON Lines or CSV; give a name ending "
+                     "in .jsonl or .csv");
   }
   return path;
 }
@@ -87,8 +90,8 @@ std::string ManifestPath(const ParsedArgs& args, const Sweep& sweep, const Frame
 int JobsOf(const ParsedArgs& args) {
   const int jobs = args.GetInt("jobs").value_or(1);
   if (jobs < 1 || jobs > kMaxJobs) {
-    throw InputError("--jobs wants 1.." + std::to_string(kMaxJobs) + " (videos rendered at once), got " +
-                     std::to_string(jobs));
+    throw InputError("--jobs wants 1.." + std::to_string(kMaxJobs) +
+                     " (videos rendered at once), got " + std::to_string(jobs));
   }
   return jobs;
 }
@@ -112,12 +115,14 @@ std::vector<int> Selected(const ParsedArgs& args, const Sweep& sweep) {
 // Options of a single render that a sweep has no use for.
 void CheckNoSingleVideoOptions(const ParsedArgs& args) {
   if (args.Get("frames")) {
-    throw InputError("--frames cuts one video; a sweep renders whole variations (one of "
-                     "them with --variation K)");
+    throw InputError(
+        "--frames cuts one video; a sweep renders whole variations (one of "
+        "them with --variation K)");
   }
   if (args.Get("subtitles")) {
-    throw InputError("--subtitles writes one file; a sweep's videos carry their lines as a "
-                     "subtitle track (MP4), and its data files the line of every frame");
+    throw InputError(
+        "--subtitles writes one file; a sweep's videos carry their lines as a "
+        "subtitle track (MP4), and its data files the line of every frame");
   }
 }
 
@@ -153,8 +158,9 @@ int RunRenderSweep(const ParsedArgs& args) {
   const bool manifest_only = args.Has("manifest-only");
   const bool one_variation = args.Get("variation").has_value();
   if (manifest_only && one_variation) {
-    throw InputError("--manifest-only writes the manifest of all variations and renders "
-                     "none; leave out --variation");
+    throw InputError(
+        "--manifest-only writes the manifest of all variations and renders "
+        "none; leave out --variation");
   }
   std::optional<int> threads = args.GetInt("threads");
   if (threads && (*threads < 1 || *threads > 256)) {
@@ -199,8 +205,9 @@ int RunRenderSweep(const ParsedArgs& args) {
     run.quiet = args.Has("quiet");
     status = RenderSweep(items, run, engines);
     if (status != 0 && !run.quiet) {
-      std::fprintf(stderr, "\nomokage: interrupted; the variations finished are written, the "
-                           "one in progress and the manifest are not\n");
+      std::fprintf(stderr,
+                   "\nomokage: interrupted; the variations finished are written, the "
+                   "one in progress and the manifest are not\n");
     }
   }
   if (status == 0 && !one_variation) {

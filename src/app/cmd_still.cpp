@@ -1,11 +1,9 @@
 // omokage still TIMELINE.yaml --time SEC -o OUT.png [--background none]
 // omokage still TIMELINE.yaml --times SEC,... -o STRIP.png [--tile PIXELS]
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 #include <thread>
 
-#include <opencv2/imgproc.hpp>
-
-#include "util/file_io.h"
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "render/frame_renderer.h"
@@ -13,10 +11,11 @@
 #include "render/turned_away.h"
 #include "timeline/timeline.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/interrupt.h"
-#include "util/output_guard.h"
 #include "util/output_file.h"
+#include "util/output_guard.h"
 
 namespace omokage {
 namespace {
@@ -41,8 +40,9 @@ constexpr size_t kMaxStripFrames = 24;
 bool WantsMatte(const ParsedArgs& args, const Timeline& timeline) {
   if (const auto background = args.Get("background")) {
     if (*background != "none") {
-      throw InputError("--background: still takes only 'none' (an RGBA PNG of the person); "
-                       "the timeline's `background:` sets colours and images");
+      throw InputError(
+          "--background: still takes only 'none' (an RGBA PNG of the person); "
+          "the timeline's `background:` sets colours and images");
     }
     return true;
   }
@@ -131,35 +131,40 @@ int RunStill(const Args& argv) {
   }
   const bool strip = args.Has("times");
   if (strip && args.Has("time")) {
-    throw InputError("still takes --time SEC for one frame or --times SEC,... for a strip, "
-                     "not both");
+    throw InputError(
+        "still takes --time SEC for one frame or --times SEC,... for a strip, "
+        "not both");
   }
   if (!strip && args.Has("tile")) throw InputError("--tile sets a strip's height: give --times");
   const auto seconds = args.GetDouble("time");
   if (!seconds && !strip) {
-    throw InputError("still needs --time SEC, the time of the frame in seconds (or --times "
-                     "SEC,... for a strip)");
+    throw InputError(
+        "still needs --time SEC, the time of the frame in seconds (or --times "
+        "SEC,... for a strip)");
   }
   const auto output = args.Get("output");
   if (!output) throw InputError("still needs -o OUT.png, the image to write");
   CheckOutputPath(*output);
   if (OutputImageFormat(*output).empty()) {
-    throw InputError(FileLoc{*output}, "cannot write images of this type; give a .png or .jpg "
-                                       "name");
+    throw InputError(FileLoc{*output},
+                     "cannot write images of this type; give a .png or .jpg "
+                     "name");
   }
   InstallInterruptHandlers();  // a signal then removes the temporary picture too
   Timeline timeline = LoadTimeline(args.positional[0]);
   const bool matte = WantsMatte(args, timeline);
   if (strip) {
     if (args.Has("background")) {
-      throw InputError("--background none makes one transparent frame; a strip is opaque "
-                       "(drop --background, or use --time)");
+      throw InputError(
+          "--background none makes one transparent frame; a strip is opaque "
+          "(drop --background, or use --time)");
     }
     return WriteStrip(args, timeline, *output);
   }
   if (matte && OutputImageFormat(*output) != ".png") {
-    throw InputError(FileLoc{*output}, "a picture with a transparent background is a PNG (JPEG "
-                                       "has no alpha); give a .png name");
+    throw InputError(FileLoc{*output},
+                     "a picture with a transparent background is a PNG (JPEG "
+                     "has no alpha); give a .png name");
   }
   if (matte) {  // --background none overrides the timeline's colours and image
     timeline.background_none = true;

@@ -95,8 +95,7 @@ int Dispatch(const std::vector<std::string>& argv) {
     }
   }
   const std::string word = argv[0] == "actor" && argv.size() >= 2 ? "actor " + argv[1] : argv[0];
-  throw InputError("unknown command '" + word + "'" +
-                   DidYouMeanHint(word, names) +
+  throw InputError("unknown command '" + word + "'" + DidYouMeanHint(word, names) +
                    " (see 'omokage --help')");
 }
 

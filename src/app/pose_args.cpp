@@ -1,11 +1,10 @@
 #include "app/pose_args.h"
 
-#include "engine/gaze.h"
-
 #include <charconv>
 #include <cmath>
 
 #include "actor/pts_file.h"
+#include "engine/gaze.h"
 #include "util/did_you_mean.h"
 #include "util/error.h"
 
@@ -105,8 +104,9 @@ Eigen::VectorXd ExpressionWeightsFromArgs(const ParsedArgs& args,
     start = comma + 1;
   }
   if (std::abs(weights.sum()) < 1e-9) {
-    throw InputError("--expression weights sum to 0; give weights whose sum is not zero "
-                     "(they are normalised to sum 1)");
+    throw InputError(
+        "--expression weights sum to 0; give weights whose sum is not zero "
+        "(they are normalised to sum 1)");
   }
   return weights;
 }

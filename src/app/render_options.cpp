@@ -40,9 +40,9 @@ OutputKind KindOfOutput(const std::string& path) {
   if (const auto kind = OutputKindOfName(RenameTarget(path))) {
     if (*kind != OutputKind::kPngFrames) return *kind;
   }
-  throw InputError(FileLoc{path},
-                   std::string("render cannot write this kind of output; give a name for ") +
-                       kOutputNames);
+  throw InputError(
+      FileLoc{path},
+      std::string("render cannot write this kind of output; give a name for ") + kOutputNames);
 }
 
 void CheckMemoryFits(const RenderJob& job, const std::string& timeline_file, int videos_at_once) {
@@ -71,8 +71,8 @@ EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
   e.crf = t.video.crf;
   e.preset = t.video.preset;
   if (auto crf = args.GetInt("crf")) {
-    if (*crf < 0 || *crf > 51) throw InputError("--crf wants 0..51 (lower is better), got " +
-                                                std::to_string(*crf));
+    if (*crf < 0 || *crf > 51)
+      throw InputError("--crf wants 0..51 (lower is better), got " + std::to_string(*crf));
     e.crf = *crf;
   }
   if (auto preset = args.Get("preset")) {

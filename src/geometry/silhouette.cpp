@@ -96,8 +96,7 @@ Pose NearestCoveredPose(const std::vector<Pose>& photos, const Pose& pose) {
   Point nearest = points[hull[0]];
   const size_t edges = hull.size() < 3 ? hull.size() - 1 : hull.size();  // a segment's one
   for (size_t i = 0; i < edges; ++i) {
-    const Point on =
-        NearestOnSegment(points[hull[i]], points[hull[(i + 1) % hull.size()]], q);
+    const Point on = NearestOnSegment(points[hull[i]], points[hull[(i + 1) % hull.size()]], q);
     if ((on - q).squaredNorm() < (nearest - q).squaredNorm()) nearest = on;
   }
   return Pose{nearest.x(), nearest.y(), pose.roll};
@@ -112,8 +111,7 @@ Eigen::Matrix<double, 2, 3> FitAffine2D(const Eigen::MatrixX2d& from, const Eige
 }
 
 Eigen::MatrixX2d CarrySilhouettes(const SilhouettePoints& silhouettes,
-                                  const Eigen::MatrixX2d& covered,
-                                  const Eigen::MatrixX2d& wanted) {
+                                  const Eigen::MatrixX2d& covered, const Eigen::MatrixX2d& wanted) {
   std::vector<int> face;
   std::vector<Point> face_points;
   for (int i = 0; i < covered.rows(); ++i) {
@@ -128,8 +126,8 @@ Eigen::MatrixX2d CarrySilhouettes(const SilhouettePoints& silhouettes,
   for (size_t k = 0; k < border.size(); ++k) {
     from.row(k) = covered.row(face[border[k]]);
     to.row(k) = wanted.row(face[border[k]]);
-    area2 += Cross(Point::Zero(), face_points[border[k]],
-                   face_points[border[(k + 1) % border.size()]]);
+    area2 +=
+        Cross(Point::Zero(), face_points[border[k]], face_points[border[(k + 1) % border.size()]]);
   }
   const Eigen::Matrix<double, 2, 3> motion = FitAffine2D(from, to);
   const double face_size = std::sqrt(std::abs(area2) / 2);

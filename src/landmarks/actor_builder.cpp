@@ -10,7 +10,6 @@
 #include <optional>
 #include <set>
 
-#include "util/file_io.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
@@ -19,6 +18,7 @@
 #include "landmarks/plausibility.h"
 #include "landmarks/shape_mesh.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/input_file.h"
 
@@ -73,8 +73,8 @@ FoundPhoto FindPoints(const PhotoInput& photo, const BuildOptions& options,
     found.points = AddPersonOutline(found.image, found.points, &found.matte);
     how += ", the person's outline traced";
   }
-  found.shape.points = found.shape.ibug ? Eigen::MatrixX2d(found.points.topRows(kExtendedPointCount))
-                                        : found.points;
+  found.shape.points =
+      found.shape.ibug ? Eigen::MatrixX2d(found.points.topRows(kExtendedPointCount)) : found.points;
   log->lines.push_back(photo.path + ": " + how);
   found.shape.image = found.image;
   return found;

@@ -38,7 +38,8 @@ Eigen::MatrixX2d ExtendIbugPoints(const Eigen::MatrixX2d& ibug) {
     const double side = (Row(ibug, k) - middle).dot(along);
     const double t = std::clamp(2.0 * side / width, -1.0, 1.0);  // -1 at point 0, +1 at 16
     const Eigen::RowVector2d foot = middle + side * along;
-    const double height = kForeheadHeight * chin_depth * std::pow(std::max(1.0 - t * t, 0.01), 0.25);
+    const double height =
+        kForeheadHeight * chin_depth * std::pow(std::max(1.0 - t * t, 0.01), 0.25);
     out.row(67 + k) = foot + height * up;
   }
   return out;

@@ -37,7 +37,8 @@ std::string FirstLine(const std::string& text) {
 LandmarkDetector::LandmarkDetector(const std::string& model_path) : impl_(new Impl) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(model_path, ec)) {
-    throw InputError(FileLoc{model_path}, "the 68-point face model is missing; install it with "
+    throw InputError(FileLoc{model_path},
+                     "the 68-point face model is missing; install it with "
                      "'apt-get install libdlib-data' or give another with --model FILE");
   }
   try {
@@ -100,9 +101,8 @@ FaceDetection LandmarkDetector::Detect(const cv::Mat& image, const std::string& 
   double best = 0;
   for (const auto& f : faces) best = std::max(best, f.detection_confidence);
   std::erase_if(faces, [&](const auto& f) { return f.detection_confidence < 0.5 * best; });
-  const auto largest = std::max_element(faces.begin(), faces.end(), [](auto& a, auto& b) {
-    return a.rect.area() < b.rect.area();
-  });
+  const auto largest = std::max_element(
+      faces.begin(), faces.end(), [](auto& a, auto& b) { return a.rect.area() < b.rect.area(); });
   const dlib::cv_image<dlib::bgr_pixel> dimage(scaled);
   const dlib::full_object_detection shape = impl_->predictor(dimage, largest->rect);
   FaceDetection found;

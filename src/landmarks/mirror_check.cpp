@@ -62,7 +62,8 @@ Face WarpedFace(const TextureSource& source, const Eigen::MatrixX2d& shape, int 
   cv::Mat coverage(request.canvas, CV_8U, cv::Scalar(0));
   layer.coverage.copyTo(coverage(layer.roi));
   cv::bitwise_and(face.mask, coverage, face.mask);
-  cv::cvtColor(colour, face.grey, colour.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  cv::cvtColor(colour, face.grey,
+               colour.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
   face.grey.convertTo(face.grey, CV_32F);
   // Blur inside the mask only (normalised), so the background does not bleed in.
   cv::Mat weight;
@@ -103,15 +104,16 @@ const std::vector<int>& ExtendedMirrorPartner() {
     std::vector<int> p(kExtendedPointCount);
     std::iota(p.begin(), p.end(), 0);
     auto pair = [&](int a, int b) { p[a] = b, p[b] = a; };
-    for (int k = 0; k < 8; ++k) pair(k, 16 - k);             // jaw
-    for (int k = 0; k < 5; ++k) pair(17 + k, 26 - k);        // brows
-    for (int k = 0; k < 2; ++k) pair(31 + k, 35 - k);        // nostrils
-    for (int k = 0; k < 4; ++k) pair(36 + k, 45 - k);        // eyes, upper lids
-    pair(40, 47), pair(41, 46);                              // lower lids
-    for (int k = 0; k < 3; ++k) pair(48 + k, 54 - k);        // outer lips, upper
-    pair(55, 59), pair(56, 58);                              // outer lips, lower
-    pair(60, 64), pair(61, 63), pair(65, 67);                // inner lips
-    for (int k = 0; k < kForeheadPointCount / 2; ++k) pair(68 + k, 68 + kForeheadPointCount - 1 - k);
+    for (int k = 0; k < 8; ++k) pair(k, 16 - k);       // jaw
+    for (int k = 0; k < 5; ++k) pair(17 + k, 26 - k);  // brows
+    for (int k = 0; k < 2; ++k) pair(31 + k, 35 - k);  // nostrils
+    for (int k = 0; k < 4; ++k) pair(36 + k, 45 - k);  // eyes, upper lids
+    pair(40, 47), pair(41, 46);                        // lower lids
+    for (int k = 0; k < 3; ++k) pair(48 + k, 54 - k);  // outer lips, upper
+    pair(55, 59), pair(56, 58);                        // outer lips, lower
+    pair(60, 64), pair(61, 63), pair(65, 67);          // inner lips
+    for (int k = 0; k < kForeheadPointCount / 2; ++k)
+      pair(68 + k, 68 + kForeheadPointCount - 1 - k);
     return p;
   }();
   return partner;

@@ -86,11 +86,14 @@ Polygons HeadAndBody(const FramePlacer& at, const FaceExtent& e, double grow) {
                       0.5 * (e.top + e.chin) + grow * 0.68 * height * std::sin(a)));
   }
   const double neck = grow * 0.55 * w, collar = grow * 0.6 * w, shoulders = grow * 2.6 * w;
-  const Polygon body = {
-      at(middle - neck, e.chin + 0.15 * height),    at(middle + neck, e.chin + 0.15 * height),
-      at(middle + collar, e.chin - 0.35 * height),  at(middle + shoulders, e.chin - 0.75 * height),
-      at(middle + shoulders, e.chin - 12 * height), at(middle - shoulders, e.chin - 12 * height),
-      at(middle - shoulders, e.chin - 0.75 * height), at(middle - collar, e.chin - 0.35 * height)};
+  const Polygon body = {at(middle - neck, e.chin + 0.15 * height),
+                        at(middle + neck, e.chin + 0.15 * height),
+                        at(middle + collar, e.chin - 0.35 * height),
+                        at(middle + shoulders, e.chin - 0.75 * height),
+                        at(middle + shoulders, e.chin - 12 * height),
+                        at(middle - shoulders, e.chin - 12 * height),
+                        at(middle - shoulders, e.chin - 0.75 * height),
+                        at(middle - collar, e.chin - 0.35 * height)};
   return {head, body};
 }
 
@@ -119,8 +122,8 @@ Regions RegionsOf(const FaceFrame& frame, const Eigen::MatrixX2d& extended, doub
   }
   // Right below the chin is the neck in any portrait, whatever covers it: a dark collar
   // looks like the background to the colour models, and would cut the face off the body.
-  const Polygon neck =
-      Rectangle(at, middle - 0.3 * w, middle + 0.3 * w, e.chin + 0.05 * height, e.chin - 0.3 * height);
+  const Polygon neck = Rectangle(at, middle - 0.3 * w, middle + 0.3 * w, e.chin + 0.05 * height,
+                                 e.chin - 0.3 * height);
   r.sure = {shrunk, neck};
   r.core = {r.face, neck,
             Rectangle(at, middle - w, middle + w, e.chin - 0.6 * height, e.chin - 12 * height)};
@@ -138,7 +141,8 @@ cv::Mat SeedMask(cv::Size size, const FaceFrame& frame, const FaceExtent& e, con
                  double scale) {
   cv::Mat mask(size, CV_8U, cv::Scalar(cv::GC_PR_BGD));
   Fill(&mask, r.probable, cv::GC_PR_FGD);
-  const int border = std::max(2, static_cast<int>(std::lround(0.015 * std::max(size.width, size.height))));
+  const int border =
+      std::max(2, static_cast<int>(std::lround(0.015 * std::max(size.width, size.height))));
   mask(cv::Rect(0, 0, size.width, border)).setTo(cv::GC_BGD);
   for (int y = 0; y < size.height; ++y) {
     for (int x : {0, size.width - 1}) {
@@ -191,7 +195,8 @@ cv::Mat CleanedPerson(const cv::Mat& grabcut, const Regions& r, int radius) {
   }
   keep[0] = false;
   for (int y = 0; y < labels.rows; ++y) {
-    for (int x = 0; x < labels.cols; ++x) person.at<uchar>(y, x) = keep[labels.at<int>(y, x)] ? 255 : 0;
+    for (int x = 0; x < labels.cols; ++x)
+      person.at<uchar>(y, x) = keep[labels.at<int>(y, x)] ? 255 : 0;
   }
   cv::Mat outside;
   cv::copyMakeBorder(person, outside, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);

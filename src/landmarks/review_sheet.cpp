@@ -63,8 +63,9 @@ void DrawMatteEdge(cv::Mat* tile, const ActorView& view, const cv::Rect& region,
   constexpr int kShift = 4;
   for (std::vector<cv::Point>& contour : contours) {
     for (cv::Point& p : contour) {
-      p = cv::Point(static_cast<int>(std::lround(((p.x - region.x + 0.5) * scale - 0.5) * (1 << kShift))),
-                    static_cast<int>(std::lround(((p.y - region.y + 0.5) * scale - 0.5) * (1 << kShift))));
+      p = cv::Point(
+          static_cast<int>(std::lround(((p.x - region.x + 0.5) * scale - 0.5) * (1 << kShift))),
+          static_cast<int>(std::lround(((p.y - region.y + 0.5) * scale - 0.5) * (1 << kShift))));
     }
   }
   cv::polylines(*tile, contours, true, kMatteEdge, 2, cv::LINE_AA, kShift);
@@ -73,9 +74,9 @@ void DrawMatteEdge(cv::Mat* tile, const ActorView& view, const cv::Rect& region,
 void DrawPoints(cv::Mat* tile, const Actor& actor, const Eigen::MatrixX2d& p, double scale) {
   const std::set<int> stable(actor.stable.begin(), actor.stable.end());
   // Small text for dense schemes, larger when there is room.
-  const double font = std::clamp(0.0009 * std::min(tile->cols, tile->rows) * 30.0 /
-                                     std::sqrt(std::max<double>(p.rows(), 1.0)),
-                                 0.28, 0.45);
+  const double font = std::clamp(
+      0.0009 * std::min(tile->cols, tile->rows) * 30.0 / std::sqrt(std::max<double>(p.rows(), 1.0)),
+      0.28, 0.45);
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
     if (!std::isfinite(p(i, 0)) || !std::isfinite(p(i, 1))) continue;
     const cv::Point2d q = At(p, static_cast<int>(i), scale);
@@ -113,14 +114,13 @@ cv::Mat DrawTile(const Actor& actor, const ActorView& view, int tile_size) {
   const double scale =
       std::min(double(tile_size) / region.width, double(tile_size) / region.height);
   cv::Mat photo;
-  cv::resize(view.image(region),
-             photo, cv::Size(std::max(1, int(std::lround(region.width * scale))),
-                             std::max(1, int(std::lround(region.height * scale)))),
+  cv::resize(view.image(region), photo,
+             cv::Size(std::max(1, int(std::lround(region.width * scale))),
+                      std::max(1, int(std::lround(region.height * scale)))),
              0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
   // Points are drawn over a slightly dimmed photo so that they stand out on bright skin.
   photo.convertTo(photo, -1, 0.8, 0);
-  const Eigen::MatrixX2d points =
-      view.points.rowwise() - Eigen::RowVector2d(region.x, region.y);
+  const Eigen::MatrixX2d points = view.points.rowwise() - Eigen::RowVector2d(region.x, region.y);
   DrawMesh(&photo, points, actor.triangles, scale);
   if (PersonOutlineScheme(actor)) DrawMatteEdge(&photo, view, region, scale);
   DrawPoints(&photo, actor, points, scale);
@@ -129,9 +129,10 @@ cv::Mat DrawTile(const Actor& actor, const ActorView& view, int tile_size) {
       view.expression >= 0 && view.expression < int(actor.expressions.size())
           ? actor.expressions[view.expression]
           : "?";
-  Outlined(&tile, view.image_file + "  [" + expression + "]  " +
-                      std::to_string(view.points.rows()) + " points",
-           cv::Point(6, 18), 0.5, kWhite);
+  Outlined(
+      &tile,
+      view.image_file + "  [" + expression + "]  " + std::to_string(view.points.rows()) + " points",
+      cv::Point(6, 18), 0.5, kWhite);
   return tile;
 }
 

@@ -206,7 +206,8 @@ double ShapeCost(const Eigen::MatrixX2d& p, const Triangle& t) {
                        (p.row(t[0]) - p.row(t[2])).squaredNorm();
   const double quality = ShapeTriangleArea2(p, t) / std::max(edges, 1e-300) / 0.2887;
   constexpr double kThin = 1e-3;
-  return quality > kThin ? -std::log(quality) : 100.0 - std::log(kThin) + 1000.0 * (kThin - quality);
+  return quality > kThin ? -std::log(quality)
+                         : 100.0 - std::log(kThin) + 1000.0 * (kThin - quality);
 }
 
 }  // namespace

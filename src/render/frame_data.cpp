@@ -38,9 +38,11 @@ void SpeechAt(const FrameRenderer& frames, const std::vector<SubtitleCue>& spoke
     if (t >= line.start && t < line.end) data->speech = line.text;
   }
   const auto& phonemes = track->phonemes;
-  const auto after = std::upper_bound(phonemes.begin(), phonemes.end(), t,
-                                      [](double time, const PhonemeEvent& e) { return time < e.start; });
-  if (after != phonemes.begin() && t < std::prev(after)->end) data->phoneme = std::prev(after)->phoneme;
+  const auto after =
+      std::upper_bound(phonemes.begin(), phonemes.end(), t,
+                       [](double time, const PhonemeEvent& e) { return time < e.start; });
+  if (after != phonemes.begin() && t < std::prev(after)->end)
+    data->phoneme = std::prev(after)->phoneme;
 }
 
 // The synthetic actor's true feature points for the frame, in output pixels: its 3D
@@ -70,8 +72,8 @@ void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_trut
   const std::vector<std::string>& names = frames.sampler().expressions();
   const int count = frames.engine().geometry().point_count();
   if (csv) {
-    out << "# format: " << kFrameDataFormat << ", " << video.width << "x" << video.height
-        << " at " << Number(video.fps) << " fps\n";
+    out << "# format: " << kFrameDataFormat << ", " << video.width << "x" << video.height << " at "
+        << Number(video.fps) << " fps\n";
     out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,blink,gaze_yaw,gaze_pitch,speech,"
            "phoneme,"
            "box_x0,box_y0,box_x1,box_y1";

@@ -18,13 +18,13 @@ namespace omokage {
 inline constexpr const char* kFrameDataFormat = "omokage-frame-data/2";
 
 struct FrameData {
-  int frame = 0;      ///< timeline frame index
-  double time = 0;    ///< seconds, timeline time (frame / fps)
-  FrameState state;   ///< pose, weights (the actor's expression order), framing
-  Eigen::MatrixX2d points;  ///< #P by 2, output pixels: exactly the engine's
-  std::vector<bool> shown;  ///< #P: inside the frame and on a triangle facing the camera
-  std::string speech;       ///< the text of the line being spoken, empty when silent
-  std::string phoneme;      ///< its phoneme at this time (espeak-ng mnemonic), or empty
+  int frame = 0;                 ///< timeline frame index
+  double time = 0;               ///< seconds, timeline time (frame / fps)
+  FrameState state;              ///< pose, weights (the actor's expression order), framing
+  Eigen::MatrixX2d points;       ///< #P by 2, output pixels: exactly the engine's
+  std::vector<bool> shown;       ///< #P: inside the frame and on a triangle facing the camera
+  std::string speech;            ///< the text of the line being spoken, empty when silent
+  std::string phoneme;           ///< its phoneme at this time (espeak-ng mnemonic), or empty
   Eigen::MatrixX2d true_points;  ///< #P by 2 on the synthetic actor with truth, else empty
 };
 

@@ -88,8 +88,8 @@ FrameState FrameRenderer::StateAt(int index) const {
   if (speech_) {
     // Speech takes the mouth over from the keyframed expression (speech_track.h).
     const auto& names = sampler_.expressions();
-    const auto mixed = CombineWithSpeech(Named(state.expression_weights, names),
-                                         MouthShapeAt(*speech_, t), names);
+    const auto mixed =
+        CombineWithSpeech(Named(state.expression_weights, names), MouthShapeAt(*speech_, t), names);
     state.expression_weights.setZero();
     for (const auto& [name, w] : mixed) {
       const auto it = std::find(names.begin(), names.end(), name);

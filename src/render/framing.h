@@ -12,9 +12,9 @@
 namespace omokage {
 
 struct Framing {
-  double scale = 1;                                          ///< output px per actor px
-  Eigen::Vector2d actor_anchor = Eigen::Vector2d::Zero();    ///< actor pixels
-  Eigen::Vector2d canvas_anchor = Eigen::Vector2d::Zero();   ///< output pixels
+  double scale = 1;                                         ///< output px per actor px
+  Eigen::Vector2d actor_anchor = Eigen::Vector2d::Zero();   ///< actor pixels
+  Eigen::Vector2d canvas_anchor = Eigen::Vector2d::Zero();  ///< output pixels
 };
 
 /// The framing of `engine`'s actor on `canvas`, from its points at the front (yaw, pitch

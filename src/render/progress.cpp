@@ -18,8 +18,8 @@ void Progress::Update(int done) {
   if (style_ == Style::kNone) return;
   const auto now = Clock::now();
   // A terminal redraws in place; a log gets a line every few seconds.
-  const auto interval = style_ == Style::kBar ? std::chrono::milliseconds(200)
-                                              : std::chrono::milliseconds(5000);
+  const auto interval =
+      style_ == Style::kBar ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000);
   if (now - last_print_ < interval) return;
   last_print_ = now;
   Print(done, false);
@@ -36,8 +36,7 @@ void Progress::Print(int done, bool final) {
   const int eta = fps > 0 ? static_cast<int>((total_ - done) / fps + 0.5) : 0;
   char tail[96];
   if (final) {
-    std::snprintf(tail, sizeof(tail), "%d/%d frames, %.1f fps, %.1f s", done, total_, fps,
-                  seconds);
+    std::snprintf(tail, sizeof(tail), "%d/%d frames, %.1f fps, %.1f s", done, total_, fps, seconds);
   } else {
     std::snprintf(tail, sizeof(tail), "%d/%d frames, %.1f fps, ETA %d:%02d", done, total_, fps,
                   eta / 60, eta % 60);

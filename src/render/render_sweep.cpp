@@ -42,8 +42,8 @@ std::unique_ptr<FrameRenderer> Bound(const Timeline& timeline,
 }
 
 // Renders one variation's video and data file; the status of RenderVideo.
-int RenderItem(const SweepItem& item, const SweepRun& run,
-               std::shared_ptr<const FaceEngine> engine, bool shared_console) {
+int RenderItem(const SweepItem& item, const SweepRun& run, std::shared_ptr<const FaceEngine> engine,
+               bool shared_console) {
   const std::unique_ptr<FrameRenderer> bound =
       Bound(item.variation->timeline, std::move(engine), shared_console);
   const FrameRenderer& frames = *bound;

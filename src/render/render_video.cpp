@@ -20,8 +20,8 @@
 #include "util/error.h"
 #include "util/image_file.h"
 #include "util/interrupt.h"
-#include "video/alpha_video_writer.h"
 #include "util/output_file.h"
+#include "video/alpha_video_writer.h"
 #include "video/output_folder.h"
 
 namespace omokage {
@@ -55,8 +55,8 @@ class FrameSink {
 /// frame only while it is fewer than `capacity` frames ahead of the encoder.
 class ReorderQueue {
  public:
-  ReorderQueue(int first, int end, int capacity) : next_claim_(first), next_take_(first),
-                                                   end_(end), capacity_(capacity) {}
+  ReorderQueue(int first, int end, int capacity)
+      : next_claim_(first), next_take_(first), end_(end), capacity_(capacity) {}
 
   /// The next frame a worker should render, or -1 when there is none or work stopped.
   int Claim() {
@@ -276,8 +276,8 @@ int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
     }
   }
   if (const int signal = InterruptSignal(); signal != 0) {
-    if (!job.quiet) std::fprintf(stderr, "\nomokage: interrupted; %s not written\n",
-                                 job.output.c_str());
+    if (!job.quiet)
+      std::fprintf(stderr, "\nomokage: interrupted; %s not written\n", job.output.c_str());
     return 128 + signal;  // the sink deletes its temporary file or folder
   }
   sink->Finish();

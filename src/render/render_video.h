@@ -13,13 +13,13 @@
 namespace omokage {
 
 struct RenderJob {
-  std::string output;    ///< the destination: a video file, or a PNG sequence's pattern
+  std::string output;  ///< the destination: a video file, or a PNG sequence's pattern
   OutputKind kind = OutputKind::kMp4;  ///< what to write there
-  int first_frame = 0;   ///< range of timeline frames [first_frame, end_frame)
+  int first_frame = 0;                 ///< range of timeline frames [first_frame, end_frame)
   int end_frame = 0;
-  int threads = 0;       ///< synthesis threads, 0 = one per core
+  int threads = 0;  ///< synthesis threads, 0 = one per core
   EncoderSettings encoder;
-  bool quiet = false;    ///< no progress on stderr
+  bool quiet = false;  ///< no progress on stderr
 };
 
 /// How long the video of `frames` lasts: VideoLength's rule with the end of the

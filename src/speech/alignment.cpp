@@ -43,8 +43,8 @@ bool HasSpeech(const SpeechFeatures& f) {
   std::vector<float> sorted = f.energy_db;
   std::sort(sorted.begin(), sorted.end());
   const auto at = [&](double q) { return sorted[static_cast<size_t>(q * (sorted.size() - 1))]; };
-  constexpr double kQuietDb = -60;   // the loudest frames of a whisper at a sane level are above
-  constexpr double kContrastDb = 10; // speech is this much above the quietest tenth
+  constexpr double kQuietDb = -60;    // the loudest frames of a whisper at a sane level are above
+  constexpr double kContrastDb = 10;  // speech is this much above the quietest tenth
   return at(0.95) > kQuietDb && at(0.95) - at(0.10) > kContrastDb;
 }
 
@@ -52,8 +52,7 @@ bool IsPause(const std::string& phoneme) { return !phoneme.empty() && phoneme[0]
 
 // The reference's frames that are silent within a pause of the text ("_", "_:"), where
 // a longer pause of the recording is no surprise (unlike inside a stop's closure).
-std::vector<bool> PauseFrames(const EspeakUtterance& reference,
-                              const SpeechFeatures& features) {
+std::vector<bool> PauseFrames(const EspeakUtterance& reference, const SpeechFeatures& features) {
   std::vector<bool> pauses(features.Frames(), false);
   size_t k = 0;
   for (int t = 0; t < features.Frames(); ++t) {
@@ -187,12 +186,11 @@ void CheckLengths(const SpeechFeatures& rec, const SpeechFeatures& ref,
   const int ref_speech = std::max(SpeechFrames(ref), 1);
   aligned.speech_ratio = double(SpeechFrames(rec)) / ref_speech;
   if (aligned.speech_ratio >= 1.0 / kMaxSlope && aligned.speech_ratio <= kMaxSlope) return;
-  throw InputError("the recording " + recording_name + " has " +
-                   Seconds(SpeechFrames(rec) * kFeatureHop) +
-                   " of speech, but espeak-ng says the text in " +
-                   Seconds(ref_speech * kFeatureHop) +
-                   "; they must be within a factor of 3 of each other (is this the take of "
-                   "this text? rate: sets espeak-ng's speed)");
+  throw InputError(
+      "the recording " + recording_name + " has " + Seconds(SpeechFrames(rec) * kFeatureHop) +
+      " of speech, but espeak-ng says the text in " + Seconds(ref_speech * kFeatureHop) +
+      "; they must be within a factor of 3 of each other (is this the take of "
+      "this text? rate: sets espeak-ng's speed)");
 }
 
 // The cheapest path over the frequency warps of the recording (`rec` is its unwarped
@@ -234,8 +232,8 @@ void CheckMatch(const AlignedSpeech& aligned, const AlignmentLimits& limits,
 
 AlignedSpeech AlignToReference(const std::vector<float>& recording, int recording_rate,
                                const EspeakUtterance& reference, int reference_rate,
-                               const std::string& recording_name,
-                               const AlignmentLimits& limits, int source_rate) {
+                               const std::string& recording_name, const AlignmentLimits& limits,
+                               int source_rate) {
   const int recorded_rate =
       source_rate > 0 ? std::min(source_rate, recording_rate) : recording_rate;
   const double top_hz =
@@ -244,7 +242,8 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
   if (reference.phonemes.empty() || reference.samples.empty() || !HasSpeech(own)) {
     throw InputError(
         "the text has nothing espeak-ng says (only spaces or punctuation?), so there is "
-        "nothing to align to " + recording_name + "; write the words that are said");
+        "nothing to align to " +
+        recording_name + "; write the words that are said");
   }
   const SpeechFeatures rec = ComputeSpeechFeatures(recording, recording_rate, top_hz);
   if (!HasSpeech(rec)) {
@@ -280,8 +279,8 @@ AlignedSpeech AlignToReference(const std::vector<float>& recording, int recordin
 AlignedSpeech AlignTranscript(const std::vector<float>& recording, int recording_rate,
                               const SpeechLine& line, int source_rate) {
   const EspeakUtterance reference = EspeakSpeak(line.text, line.voice, line.rate, line.pitch);
-  return AlignToReference(recording, recording_rate, reference, EspeakSampleRate(),
-                          line.audio_file, {}, source_rate);
+  return AlignToReference(recording, recording_rate, reference, EspeakSampleRate(), line.audio_file,
+                          {}, source_rate);
 }
 
 }  // namespace omokage

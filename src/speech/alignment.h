@@ -33,9 +33,9 @@ struct AlignedSpeech {
   /// Where each of espeak-ng's phonemes starts in the recording (seconds; one per
   /// phoneme of the reference, in its order, a start inside a pause moved to its end).
   std::vector<double> starts;
-  double cost = 0;        ///< mean normalised feature distance where both speak
-  double excess = 0;      ///< cost - the nearby best (AlignmentLimits)
-  double confidence = 0;  ///< 1 - excess / max_excess, in [0, 1]
+  double cost = 0;          ///< mean normalised feature distance where both speak
+  double excess = 0;        ///< cost - the nearby best (AlignmentLimits)
+  double confidence = 0;    ///< 1 - excess / max_excess, in [0, 1]
   double speech_ratio = 0;  ///< seconds of speech in the recording per second of espeak-ng's
 };
 

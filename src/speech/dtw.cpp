@@ -13,9 +13,9 @@ constexpr float kInfinite = std::numeric_limits<float>::infinity();
 
 // Local costs, in units of the normalised feature distance (about 0.8 for the same sound
 // said by two voices, 1.4 for unrelated frames).
-constexpr float kSilentMatch = 0.2f;       // both silent
-constexpr float kSilenceMismatch = 1.6f;   // one silent, one speaking
-constexpr float kPauseCost = 1.0f;         // a silent frame passed as a pause in speech
+constexpr float kSilentMatch = 0.2f;      // both silent
+constexpr float kSilenceMismatch = 1.6f;  // one silent, one speaking
+constexpr float kPauseCost = 1.0f;        // a silent frame passed as a pause in speech
 
 // The coarsest level is solved whole: when both sides have at most kCoarsest frames, or
 // one side has fewer than kFewest (halving it further would leave nothing to guide by).
@@ -136,8 +136,8 @@ struct Table {
 };
 
 // The cheapest way into cell (i, j) from cells already filled: its cost and step.
-std::pair<float, uint8_t> BestStep(const Frames& rec, const Frames& ref, const Table& table,
-                                   int i, int j) {
+std::pair<float, uint8_t> BestStep(const Frames& rec, const Frames& ref, const Table& table, int i,
+                                   int j) {
   const float d = Local(rec, i, ref, j);
   float best = kInfinite;
   uint8_t step = kNone;

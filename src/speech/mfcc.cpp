@@ -149,8 +149,7 @@ double SilenceThreshold(const std::vector<float>& energy_db) {
 }
 
 SpeechFeatures ComputeSpeechFeatures(const std::vector<float>& samples, int sample_rate,
-                                     double top_hz, double warp,
-                                     std::optional<double> silence_db) {
+                                     double top_hz, double warp, std::optional<double> silence_db) {
   const int window = static_cast<int>(std::lround(kFeatureWindow * sample_rate));
   const int fft_size = NextPowerOfTwo(window);
   const double hop = kFeatureHop * sample_rate;  // fractional: frame k starts at round(k * hop)
@@ -161,7 +160,8 @@ SpeechFeatures ComputeSpeechFeatures(const std::vector<float>& samples, int samp
   const auto filters = MelFilters(fft_size, sample_rate, top_hz, warp);
   std::vector<float> hamming(window);
   for (int n = 0; n < window; ++n) {
-    hamming[n] = static_cast<float>(0.54 - 0.46 * std::cos(2 * std::numbers::pi * n / (window - 1)));
+    hamming[n] =
+        static_cast<float>(0.54 - 0.46 * std::cos(2 * std::numbers::pi * n / (window - 1)));
   }
   SpeechFeatures f;
   f.dims = 2 * kCepstra;
@@ -180,7 +180,8 @@ SpeechFeatures ComputeSpeechFeatures(const std::vector<float>& samples, int samp
       energy += double(s) * s;
       in[n] = static_cast<float>((s - kPreEmphasis * sample(first + n - 1)) * hamming[n]);
     }
-    f.energy_db[t] = static_cast<float>(std::max(10 * std::log10(energy / window + 1e-30), kSilentDb));
+    f.energy_db[t] =
+        static_cast<float>(std::max(10 * std::log10(energy / window + 1e-30), kSilentDb));
     fft.Power(power);
     for (int m = 0; m < kMelBands; ++m) {
       double e = 0;

@@ -14,11 +14,11 @@ inline constexpr double kFeatureWindow = 0.025;
 
 /// Features of one utterance, one row per frame.
 struct SpeechFeatures {
-  int dims = 0;                   ///< values per frame
-  std::vector<float> values;      ///< frames × dims, row-major
-  std::vector<float> energy_db;   ///< frame energy, dB relative to full scale
-  std::vector<bool> silent;       ///< frames too quiet to be speech
-  double silence_db = 0;          ///< the energy below which a frame is silent
+  int dims = 0;                  ///< values per frame
+  std::vector<float> values;     ///< frames × dims, row-major
+  std::vector<float> energy_db;  ///< frame energy, dB relative to full scale
+  std::vector<bool> silent;      ///< frames too quiet to be speech
+  double silence_db = 0;         ///< the energy below which a frame is silent
   int Frames() const { return static_cast<int>(energy_db.size()); }
   const float* Row(int frame) const { return values.data() + size_t(frame) * dims; }
 };

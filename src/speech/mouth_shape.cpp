@@ -144,8 +144,7 @@ MouthShape MouthShapeAt(const SpeechTrack& track, double t) {
   // Only events whose (closed-gap) span lies within kBlend of t can have a bump there.
   auto first = std::lower_bound(e.begin(), e.end(), t - kBlend - kJoinGap,
                                 [](const PhonemeEvent& p, double v) { return p.end < v; });
-  for (size_t i = first - e.begin(); i < e.size() && StartOf(e, i) <= t + kBlend + kJoinGap;
-       ++i) {
+  for (size_t i = first - e.begin(); i < e.size() && StartOf(e, i) <= t + kBlend + kJoinGap; ++i) {
     const VisemeTarget target = VisemeOf(e[i].phoneme);
     if (target.viseme == "rest" || target.strength <= 0) continue;
     const double w = Bump(e, i, t) * target.strength;

@@ -27,8 +27,8 @@
 #include "speech/espeak_voice.h"
 #include "speech/phoneme_recognition.h"
 #include "speech/timing_file.h"
-#include "util/yaml_read.h"
 #include "util/did_you_mean.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace {
@@ -36,8 +36,8 @@ namespace {
 // Any finite time is read; the limits below say what is wrong with it.
 constexpr double kAnyNumber = 1e300;
 
-const std::vector<std::string> kKeys = {"time",  "text",  "voice",  "rate",
-                                        "pitch", "audio", "timing", "timing_fps", "language"};
+const std::vector<std::string> kKeys = {"time",  "text",   "voice",      "rate",    "pitch",
+                                        "audio", "timing", "timing_fps", "language"};
 
 std::string Resolved(const std::string& path, const std::string& timeline_file) {
   const std::filesystem::path p(path);
@@ -122,8 +122,8 @@ void ReadRecording(const YAML::Node& entry, const YamlReader& yaml, SpeechLine& 
   for (const char* key : {"voice", "rate", "pitch"}) {
     if (entry[key] && !aligned) {
       throw InputError(yaml.Loc(entry[key]), std::string(key) +
-                                                      " applies to text lines only; remove it from "
-                                                      "this recorded (audio:) line");
+                                                 " applies to text lines only; remove it from "
+                                                 "this recorded (audio:) line");
     }
   }
   if (entry["language"] && aligned) {

@@ -10,18 +10,18 @@
 namespace omokage {
 
 struct SpeechLine {
-  double time = 0;           ///< seconds from the start of the video
-  std::string text;          ///< what is said (text mode)
-  std::string voice = "en";  ///< an espeak-ng voice name
-  std::optional<int> rate;   ///< words per minute (espeak-ng), default when absent
-  std::optional<int> pitch;  ///< 0..100 (espeak-ng), default when absent
-  std::string audio_file;    ///< recorded mode: an audio file (resolved path), else empty
-  std::string timing_file;   ///< recorded mode: phoneme/viseme timing file; empty when the
-                             ///< recording's timing comes from aligning `text` to it, or
-                             ///< from hearing it
-  double timing_fps = 24;    ///< recorded mode: the frame rate of a Moho (.dat) timing file
+  double time = 0;              ///< seconds from the start of the video
+  std::string text;             ///< what is said (text mode)
+  std::string voice = "en";     ///< an espeak-ng voice name
+  std::optional<int> rate;      ///< words per minute (espeak-ng), default when absent
+  std::optional<int> pitch;     ///< 0..100 (espeak-ng), default when absent
+  std::string audio_file;       ///< recorded mode: an audio file (resolved path), else empty
+  std::string timing_file;      ///< recorded mode: phoneme/viseme timing file; empty when the
+                                ///< recording's timing comes from aligning `text` to it, or
+                                ///< from hearing it
+  double timing_fps = 24;       ///< recorded mode: the frame rate of a Moho (.dat) timing file
   std::string language = "en";  ///< a recording without timing: the language it speaks
-  FileLoc loc;               ///< where the line is in the timeline, for errors
+  FileLoc loc;                  ///< where the line is in the timeline, for errors
 
   /// A recording whose phonemes come from its transcript (`text`), not a timing file.
   bool IsAligned() const { return !audio_file.empty() && timing_file.empty() && !text.empty(); }

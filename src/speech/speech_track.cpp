@@ -17,10 +17,10 @@ namespace {
 
 // One line's sound and timing, relative to the line's start.
 struct Utterance {
-  std::vector<float> samples;          // #S at the track's rate
-  std::vector<PhonemeEvent> phonemes;  // seconds from the line's start
+  std::vector<float> samples;              // #S at the track's rate
+  std::vector<PhonemeEvent> phonemes;      // seconds from the line's start
   std::optional<LineAlignment> alignment;  // a recording's transcript: how well it matched
-  std::string note;                    // how the timing was obtained (SpeechTrack::notes)
+  std::string note;                        // how the timing was obtained (SpeechTrack::notes)
 };
 
 // The highest rate of a track (docs/contract.md, "Speech"): speech carries little above
@@ -71,10 +71,9 @@ Utterance Spoken(const SpeechLine& line, int rate) {
 // How an aligned line's timing was obtained, and how well it matched (alignment.h).
 std::string AlignmentNote(const SpeechLine& line, const AlignedSpeech& aligned) {
   char figures[96];
-  std::snprintf(figures, sizeof figures, "cost %.2f, excess %.2f, confidence %.2f",
-                aligned.cost, aligned.excess, aligned.confidence);
-  return "timing aligned from its text, said by espeak-ng (voice " + line.voice + "): " +
-         figures;
+  std::snprintf(figures, sizeof figures, "cost %.2f, excess %.2f, confidence %.2f", aligned.cost,
+                aligned.excess, aligned.confidence);
+  return "timing aligned from its text, said by espeak-ng (voice " + line.voice + "): " + figures;
 }
 
 Utterance Recorded(const SpeechLine& line, int rate) {

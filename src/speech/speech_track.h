@@ -21,17 +21,17 @@ struct PhonemeEvent {
 
 /// How well a recording's transcript was aligned to it (docs/method.md, "Alignment").
 struct LineAlignment {
-  FileLoc loc;             ///< the line in the timeline
-  double cost = 0;         ///< mean normalised feature distance where both speak
-  double excess = 0;       ///< what the text's order costs beyond the nearby best match
-  double confidence = 0;   ///< 0..1: 1 - excess / the largest excess accepted
+  FileLoc loc;            ///< the line in the timeline
+  double cost = 0;        ///< mean normalised feature distance where both speak
+  double excess = 0;      ///< what the text's order costs beyond the nearby best match
+  double confidence = 0;  ///< 0..1: 1 - excess / the largest excess accepted
 };
 
 /// The voice of every speech line, mixed into one mono track that starts at video time 0.
 struct SpeechTrack {
-  Sound sound;                         ///< one span per line; sample 0 at time 0
-  std::vector<PhonemeEvent> phonemes;  ///< sorted by start, not overlapping
-  double end_time = 0;                 ///< seconds: the end of the last line's audio
+  Sound sound;                            ///< one span per line; sample 0 at time 0
+  std::vector<PhonemeEvent> phonemes;     ///< sorted by start, not overlapping
+  double end_time = 0;                    ///< seconds: the end of the last line's audio
   std::vector<LineAlignment> alignments;  ///< one per recording with a transcript, in time order
   /// One per line, in time order: "FILE:LINE:COL: " and how its timing was obtained
   /// (spoken, from its timing file, recognised, or the mouth-opening model), for `check`.

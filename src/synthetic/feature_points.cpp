@@ -56,8 +56,8 @@ void AddNoseAndMouth(std::vector<Spot>* spots) {
     spots->push_back({Sided(side, "nostril"), {side * 0.045, 0.262}});
   }
   for (int side : {-1, 1}) {
-    spots->push_back({Sided(side, "mouth_corner"),
-                      {side * kMouthHalfWidth, MouthLineY(kMouthHalfWidth)}});
+    spots->push_back(
+        {Sided(side, "mouth_corner"), {side * kMouthHalfWidth, MouthLineY(kMouthHalfWidth)}});
   }
   for (double x : {-0.11, -0.05, 0.0, 0.05, 0.11}) {
     spots->push_back({"upper_lip_outer", {x, UpperLipBorderY(x)}});
@@ -87,7 +87,7 @@ void AddCheeksAndChin(std::vector<Spot>* spots) {
 
 // Outline and ear roots are given by angles (theta, phi), on the sides of the head.
 void AddOutline(std::vector<Spot>* spots) {
-  const double kOutline[][2] = {{1.1, -0.4}, {1.2, -0.14}, {1.2, 0.14}, {1.1, 0.43},
+  const double kOutline[][2] = {{1.1, -0.4},  {1.2, -0.14}, {1.2, 0.14}, {1.1, 0.43},
                                 {0.95, 0.72}, {0.62, 0.96}, {0.3, 1.06}};
   for (int side : {-1, 1}) {
     for (const auto& a : kOutline) {
@@ -165,13 +165,15 @@ void AddEyeballPoints(const MeshPart& eyeballs, int part_index,
     double offset;
     bool between_lids;
   };
-  const Across kAcross[] = {{"sclera_inner", -0.6, true}, {"iris_inner", -0.36, false},
-                            {"iris_centre", 0.0, false},  {"iris_outer", 0.36, false},
+  const Across kAcross[] = {{"sclera_inner", -0.6, true},
+                            {"iris_inner", -0.36, false},
+                            {"iris_centre", 0.0, false},
+                            {"iris_outer", 0.36, false},
                             {"sclera_outer", 0.6, true}};
   for (int side : {-1, 1}) {
     for (const Across& across : kAcross) {
-      Eigen::Vector2d at = EyeballCentre(side).head<2>() +
-                           Eigen::Vector2d(side * across.offset * kEyeballRadius, 0);
+      Eigen::Vector2d at =
+          EyeballCentre(side).head<2>() + Eigen::Vector2d(side * across.offset * kEyeballRadius, 0);
       if (across.between_lids) at.y() = 0.5 * (UpperLidY(at.x(), side) + LowerLidY(at.x(), side));
       FeaturePoint f = FrontPointAt(eyeballs, at);
       f.name = Sided(side, across.name);
@@ -216,9 +218,7 @@ namespace {
 
 using EdgeCounts = std::map<std::pair<int, int>, int>;
 
-std::pair<int, int> EdgeOf(const Triangle& t, int k) {
-  return std::minmax(t[k], t[(k + 1) % 3]);
-}
+std::pair<int, int> EdgeOf(const Triangle& t, int k) { return std::minmax(t[k], t[(k + 1) % 3]); }
 
 EdgeCounts CountEdges(const TriangleMesh& mesh) {
   EdgeCounts count;
@@ -249,8 +249,10 @@ TriangleMesh Delaunay(const std::vector<FeaturePoint>& features, size_t count) {
     bool inside = true;
     for (int k = 0; k < 3; ++k) {
       auto it = index.find({v[2 * k], v[2 * k + 1]});
-      if (it == index.end()) inside = false;
-      else t[k] = it->second;
+      if (it == index.end())
+        inside = false;
+      else
+        t[k] = it->second;
     }
     if (!inside) continue;
     const Eigen::Vector2d a = features[t[0]].design, b = features[t[1]].design,
@@ -309,12 +311,11 @@ void AddMouthInside(const std::vector<FeaturePoint>& features, TriangleMesh* mes
   const int upper_right = IndexOf(features, "upper_lip_outer", 4);
   const int lower_left = IndexOf(features, "lower_lip_outer", 0);
   const int lower_right = IndexOf(features, "lower_lip_outer", 4);
-  const TriangleMesh band = {
-      {left, upper[0], lower[0]},        {upper[0], upper[1], lower[1]},
-      {upper[0], lower[1], lower[0]},    {upper[1], upper[2], lower[2]},
-      {upper[1], lower[2], lower[1]},    {upper[2], right, lower[2]},
-      {upper_left, upper[0], left},      {left, lower[0], lower_left},
-      {upper_right, right, upper[2]},    {right, lower_right, lower[2]}};
+  const TriangleMesh band = {{left, upper[0], lower[0]},     {upper[0], upper[1], lower[1]},
+                             {upper[0], lower[1], lower[0]}, {upper[1], upper[2], lower[2]},
+                             {upper[1], lower[2], lower[1]}, {upper[2], right, lower[2]},
+                             {upper_left, upper[0], left},   {left, lower[0], lower_left},
+                             {upper_right, right, upper[2]}, {right, lower_right, lower[2]}};
   // The band must fill the hole exactly: each of its edges then has two triangles.
   const size_t before = mesh->size();
   for (Triangle t : band) {
@@ -350,9 +351,9 @@ TriangleMesh MakeFeatureMesh(const std::vector<FeaturePoint>& features,
   // lower edge and the shoulders) that no surface fills: long edges from the neck's part
   // to another, or within it. The ears' long joins to the head stay: they close the
   // head's silhouette behind the ear, which views turned 30 degrees show.
-  constexpr double kLongestJoin = 0.35;      // model units, from the neck to another part
-  constexpr double kLongestNeckEdge = 0.5;   // on the neck and shoulders
-  const int neck = features.back().part;     // the shoulders' points come last
+  constexpr double kLongestJoin = 0.35;     // model units, from the neck to another part
+  constexpr double kLongestNeckEdge = 0.5;  // on the neck and shoulders
+  const int neck = features.back().part;    // the shoulders' points come last
   PeelBorder(&mesh, [&](const Triangle& t) {
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];

@@ -187,9 +187,8 @@ Eigen::Vector3d EmotionMouthDisplacement(const Amounts& a, const Eigen::Vector2d
          Eigen::Vector3d(side, 0.1, 0.2);
   // The upper lip lifts as a whole (above the mouth line, as the jaw weight ramps across
   // the lip band), the skin up to the nose following less and less.
-  const double above = y >= UpperLipBorderY(x)
-                           ? 1.0
-                           : std::exp(-std::pow((UpperLipBorderY(x) - y) / 0.1, 2));
+  const double above =
+      y >= UpperLipBorderY(x) ? 1.0 : std::exp(-std::pow((UpperLipBorderY(x) - y) / 0.1, 2));
   out += a.upper_lip_raise * (1 - jaw) * above * (1 - SmoothStep(0.1, 0.26, std::abs(x))) *
          Eigen::Vector3d(0, -1, -0.2);
   return out;
@@ -233,12 +232,10 @@ Eigen::Vector3d SkinDisplacement(const Amounts& a, const Eigen::Vector3d& n,
 }  // namespace
 
 const std::vector<std::string>& ExpressionNames() {
-  static const std::vector<std::string> kNames = {"neutral", "smiling", "angry",   "surprised",
-                                                  "mouth_a", "mouth_e", "mouth_o", "mouth_u",
-                                                  "mouth_m", "mouth_f", "mouth_l", "blink",
-                                                  "sad",     "afraid",  "disgusted",
-                                                  "eyes_left", "eyes_right", "eyes_up",
-                                                  "eyes_down"};
+  static const std::vector<std::string> kNames = {
+      "neutral",   "smiling",   "angry",      "surprised", "mouth_a",  "mouth_e", "mouth_o",
+      "mouth_u",   "mouth_m",   "mouth_f",    "mouth_l",   "blink",    "sad",     "afraid",
+      "disgusted", "eyes_left", "eyes_right", "eyes_up",   "eyes_down"};
   return kNames;
 }
 
@@ -280,8 +277,8 @@ Eigen::Vector3d ExpressionDisplacement(int expression, Part part, const Eigen::V
     case Part::kLowerTeeth:
       return jaw_move + a.lip_tuck * Eigen::Vector3d(0, -0.3, 0);
     case Part::kTongue: {
-      static const double lips_z = SkinPosition(ParamsOfDesign({0, kMouthY}).x(),
-                                                ParamsOfDesign({0, kMouthY}).y()).z();
+      static const double lips_z =
+          SkinPosition(ParamsOfDesign({0, kMouthY}).x(), ParamsOfDesign({0, kMouthY}).y()).z();
       // The front of the tongue (nearer the lips) lifts.
       const double tip = SmoothStep(lips_z + 0.1, lips_z + 0.04, neutral.z());
       return jaw_move + a.tongue_up * tip * Eigen::Vector3d(0, -0.045 - a.jaw, -0.01);

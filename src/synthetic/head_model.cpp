@@ -1,8 +1,8 @@
 #include "synthetic/head_model.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <functional>
 #include <set>
 
@@ -33,9 +33,7 @@ MeshPart MakeSkin() {
     }
   }
   skin.colour.assign(skin.neutral.size(), Eigen::Vector3f::Ones());
-  auto design = [&](int v) {
-    return DesignOf(ThetaOfS(skin.uv[v].x()), PhiOfT(skin.uv[v].y()));
-  };
+  auto design = [&](int v) { return DesignOf(ThetaOfS(skin.uv[v].x()), PhiOfT(skin.uv[v].y())); };
   for (int j = 0; j + 1 < kSkinRows; ++j) {
     for (int i = 0; i + 1 < kSkinColumns; ++i) {
       const int a = j * kSkinColumns + i, b = a + 1, c = b + kSkinColumns, d = a + kSkinColumns;
@@ -45,10 +43,11 @@ MeshPart MakeSkin() {
         for (int v : tri) {
           const Eigen::Vector2d p = design(v);
           const bool front = skin.neutral[v].z() < -0.3;
-          near_hole |= front && ((std::abs(std::abs(p.x()) - kEyeX) < kEyeHalfWidth + 0.03 &&
-                                  std::abs(p.y() - kEyeY) < 0.09) ||
-                                 (std::abs(p.x()) < kMouthHalfWidth + 0.02 &&
-                                  std::abs(p.y() - kMouthY) < 0.06));
+          near_hole |=
+              front &&
+              ((std::abs(std::abs(p.x()) - kEyeX) < kEyeHalfWidth + 0.03 &&
+                std::abs(p.y() - kEyeY) < 0.09) ||
+               (std::abs(p.x()) < kMouthHalfWidth + 0.02 && std::abs(p.y() - kMouthY) < 0.06));
         }
         skin.may_hole.push_back(near_hole);
       }
@@ -69,8 +68,7 @@ struct Ellipsoid {
 void AddEllipsoid(const Ellipsoid& e, MeshPart* part,
                   const std::function<Eigen::Vector3f(const Eigen::Vector3d&)>& albedo) {
   const int base = static_cast<int>(part->neutral.size());
-  const Eigen::Matrix3d rot =
-      Eigen::AngleAxisd(e.yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d rot = Eigen::AngleAxisd(e.yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
   for (int j = 0; j <= e.rows; ++j) {
     const double lat = -kPi / 2 + kPi * j / e.rows;
     for (int i = 0; i <= e.columns; ++i) {
@@ -142,7 +140,8 @@ std::vector<MeshPart> MakeInnerParts() {
   sockets.part = Part::kSocket;
   for (int side : {-1, 1}) {
     AddEllipsoid({EyeballCentre(side) + Eigen::Vector3d(0, 0, 0.04), {0.2, 0.12, 0.13}, 0, 24, 12},
-                 &sockets, [](const Eigen::Vector3d&) { return Eigen::Vector3f(0.45f, 0.25f, 0.24f); });
+                 &sockets,
+                 [](const Eigen::Vector3d&) { return Eigen::Vector3f(0.45f, 0.25f, 0.24f); });
   }
   parts.push_back(std::move(eyes));
   parts.push_back(std::move(sockets));
@@ -154,10 +153,10 @@ std::vector<MeshPart> MakeInnerParts() {
                  return Eigen::Vector3f(0.32f * f, 0.09f * f, 0.1f * f);
                });
   parts.push_back(std::move(mouth));
-  parts.push_back(MakeTeeth(Part::kUpperTeeth, 0.12, kMouthY - 0.03, kMouthY + 0.004,
-                            lips_z + 0.03));
-  parts.push_back(MakeTeeth(Part::kLowerTeeth, 0.105, kMouthY + 0.006, kMouthY + 0.03,
-                            lips_z + 0.04));
+  parts.push_back(
+      MakeTeeth(Part::kUpperTeeth, 0.12, kMouthY - 0.03, kMouthY + 0.004, lips_z + 0.03));
+  parts.push_back(
+      MakeTeeth(Part::kLowerTeeth, 0.105, kMouthY + 0.006, kMouthY + 0.03, lips_z + 0.04));
   MeshPart tongue;
   tongue.part = Part::kTongue;
   AddEllipsoid({{0, kMouthY + 0.05, lips_z + 0.11}, {0.095, 0.028, 0.075}, 0, 24, 12}, &tongue,
@@ -178,9 +177,8 @@ std::vector<MeshPart> MakeOuterParts() {
                   24},
                  &ears, [side](const Eigen::Vector3d& d) {
                    // The hollow of the ear, on its outer face, is darker.
-                   const double hollow = side * d.x() > 0.3
-                                             ? std::exp(-(d.y() * d.y() + d.z() * d.z()) / 0.35)
-                                             : 0;
+                   const double hollow =
+                       side * d.x() > 0.3 ? std::exp(-(d.y() * d.y() + d.z() * d.z()) / 0.35) : 0;
                    const float f = static_cast<float>(1 - 0.45 * hollow);
                    return Eigen::Vector3f(0.86f * f, 0.64f * f, 0.55f * f);
                  });
@@ -217,8 +215,7 @@ std::vector<MeshPart> MakeOuterParts() {
                 0,
                 40,
                 16},
-               &neck,
-               [](const Eigen::Vector3d&) { return Eigen::Vector3f(0.17f, 0.22f, 0.3f); });
+               &neck, [](const Eigen::Vector3d&) { return Eigen::Vector3f(0.17f, 0.22f, 0.3f); });
   parts.push_back(std::move(neck));
   return parts;
 }
@@ -243,9 +240,8 @@ void AddDisplacements(HeadModel* head) {
       for (size_t v = 0; v < part.neutral.size(); ++v) {
         const Eigen::Vector3d& p = part.neutral[v];
         const Eigen::Vector2d design =
-            part.part == Part::kSkin
-                ? DesignOf(ThetaOfS(part.uv[v].x()), PhiOfT(part.uv[v].y()))
-                : Eigen::Vector2d(p.x(), p.y());
+            part.part == Part::kSkin ? DesignOf(ThetaOfS(part.uv[v].x()), PhiOfT(part.uv[v].y()))
+                                     : Eigen::Vector2d(p.x(), p.y());
         Eigen::Vector3d d = ExpressionDisplacement(e, part.part, p, design);
         if (part.part == Part::kSkin && !d.isZero()) {
           // Stable points do not move: the field vanishes near each of them.
@@ -319,8 +315,8 @@ Eigen::MatrixX3d FeaturePositions(const HeadModel& head,
     const std::vector<Eigen::Vector3d>& vertices =
         f.part == 0 ? skin_vertices : head.parts[f.part].neutral;
     const std::array<int, 3>& tri = head.parts[f.part].triangles[f.triangle];
-    const Eigen::Vector3d p = f.bary[0] * vertices[tri[0]] + f.bary[1] * vertices[tri[1]] +
-                              f.bary[2] * vertices[tri[2]];
+    const Eigen::Vector3d p =
+        f.bary[0] * vertices[tri[0]] + f.bary[1] * vertices[tri[1]] + f.bary[2] * vertices[tri[2]];
     out.row(static_cast<Eigen::Index>(i)) = p.transpose();
   }
   return out;

@@ -52,7 +52,7 @@ constexpr int kFacePoints = 100;
 struct HeadModel {
   std::vector<MeshPart> parts;  ///< parts[0] is the skin
   std::vector<FeaturePoint> features;
-  std::vector<int> stable;          ///< indices into features
+  std::vector<int> stable;  ///< indices into features
   /// Over all the features: the whole person and the inside of the mouth. Every
   /// triangle has positive area in its layout (FeaturePoint::design), so those facing
   /// the camera in the frontal view have positive area there.
@@ -68,8 +68,7 @@ struct HeadModel {
 const HeadModel& Head();
 
 /// Vertex positions of `part` with expression weights (#E, summing to 1), model units.
-std::vector<Eigen::Vector3d> DeformedVertices(const MeshPart& part,
-                                              const Eigen::VectorXd& weights);
+std::vector<Eigen::Vector3d> DeformedVertices(const MeshPart& part, const Eigen::VectorXd& weights);
 
 /// A point on an eyeball (model units) with the ball turned about its centre to look
 /// `gaze` degrees (yaw, pitch) away from straight ahead.

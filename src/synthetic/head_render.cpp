@@ -44,9 +44,8 @@ void RasterizePart(const MeshPart& part, int part_index, const std::vector<Scree
     const int y1 = std::min(n - 1, static_cast<int>(std::floor(std::max({a.y, b.y, c.y}))));
     const bool hole = !part.may_hole.empty() && part.may_hole[t];
     const bool inner = part.part == Part::kEyeball || part.part == Part::kSocket ||
-                       part.part == Part::kMouth ||
-                       part.part == Part::kUpperTeeth || part.part == Part::kLowerTeeth ||
-                       part.part == Part::kTongue;
+                       part.part == Part::kMouth || part.part == Part::kUpperTeeth ||
+                       part.part == Part::kLowerTeeth || part.part == Part::kTongue;
     const float inv = 1.0f / area;
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
@@ -103,8 +102,10 @@ cv::Mat MixedSkinTexture(const Eigen::VectorXd& weights) {
     const cv::Mat* t = &SkinTexture(e);
     auto it = std::find_if(parts.begin(), parts.end(),
                            [&](const auto& p) { return p.first->data == t->data; });
-    if (it == parts.end()) parts.emplace_back(t, w[e]);
-    else it->second += w[e];
+    if (it == parts.end())
+      parts.emplace_back(t, w[e]);
+    else
+      it->second += w[e];
   }
   if (parts.size() == 1) return *parts[0].first;
   cv::Mat sum(parts[0].first->size(), CV_32FC3, cv::Scalar::all(0));
@@ -152,17 +153,19 @@ cv::Mat PersonMatte(const SampleBuffer& buf, int size, int ss) {
 
 // White where the centre sample shows the head and lies in a front-facing triangle of
 // `mesh`.
-cv::Mat MeshMask(const TriangleMesh& mesh, const Eigen::MatrixX2d& points,
-                 const SampleBuffer& buf, int size, int ss) {
+cv::Mat MeshMask(const TriangleMesh& mesh, const Eigen::MatrixX2d& points, const SampleBuffer& buf,
+                 int size, int ss) {
   cv::Mat mask(size, size, CV_8U, cv::Scalar(0));
   for (const Triangle& t : mesh) {
     const Eigen::Vector2d a = points.row(t[0]), b = points.row(t[1]), c = points.row(t[2]);
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area <= 0) continue;  // back-facing in this view
     const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}))));
-    const int x1 = std::min(size - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}))));
+    const int x1 =
+        std::min(size - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}))));
     const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}))));
-    const int y1 = std::min(size - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
+    const int y1 =
+        std::min(size - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const Eigen::Vector2d p(x, y);

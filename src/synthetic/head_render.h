@@ -11,16 +11,16 @@
 namespace omokage::synthetic {
 
 struct RenderOptions {
-  int size = 512;            ///< output is size by size pixels
-  int supersample = 3;       ///< samples per pixel along each axis (odd: one sits at the centre)
+  int size = 512;             ///< output is size by size pixels
+  int supersample = 3;        ///< samples per pixel along each axis (odd: one sits at the centre)
   bool keep_samples = false;  ///< fill HeadRender::part and ::param
 };
 
 struct HeadRender {
-  cv::Mat image;             ///< CV_8UC3 BGR, size by size
-  cv::Mat mask;              ///< CV_8U 0/255: the person's matte (TrueView::mask)
-  cv::Mat face;              ///< CV_8U 0/255: the face region (TrueView::face)
-  Eigen::MatrixX2d points;   ///< #P by 2, pixels
+  cv::Mat image;              ///< CV_8UC3 BGR, size by size
+  cv::Mat mask;               ///< CV_8U 0/255: the person's matte (TrueView::mask)
+  cv::Mat face;               ///< CV_8U 0/255: the face region (TrueView::face)
+  Eigen::MatrixX2d points;    ///< #P by 2, pixels
   Eigen::MatrixX3d points3d;  ///< #P by 3, pixels, head frame (before rotation)
   // Per sample (size*supersample square), when keep_samples: sample (i, j) sits at pixel
   // ((i + 0.5) / supersample - 0.5, (j + 0.5) / supersample - 0.5).

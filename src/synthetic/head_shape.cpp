@@ -40,10 +40,9 @@ class SpacingTable {
   /// Angle of parameter `p` in [0, 1].
   double AngleOf(double p) const {
     p = std::clamp(p, 0.0, 1.0);
-    const int i = static_cast<int>(
-        std::clamp<std::ptrdiff_t>(
-            std::upper_bound(cumulative_.begin(), cumulative_.end(), p) - cumulative_.begin() - 1,
-            0, kSteps - 1));
+    const int i = static_cast<int>(std::clamp<std::ptrdiff_t>(
+        std::upper_bound(cumulative_.begin(), cumulative_.end(), p) - cumulative_.begin() - 1, 0,
+        kSteps - 1));
     const double span = cumulative_[i + 1] - cumulative_[i];
     const double f = span > 0 ? (p - cumulative_[i]) / span : 0;
     return lo_ + (i + f) * (hi_ - lo_) / kSteps;
@@ -214,9 +213,13 @@ Eigen::Vector3d EyeballCentre(int side) {
 
 double HairAmount(double theta, double phi) {
   // Hairline latitude by |longitude|: low forehead line, temples, over the ears, nape.
-  static const std::array<std::array<double, 2>, 7> kLine = {
-      {{0.0, -0.70}, {0.6, -0.62}, {1.05, -0.42}, {1.3, -0.3}, {1.75, -0.22},
-       {2.3, 0.45}, {kPi, 0.62}}};
+  static const std::array<std::array<double, 2>, 7> kLine = {{{0.0, -0.70},
+                                                              {0.6, -0.62},
+                                                              {1.05, -0.42},
+                                                              {1.3, -0.3},
+                                                              {1.75, -0.22},
+                                                              {2.3, 0.45},
+                                                              {kPi, 0.62}}};
   const double a = std::abs(theta);
   double line = kLine.back()[1];
   for (size_t i = 1; i < kLine.size(); ++i) {
@@ -242,17 +245,17 @@ Eigen::Vector3d SkinPosition(double s, double t) {
     const double e = y - MouthLineY(x);
     const double squeeze = 0.9 * gap;
     const double ae = std::abs(e);
-    const double shift = ae < gap ? e * squeeze / gap
-                                  : (e > 0 ? 1 : -1) * squeeze *
-                                        std::exp(-std::pow((ae - gap) / 0.05, 2));
+    const double shift =
+        ae < gap ? e * squeeze / gap
+                 : (e > 0 ? 1 : -1) * squeeze * std::exp(-std::pow((ae - gap) / 0.05, 2));
     y_out -= front * shift;
     if (ae < gap) z += front * 0.01 * (1 - (e / gap) * (e / gap));
   }
   // Lids hug the eyeballs.
   for (int side : {-1, 1}) {
     const Eigen::Vector3d c = EyeballCentre(side);
-    const double r2 = kEyeballRadius * kEyeballRadius - std::pow(x - c.x(), 2) -
-                      std::pow(y - c.y(), 2);
+    const double r2 =
+        kEyeballRadius * kEyeballRadius - std::pow(x - c.x(), 2) - std::pow(y - c.y(), 2);
     if (r2 > 0 && front > 0) {
       const double lid = c.z() - std::sqrt(r2) - 0.007;
       z = z + front * (SmoothMin(z, lid, 0.025) - z);

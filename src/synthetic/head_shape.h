@@ -15,10 +15,10 @@ namespace omokage::synthetic {
 constexpr double kPi = 3.14159265358979323846;
 
 // Feature layout in design coordinates (model units).
-constexpr double kEyeX = 0.285;      // eye centres at (+-kEyeX, kEyeY)
+constexpr double kEyeX = 0.285;  // eye centres at (+-kEyeX, kEyeY)
 constexpr double kEyeY = -0.11;
 constexpr double kEyeHalfWidth = 0.118;
-constexpr double kEyeUpper = 0.05;   // almond half-heights above and below the corners
+constexpr double kEyeUpper = 0.05;  // almond half-heights above and below the corners
 constexpr double kEyeLower = 0.034;
 constexpr double kEyeballRadius = 0.15;
 constexpr double kMouthY = 0.475;

@@ -81,8 +81,7 @@ struct Texel {
 };
 
 // Eyes, lids and brows on the skin (RGB albedo).
-Eigen::Vector3d EyeRegion(const Texel& t, const cv::Mat& brows, int i, int j,
-                          Eigen::Vector3d c) {
+Eigen::Vector3d EyeRegion(const Texel& t, const cv::Mat& brows, int i, int j, Eigen::Vector3d c) {
   const double x = t.design.x(), y = t.design.y();
   const int side = x < 0 ? -1 : 1;
   const double u = (x - side * kEyeX) * side / kEyeHalfWidth;
@@ -91,8 +90,7 @@ Eigen::Vector3d EyeRegion(const Texel& t, const cv::Mat& brows, int i, int j,
     const double along = std::max(0.0, 1 - 0.6 * u * u);
     const double lash = std::exp(-std::pow(std::max(0.0, up - y) / (0.004 + 0.003 * (u > 0)), 2));
     c *= 1 - 0.78 * lash * (y < up + 0.002) * along;
-    c *= 1 - 0.3 * std::exp(-std::pow(std::max(0.0, y - lo) / 0.003, 2)) * (y > lo - 0.002) *
-                 along;
+    c *= 1 - 0.3 * std::exp(-std::pow(std::max(0.0, y - lo) / 0.003, 2)) * (y > lo - 0.002) * along;
     c *= 1 - 0.16 * std::exp(-std::pow((up - 0.03 - y) / 0.006, 2)) * along;  // lid crease
     c = Mix(c, {0.8, 0.5, 0.5}, 0.5 * Gauss(u, y - kEyeY, -1.02, 0, 0.08, 0.012));
   }
@@ -104,17 +102,16 @@ Eigen::Vector3d MouthAndNose(const Texel& t, Eigen::Vector3d c) {
   const double x = t.design.x(), y = t.design.y();
   if (std::abs(x) < kMouthHalfWidth + 0.03 && std::abs(y - kMouthY) < 0.1) {
     const double up = UpperLipBorderY(x), lo = LowerLipBorderY(x), line = MouthLineY(x);
-    const double inside = SmoothStep(up - 0.003, up + 0.003, y) *
-                          (1 - SmoothStep(lo - 0.003, lo + 0.003, y)) *
-                          (1 - SmoothStep(kMouthHalfWidth - 0.01, kMouthHalfWidth + 0.005,
-                                          std::abs(x)));
-    const Eigen::Vector3d lip = y < line ? Eigen::Vector3d(0.68, 0.36, 0.36)
-                                         : Eigen::Vector3d(0.74, 0.42, 0.41);
+    const double inside =
+        SmoothStep(up - 0.003, up + 0.003, y) * (1 - SmoothStep(lo - 0.003, lo + 0.003, y)) *
+        (1 - SmoothStep(kMouthHalfWidth - 0.01, kMouthHalfWidth + 0.005, std::abs(x)));
+    const Eigen::Vector3d lip =
+        y < line ? Eigen::Vector3d(0.68, 0.36, 0.36) : Eigen::Vector3d(0.74, 0.42, 0.41);
     const double creases = 0.06 * std::pow(std::abs(std::sin(x * 260)), 8);
     c = Mix(c, lip * (1 - creases), inside);
-    const double line_dark = std::exp(-std::pow((y - line) / 0.004, 2)) *
-                             SmoothStep(kMouthHalfWidth + 0.02, kMouthHalfWidth - 0.02,
-                                        std::abs(x));
+    const double line_dark =
+        std::exp(-std::pow((y - line) / 0.004, 2)) *
+        SmoothStep(kMouthHalfWidth + 0.02, kMouthHalfWidth - 0.02, std::abs(x));
     c *= 1 - 0.45 * line_dark;
     c *= 1 - 0.25 * Gauss(std::abs(x), y, kMouthHalfWidth + 0.004, line, 0.012, 0.01);
   }
@@ -144,8 +141,8 @@ Eigen::Vector3d SkinColour(const Texel& t, const cv::Mat& brows, int i, int j, d
   const double freckles = std::max(0.0, Noise(p * 80, kSeed + 4) - 0.72);
   c *= 1 + 0.08 * low + 0.045 * mid + 0.07 * pores - 0.4 * freckles;
   if (t.front > 0) {
-    const double cheek = Gauss(std::abs(x), y, 0.31, 0.24, 0.12, 0.1) +
-                         0.6 * Gauss(x, y, 0, kNoseTipY, 0.05, 0.04);
+    const double cheek =
+        Gauss(std::abs(x), y, 0.31, 0.24, 0.12, 0.1) + 0.6 * Gauss(x, y, 0, kNoseTipY, 0.05, 0.04);
     c = Mix(c, {0.9, 0.55, 0.5}, 0.35 * cheek * t.front);
     const double under_eye = Gauss(std::abs(x), y, kEyeX, kEyeY + 0.07, 0.09, 0.028);
     c = Mix(c, {0.62, 0.48, 0.46}, 0.3 * under_eye * t.front);
@@ -153,8 +150,7 @@ Eigen::Vector3d SkinColour(const Texel& t, const cv::Mat& brows, int i, int j, d
     c = MouthAndNose(t, c);
   }
   const double hair_edge = Noise({s * 400, tt * 60, 7.5}, kSeed + 13) - 0.5;
-  const double hair =
-      SmoothStep(0.35, 0.65, HairAmount(t.theta, t.phi) + 0.35 * hair_edge);
+  const double hair = SmoothStep(0.35, 0.65, HairAmount(t.theta, t.phi) + 0.35 * hair_edge);
   c = Mix(c, HairColour(s, tt), hair);
   const Eigen::Vector3f lit = ShadeToBgr(t.normal, c.cast<float>());
   Eigen::Vector3d bgr = lit.cast<double>() * t.occlusion;
@@ -183,7 +179,8 @@ cv::Mat BrowMask() {
       const double angle = (-0.9 + 0.75 * a + 0.3 * (r - 0.5));
       const double len = 0.016 + 0.012 * r;
       const Eigen::Vector2d p0(side * x, y);
-      const Eigen::Vector2d p1 = p0 + len * Eigen::Vector2d(side * std::cos(angle), std::sin(angle));
+      const Eigen::Vector2d p1 =
+          p0 + len * Eigen::Vector2d(side * std::cos(angle), std::sin(angle));
       cv::line(mask, texel(p0), texel(p1), cv::Scalar(150 + 100 * r), 1, cv::LINE_AA, 4);
     }
   }
@@ -251,9 +248,9 @@ cv::Mat BaseSkin(const std::vector<Texel>& texels) {
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d c = SkinColour(texels[static_cast<size_t>(j) * n + i], brows, i, j,
                                            (i + 0.5) / n, (j + 0.5) / n);
-      out.at<cv::Vec3b>(j, i) = cv::Vec3b(cv::saturate_cast<uchar>(c.x() * 255),
-                                          cv::saturate_cast<uchar>(c.y() * 255),
-                                          cv::saturate_cast<uchar>(c.z() * 255));
+      out.at<cv::Vec3b>(j, i) =
+          cv::Vec3b(cv::saturate_cast<uchar>(c.x() * 255), cv::saturate_cast<uchar>(c.y() * 255),
+                    cv::saturate_cast<uchar>(c.z() * 255));
     }
   });
   return out;
@@ -328,8 +325,10 @@ cv::Mat AddCreases(const cv::Mat& base, const std::vector<Crease>& creases) {
       hi = hi.cwiseMax(st);
     }
   }
-  const int i0 = std::max(0, static_cast<int>(lo.x()) - 12), i1 = std::min(n, static_cast<int>(hi.x()) + 12);
-  const int j0 = std::max(0, static_cast<int>(lo.y()) - 12), j1 = std::min(n, static_cast<int>(hi.y()) + 12);
+  const int i0 = std::max(0, static_cast<int>(lo.x()) - 12),
+            i1 = std::min(n, static_cast<int>(hi.x()) + 12);
+  const int j0 = std::max(0, static_cast<int>(lo.y()) - 12),
+            j1 = std::min(n, static_cast<int>(hi.y()) + 12);
   ParallelRows(j1 - j0, [&](int r) {
     const int j = j0 + r;
     for (int i = i0; i < i1; ++i) {
@@ -373,10 +372,11 @@ const cv::Mat& SkinTexture(int expression) {
   static std::vector<LazySkin> skins(ExpressionNames().size());
   LazySkin& skin = skins.at(static_cast<size_t>(expression));
   std::call_once(skin.once, [&] {
-    skin.texture = CachedPhoto("skin-" + ExpressionNames().at(static_cast<size_t>(expression)), [&] {
-      const std::vector<Crease> creases = Creases(expression);
-      return creases.empty() ? NeutralSkin() : AddCreases(NeutralSkin(), creases);
-    });
+    skin.texture =
+        CachedPhoto("skin-" + ExpressionNames().at(static_cast<size_t>(expression)), [&] {
+          const std::vector<Crease> creases = Creases(expression);
+          return creases.empty() ? NeutralSkin() : AddCreases(NeutralSkin(), creases);
+        });
   });
   return skin.texture;
 }
@@ -409,7 +409,8 @@ const cv::Mat& EyeTexture() {
         const double angle = std::atan2(dy, dx);
         Eigen::Vector3d c(0.93, 0.9, 0.88);
         c = Mix(c, {0.88, 0.66, 0.64}, SmoothStep(0.55, 0.95, std::abs(dx)) * 0.6);
-        const double fibres = Noise({std::cos(angle) * 18, std::sin(angle) * 18, r * 6}, kSeed + 21);
+        const double fibres =
+            Noise({std::cos(angle) * 18, std::sin(angle) * 18, r * 6}, kSeed + 21);
         Eigen::Vector3d iris = Mix({0.42, 0.28, 0.15}, {0.2, 0.13, 0.07}, fibres);
         iris = Mix(iris, {0.52, 0.4, 0.22}, 0.5 * SmoothStep(0.23, 0.14, r));
         iris *= 1 - 0.55 * SmoothStep(0.29, 0.35, r);

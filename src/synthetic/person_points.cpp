@@ -2,10 +2,10 @@
 // the ears, the neck and the shoulders' top. They make the mesh cover the whole person
 // as the truth renderer draws it, out past the silhouettes of views turned up to 40
 // degrees; the ones a view turns away are culled there with their triangles.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <functional>
 #include <limits>
 
@@ -58,8 +58,7 @@ FeaturePoint SkinPointToward(const HeadModel& head, double alpha, double beta,
                              const std::string& name) {
   const Eigen::Vector3d d(std::sin(alpha) * std::cos(beta), std::sin(alpha) * std::sin(beta),
                           -std::cos(alpha));
-  return SkinPoint(head, std::atan2(d.x(), -d.z()), std::asin(std::clamp(d.y(), -1.0, 1.0)),
-                   name);
+  return SkinPoint(head, std::atan2(d.x(), -d.z()), std::asin(std::clamp(d.y(), -1.0, 1.0)), name);
 }
 
 struct Hit {
@@ -211,8 +210,7 @@ void AddEarPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
   const double reach_z = kEarRadiusZ * std::cos(kEarTurn) + kEarRadiusX * std::sin(kEarTurn);
   for (int side : {-1, 1}) {
     const Eigen::Vector3d dir(-side, 0, 0);
-    AddPointOf(head, ears, {side * 2.0, kEarY, kEarZ}, dir, OnTheEar, Sided(side, "ear"),
-               features);
+    AddPointOf(head, ears, {side * 2.0, kEarY, kEarZ}, dir, OnTheEar, Sided(side, "ear"), features);
     for (int k = 0; k < 8; ++k) {
       const double g = k * 45 * kDegree;
       const Eigen::Vector3d at(side * 2.0, kEarY - 0.85 * kEarRadiusY * std::cos(g),
@@ -273,8 +271,9 @@ void AddNeckPoints(const HeadModel& head, std::vector<FeaturePoint>* features) {
   // outline as that view shows it, inside it. That outline is the shoulders' ellipsoid
   // projected along kShoulderView onto z = 0: an ellipse with half-axes kAcross, kUpDown.
   const double kAcross = kShouldersRadiusX;
-  const double kUpDown = std::hypot(kShouldersRadiusY * kShoulderView.z(),
-                                    kShouldersRadiusZ * kShoulderView.y()) / kShoulderView.z();
+  const double kUpDown =
+      std::hypot(kShouldersRadiusY * kShoulderView.z(), kShouldersRadiusZ * kShoulderView.y()) /
+      kShoulderView.z();
   const double kMiddleY = kShouldersY - kShouldersZ * kShoulderView.y() / kShoulderView.z();
   for (double ring : {0.8, 0.6}) {
     for (int k = 0; k <= 16; ++k) {

@@ -62,7 +62,8 @@ std::string ProgramBuildId() {
 fs::path CacheRoot() {
   const char* own = std::getenv("OMOKAGE_CACHE_DIR");
   if (own && *own) return std::string(own) == "off" ? fs::path() : fs::path(own);
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "omokage";
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return fs::path(xdg) / "omokage";
   if (const char* home = std::getenv("HOME"); home && *home) {
     return fs::path(home) / ".cache" / "omokage";
   }
@@ -138,7 +139,8 @@ std::string ImageBytes(const cv::Mat& image) {
   std::string bytes(kImageTag, sizeof kImageTag);
   const int32_t header[3] = {image.cols, image.rows, image.type()};
   Append(bytes, header, 3);
-  for (int y = 0; y < image.rows; ++y) Append(bytes, image.ptr<char>(y), image.cols * image.elemSize());
+  for (int y = 0; y < image.rows; ++y)
+    Append(bytes, image.ptr<char>(y), image.cols * image.elemSize());
   return bytes;
 }
 
@@ -150,8 +152,8 @@ cv::Mat ReadCachedImage(const fs::path& file) {
   char tag[sizeof kImageTag];
   int32_t header[3];
   if (!in.read(tag, sizeof tag) || std::memcmp(tag, kImageTag, sizeof tag) != 0 ||
-      !in.read(reinterpret_cast<char*>(header), sizeof header) || header[0] < 1 ||
-      header[1] < 1 || header[0] > 65535 || header[1] > 65535 || header[2] != CV_8UC3) {
+      !in.read(reinterpret_cast<char*>(header), sizeof header) || header[0] < 1 || header[1] < 1 ||
+      header[0] > 65535 || header[1] > 65535 || header[2] != CV_8UC3) {
     return {};
   }
   cv::Mat image(header[1], header[0], header[2]);

@@ -27,7 +27,8 @@ int ExpressionIndexOf(const std::string& name) {
 
 // Expression weights (#E, summing to 1) of a mix; empty = neutral.
 Eigen::VectorXd WeightsOf(const ExpressionMix& mix) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(synthetic::ExpressionNames().size()));
+  Eigen::VectorXd w =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(synthetic::ExpressionNames().size()));
   if (mix.empty()) w[0] = 1;
   for (const auto& [name, weight] : mix) {
     if (!std::isfinite(weight)) {
@@ -36,7 +37,8 @@ Eigen::VectorXd WeightsOf(const ExpressionMix& mix) {
     w[ExpressionIndexOf(name)] += weight;
   }
   if (std::abs(w.sum()) < 1e-9) {
-    throw InputError("the expression weights sum to zero; give weights with a positive sum, e.g. neutral=1");
+    throw InputError(
+        "the expression weights sum to zero; give weights with a positive sum, e.g. neutral=1");
   }
   return w / w.sum();
 }
@@ -66,8 +68,9 @@ double ParseAngle(const std::string& text, const std::string& item) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v)) {
-    throw InputError("--views: '" + text + "' in '" + item +
-                     "' is not a number; write NAME:YAW:PITCH[:ROLL] in degrees, e.g. neutral:-30:5");
+    throw InputError(
+        "--views: '" + text + "' in '" + item +
+        "' is not a number; write NAME:YAW:PITCH[:ROLL] in degrees, e.g. neutral:-30:5");
   }
   return v;
 }
@@ -88,9 +91,8 @@ std::string PhotoKey(const SyntheticView& view, int size) {
 }
 
 cv::Mat PhotoOf(const SyntheticView& view, int size) {
-  cv::Mat image = synthetic::CachedPhoto(PhotoKey(view, size), [&] {
-    return RenderTrueView(view.pose, view.expression, size).image;
-  });
+  cv::Mat image = synthetic::CachedPhoto(
+      PhotoKey(view, size), [&] { return RenderTrueView(view.pose, view.expression, size).image; });
   if (image.size() != cv::Size(size, size)) {  // a foreign file in the cache
     image = RenderTrueView(view.pose, view.expression, size).image;
   }
@@ -135,8 +137,8 @@ std::vector<Eigen::MatrixXd> FrameMatrices(int size) {
 }
 
 ActorFrame FrameOf(int size) {
-  std::vector<Eigen::MatrixXd> m =
-      synthetic::CachedMatrices("frame-" + std::to_string(size), [&] { return FrameMatrices(size); });
+  std::vector<Eigen::MatrixXd> m = synthetic::CachedMatrices("frame-" + std::to_string(size),
+                                                             [&] { return FrameMatrices(size); });
   if (m.size() != 4 || m[0].size() != 1 || m[1].cols() != 3 || m[2].cols() != 1 ||
       m[3].cols() != 3 || m[3].rows() != m[2].rows()) {
     m = FrameMatrices(size);  // a foreign file
@@ -144,10 +146,11 @@ ActorFrame FrameOf(int size) {
   ActorFrame frame;
   frame.point_count = static_cast<int>(m[0](0, 0));
   for (Eigen::Index t = 0; t < m[1].rows(); ++t) {
-    frame.mesh.push_back({static_cast<int>(m[1](t, 0)), static_cast<int>(m[1](t, 1)),
-                          static_cast<int>(m[1](t, 2))});
+    frame.mesh.push_back(
+        {static_cast<int>(m[1](t, 0)), static_cast<int>(m[1](t, 1)), static_cast<int>(m[1](t, 2))});
   }
-  for (Eigen::Index k = 0; k < m[2].rows(); ++k) frame.stable.push_back(static_cast<int>(m[2](k, 0)));
+  for (Eigen::Index k = 0; k < m[2].rows(); ++k)
+    frame.stable.push_back(static_cast<int>(m[2](k, 0)));
   frame.reference = m[3];
   return frame;
 }

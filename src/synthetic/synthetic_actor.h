@@ -27,7 +27,7 @@ struct SyntheticView {
 };
 
 struct SyntheticActorOptions {
-  int size = 512;                   ///< photos are size by size pixels
+  int size = 512;                    ///< photos are size by size pixels
   std::vector<SyntheticView> views;  ///< empty: DefaultSyntheticViews()
 };
 
@@ -59,8 +59,8 @@ const Actor& BuiltinSyntheticActor();
 
 /// A true view of the head.
 struct TrueView {
-  cv::Mat image;             ///< CV_8UC3 BGR, size by size
-  Eigen::MatrixX2d points;   ///< #P by 2, pixels: the exact projections of the feature points
+  cv::Mat image;            ///< CV_8UC3 BGR, size by size
+  Eigen::MatrixX2d points;  ///< #P by 2, pixels: the exact projections of the feature points
   /// CV_8U, the person's matte: 255 where the view shows the person (skin, hair, eyes,
   /// mouth, ears, neck, shoulders; whatever is not background), 0 elsewhere. The
   /// feature-point mesh covers the person, so it is also where `frame` synthesizes.

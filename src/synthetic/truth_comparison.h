@@ -16,7 +16,7 @@ struct TruthComparison {
   /// dB, colour, over the face (truth.face), with the person drawn over the true view
   /// itself (the paper's Fig. 4), so that only the face's own pixels count
   double psnr = 0;
-  double ssim = 0;  ///< mean SSIM (grey, 11x11 Gaussian window, sigma 1.5) there
+  double ssim = 0;         ///< mean SSIM (grey, 11x11 Gaussian window, sigma 1.5) there
   double person_psnr = 0;  ///< dB, colour, over the true matte and the coverage together
   double matte_iou = 0;    ///< the coverage against the true matte: intersection / union
 };

@@ -35,8 +35,8 @@ void CompositeFrame(const FaceLayer& layer, const Backdrop& backdrop, double fea
 
 /// The face layer over `background` (CV_8UC3, canvas-sized) into `out` (its buffer is
 /// reused when it has the size already; `out` may be `background` itself).
-void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather,
-                   cv::Mat& out, int threads = 1);
+void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double feather, cv::Mat& out,
+                   int threads = 1);
 /// The same as a new image.
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather);
 

@@ -28,8 +28,9 @@ inline constexpr double kCollapsedArea = 0.1;
 /// rescaled to keep the group's total, so that foreshortening moves weight between the
 /// photos of an expression, not between expressions. A photo that has collapsed it
 /// (kCollapsedArea: a shut mouth's lip band where the output's mouth is open, or a
-/// surface nearly edge-on) does not count, and its weight goes to all the others. When no weighted photo sees it, the photo that shows it largest for its scale;
-/// none when no photo sees it. At most span::kMaxSamplers, the largest.
+/// surface nearly edge-on) does not count, and its weight goes to all the others. When no weighted
+/// photo sees it, the photo that shows it largest for its scale; none when no photo sees it. At
+/// most span::kMaxSamplers, the largest.
 ///   weights      #V, >= 0
 ///   output_area  the triangle's area in the output over the output's scale² (the summed
 ///                area of the triangles it shows)

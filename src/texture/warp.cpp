@@ -163,7 +163,8 @@ void PrepareTriangles(const TextureSource& source, const WarpRequest& request,
   for (int t = 0; t < static_cast<int>(mesh.size()); ++t) {
     const double a2 = SignedTriangleArea2(request.points, mesh[t]);
     if (!shown(a2, t)) continue;
-    const bool silhouette = !request.silhouette_triangles.empty() && request.silhouette_triangles[t];
+    const bool silhouette =
+        !request.silhouette_triangles.empty() && request.silhouette_triangles[t];
     ChooseContributions(source, silhouette ? request.silhouette_weights : request.weights, t,
                         std::abs(a2) / 2 / scale2, groups, chosen);
     QuantiseShares(chosen, shares);

@@ -62,7 +62,8 @@ Easing Easing::Parse(const std::string& text) {
     const int n = std::sscanf(text.c_str(), "cubic-bezier ( %lf , %lf , %lf , %lf %c %c", &v[0],
                               &v[1], &v[2], &v[3], &close, &extra);
     if (n == 5 && close == ')') return CubicBezier(v[0], v[1], v[2], v[3]);
-    throw InputError("bad easing '" + text + "': write cubic-bezier(x1, y1, x2, y2) with four "
+    throw InputError("bad easing '" + text +
+                     "': write cubic-bezier(x1, y1, x2, y2) with four "
                      "numbers, e.g. cubic-bezier(0.42, 0, 0.58, 1)");
   }
   throw InputError("unknown easing '" + text + "'; " + kEasingHelp);
@@ -122,8 +123,6 @@ std::string Easing::ToString() const {
   return "linear";
 }
 
-std::ostream& operator<<(std::ostream& os, const Easing& easing) {
-  return os << easing.ToString();
-}
+std::ostream& operator<<(std::ostream& os, const Easing& easing) { return os << easing.ToString(); }
 
 }  // namespace omokage

@@ -1,7 +1,7 @@
 // Idle motion (`idle:`, docs/contract.md "Timeline", docs/method.md "Idle motion"): the
 // small sway of a living head, the rise and fall of breathing and the eyes' small
-// saccades, added on top of the keyframed angles, framing and gaze. A function of the seed and the time alone, so every
-// frame, still and `--frames` piece of one timeline moves alike.
+// saccades, added on top of the keyframed angles, framing and gaze. A function of the seed and the
+// time alone, so every frame, still and `--frames` piece of one timeline moves alike.
 #pragma once
 
 #include <array>

@@ -7,18 +7,17 @@
 #include <filesystem>
 #include <set>
 
-#include "util/file_io.h"
-#include "util/yaml_read.h"
 #include "timeline/output_name.h"
-#include "util/yaml_read.h"
 #include "util/did_you_mean.h"
+#include "util/file_io.h"
 #include "util/file_name.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace {
 
-const std::vector<std::string> kSweepKeys = {"count",  "seed",     "variables",
-                                             "output", "data",     "manifest"};
+const std::vector<std::string> kSweepKeys = {"count",  "seed", "variables",
+                                             "output", "data", "manifest"};
 const std::vector<std::string> kVariableKeys = {"path", "paths", "list", "range", "step"};
 // Columns every manifest row has; a variable may not take their names.
 const std::vector<std::string> kManifestColumns = {"variation", "video", "data"};
@@ -65,7 +64,8 @@ SweepTarget ParseTarget(const YamlReader& r, const YAML::Node& node) {
       if (i == start) fail("has an empty key");
       const std::string key = s.substr(start, i - start);
       // `keyframes.1.yaw` is `keyframes[1].yaw`, and needs no quotes inside [...] in YAML.
-      if (std::all_of(key.begin(), key.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+      if (std::all_of(key.begin(), key.end(),
+                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
         if (key.size() > 6) fail("has an index too large for a timeline");
         target.steps.push_back({"", std::stoi(key)});
       } else {
@@ -77,8 +77,9 @@ SweepTarget ParseTarget(const YamlReader& r, const YAML::Node& node) {
     fail("must start with a key of the timeline");
   }
   if (target.steps.front().key == "sweep" || target.steps.front().key == "format") {
-    r.Fail(node, "path '" + s + "' names the sweep's own file format; a variable changes the "
-                 "timeline's values (keyframes, speech, background, video, actor, ...)");
+    r.Fail(node, "path '" + s +
+                     "' names the sweep's own file format; a variable changes the "
+                     "timeline's values (keyframes, speech, background, video, actor, ...)");
   }
   return target;
 }
@@ -113,9 +114,8 @@ YAML::Node Find(const YAML::Node& root, const SweepTarget& target) {
       }
       if (step.index >= static_cast<int>(node.size())) {
         throw InputError(target.loc, "path '" + target.text + "': " + where + " has " +
-                                         std::to_string(node.size()) +
-                                         " entries, so no [" + std::to_string(step.index) +
-                                         "] (indices start at 0)");
+                                         std::to_string(node.size()) + " entries, so no [" +
+                                         std::to_string(step.index) + "] (indices start at 0)");
       }
       next.reset(node[step.index]);
     } else {
@@ -167,8 +167,8 @@ void ReadRange(const YamlReader& r, const YAML::Node& spec, SweepVariable& v) {
   v.range_mark = range.Mark();
   if (v.lo > v.hi) {
     r.Fail(range, "range [" + NumberText(v.lo) + ", " + NumberText(v.hi) +
-                      "] is empty: its low end is above its high end; write [" +
-                      NumberText(v.hi) + ", " + NumberText(v.lo) + "]");
+                      "] is empty: its low end is above its high end; write [" + NumberText(v.hi) +
+                      ", " + NumberText(v.lo) + "]");
   }
   if (spec["step"]) {
     v.step = r.Number(spec["step"], "step", 1e-6, 1e9);
@@ -186,33 +186,38 @@ SweepVariable ReadVariable(const YamlReader& r, const YAML::Node& name, const YA
   v.loc = r.Loc(name);
   for (char c : v.name) {
     if (!IsWordChar(c)) {
-      r.Fail(name, "variable name '" + v.name + "' may have letters, digits, _ and - only "
-                   "(it names a manifest column)");
+      r.Fail(name, "variable name '" + v.name +
+                       "' may have letters, digits, _ and - only "
+                       "(it names a manifest column)");
     }
   }
   for (const auto& column : kManifestColumns) {
     if (v.name == column) {
-      r.Fail(name, "variable name '" + v.name + "' is a column every manifest row has "
-                   "(variation, video, data); give the variable another name");
+      r.Fail(name, "variable name '" + v.name +
+                       "' is a column every manifest row has "
+                       "(variation, video, data); give the variable another name");
     }
   }
   r.CheckMap(spec, "variable '" + v.name + "'", kVariableKeys);
   if (spec["path"].IsDefined() == spec["paths"].IsDefined()) {
-    r.Fail(spec, "variable '" + v.name + "' needs `path: keyframes[1].yaw` (where its value "
-                 "goes in the timeline) or `paths: [...]` for several places, not both");
+    r.Fail(spec, "variable '" + v.name +
+                     "' needs `path: keyframes[1].yaw` (where its value "
+                     "goes in the timeline) or `paths: [...]` for several places, not both");
   }
   if (spec["path"]) {
     v.targets.push_back(ParseTarget(r, spec["path"]));
   } else {
     if (!spec["paths"].IsSequence() || spec["paths"].size() == 0) {
-      r.Fail(spec["paths"], "paths must be a list of one or more paths, e.g. "
-                            "[keyframes[1].yaw, -keyframes[2].yaw]");
+      r.Fail(spec["paths"],
+             "paths must be a list of one or more paths, e.g. "
+             "[keyframes[1].yaw, -keyframes[2].yaw]");
     }
     for (const auto& path : spec["paths"]) v.targets.push_back(ParseTarget(r, path));
   }
   if (spec["list"].IsDefined() == spec["range"].IsDefined()) {
-    r.Fail(spec, "variable '" + v.name + "' needs its values: `list: [a, b, ...]` or "
-                 "`range: [low, high]`, one of the two");
+    r.Fail(spec, "variable '" + v.name +
+                     "' needs its values: `list: [a, b, ...]` or "
+                     "`range: [low, high]`, one of the two");
   }
   if (spec["list"]) {
     const YAML::Node list = spec["list"];
@@ -232,8 +237,10 @@ SweepVariable ReadVariable(const YamlReader& r, const YAML::Node& name, const YA
     if (!target.negated) continue;
     for (const auto& item : v.list) {
       if (!YamlNumber(item)) {
-        r.Fail(item, "path '" + target.text + "' negates the value, so every value must be "
-                     "a number; this one is " + YamlShown(item));
+        r.Fail(item, "path '" + target.text +
+                         "' negates the value, so every value must be "
+                         "a number; this one is " +
+                         YamlShown(item));
       }
     }
   }
@@ -247,8 +254,9 @@ std::string ReadName(const YamlReader& r, const YAML::Node& node, const std::str
   const std::string written = r.String(node, key);
   const std::filesystem::path path = std::filesystem::path(written).lexically_normal();
   if (path.is_absolute() || path.empty() || *path.begin() == "..") {
-    r.Fail(node, key + " '" + written + "' is outside the timeline's folder; give a path "
-                                          "inside it, or write elsewhere with the command's option");
+    r.Fail(node, key + " '" + written +
+                     "' is outside the timeline's folder; give a path "
+                     "inside it, or write elsewhere with the command's option");
   }
   std::string kinds;
   bool fits = false;
@@ -258,8 +266,10 @@ std::string ReadName(const YamlReader& r, const YAML::Node& node, const std::str
   }
   if (!fits) r.Fail(node, key + " '" + written + "' must end in " + kinds);
   if (numbered && !ParseNumberedName(written)) {
-    r.Fail(node, key + " '" + written + "' needs the variation's number in its file name, "
-                 "e.g. clips/%03d" + extensions.front());
+    r.Fail(node, key + " '" + written +
+                     "' needs the variation's number in its file name, "
+                     "e.g. clips/%03d" +
+                     extensions.front());
   }
   if (!numbered && written.find('%') != std::string::npos) {
     r.Fail(node, key + " '" + written + "' is one file for the whole sweep; leave out the %");
@@ -272,9 +282,10 @@ std::int64_t GridSize(const YamlReader& r, const YAML::Node& variables,
   std::int64_t size = 1;
   for (const SweepVariable& v : vars) {
     if (v.ValueCount() == 0) {
-      throw InputError(v.loc, "variable '" + v.name + "' is a range of any number, so a sweep "
-                              "without `count` (every combination) cannot list its values; "
-                              "give it a `step`, or give the sweep a `count`");
+      throw InputError(v.loc, "variable '" + v.name +
+                                  "' is a range of any number, so a sweep "
+                                  "without `count` (every combination) cannot list its values; "
+                                  "give it a `step`, or give the sweep a `count`");
     }
     size *= v.ValueCount();
     if (size > kMaxSweepVariations) {
@@ -376,8 +387,9 @@ Sweep ParseSweep(const std::string& yaml_text, const std::string& file) {
     for (const SweepTarget& target : sweep.variables.back().targets) {
       const std::string path = PathText(target.steps, target.steps.size());
       if (!paths.insert(path).second) {
-        throw InputError(target.loc, "path '" + path + "' is set by two variables; give "
-                                     "each place one variable");
+        throw InputError(target.loc, "path '" + path +
+                                         "' is set by two variables; give "
+                                         "each place one variable");
       }
       Find(root, target);
     }

@@ -1,7 +1,5 @@
 #include "timeline/timeline.h"
 
-#include "engine/gaze.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,11 +9,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "util/file_io.h"
+#include "engine/gaze.h"
 #include "timeline/idle_motion.h"
 #include "timeline/output_name.h"
-#include "util/yaml_read.h"
 #include "util/did_you_mean.h"
+#include "util/file_io.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace {
@@ -107,8 +106,9 @@ std::vector<ExpressionWeight> ReadExpression(const YamlReader& r, const YAML::No
     weights.push_back(w);
   }
   if (std::abs(sum) < 1e-6) {
-    r.Fail(node, "the expression weights sum to 0, so they cannot be normalised; give at "
-                 "least one expression a positive weight");
+    r.Fail(node,
+           "the expression weights sum to 0, so they cannot be normalised; give at "
+           "least one expression a positive weight");
   }
   return weights;
 }
@@ -120,8 +120,9 @@ Gaze ReadGaze(const YamlReader& r, const YAML::Node& node) {
     return gaze;
   }
   if (!node.IsSequence() || node.size() != 2) {
-    r.Fail(node, "gaze is [yaw, pitch] in degrees relative to the head, e.g. [10, -5], or "
-                 "`camera` (the eyes look into the lens)");
+    r.Fail(node,
+           "gaze is [yaw, pitch] in degrees relative to the head, e.g. [10, -5], or "
+           "`camera` (the eyes look into the lens)");
   }
   gaze.degrees = Eigen::Vector2d(r.Number(node[0], "gaze yaw", -kMaxGazeYaw, kMaxGazeYaw),
                                  r.Number(node[1], "gaze pitch", -kMaxGazePitch, kMaxGazePitch));
@@ -146,8 +147,9 @@ Keyframe ReadKeyframe(const YamlReader& r, const YAML::Node& node, const Easing&
   if (node["offset"]) k.offset = r.Pair(node["offset"], "offset");
   if (node["background"]) {
     if (node["background"].IsMap()) {
-      r.Fail(node["background"], "a keyframe's background is a colour; a background image is "
-                                 "set once, at the top level: `background: {image: FILE}`");
+      r.Fail(node["background"],
+             "a keyframe's background is a colour; a background image is "
+             "set once, at the top level: `background: {image: FILE}`");
     }
     k.background = r.Colour(node["background"], "background");
   }
@@ -290,10 +292,9 @@ void CheckSpeechStartsBeforeTheEnd(const Timeline& t) {
 bool IsVideoFileName(const std::string& path) { return OutputKindOfName(path).has_value(); }
 
 const std::vector<std::string>& X264Presets() {
-  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast",
-                                                   "faster",    "fast",      "medium",
-                                                   "slow",      "slower",    "veryslow",
-                                                   "placebo"};
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster",
+                                                   "fast",      "medium",    "slow",     "slower",
+                                                   "veryslow",  "placebo"};
   return presets;
 }
 
@@ -318,8 +319,9 @@ Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file) {
   }
   // A sweep's variations come through timeline/sweep.h, which takes the section away.
   if (root["sweep"]) {
-    r.Fail(root["sweep"], "this timeline is a sweep (many videos); `omokage render` renders its "
-                          "variations, `omokage render FILE --variation K` one of them");
+    r.Fail(root["sweep"],
+           "this timeline is a sweep (many videos); `omokage render` renders its "
+           "variations, `omokage render FILE --variation K` one of them");
   }
   r.CheckMap(root, "the timeline", kTopKeys);
   if (!root["format"]) {
@@ -333,8 +335,9 @@ Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file) {
   Timeline t;
   t.file = file;
   if (!root["actor"]) {
-    r.Fail(root, "the timeline names no actor; add `actor: builtin:synthetic` or the path of "
-                 "an actor manifest");
+    r.Fail(root,
+           "the timeline names no actor; add `actor: builtin:synthetic` or the path of "
+           "an actor manifest");
   }
   t.actor = r.String(root["actor"], "actor");
   if (t.actor.rfind("builtin:", 0) != 0) t.actor = Resolve(file, t.actor);
@@ -346,8 +349,9 @@ Timeline ParseTimelineYaml(const YAML::Node& root, const std::string& file) {
   std::optional<Eigen::Vector3d> background;
   if (root["background"]) ReadBackground(r, root["background"], t, background);
   if (!root["keyframes"]) {
-    r.Fail(root, "the timeline has no keyframes; add `keyframes:` with a list of "
-                 "`- {time: SECONDS, yaw: DEG, ...}`");
+    r.Fail(root,
+           "the timeline has no keyframes; add `keyframes:` with a list of "
+           "`- {time: SECONDS, yaw: DEG, ...}`");
   }
   ReadKeyframes(r, root["keyframes"], default_ease, t);
   if (t.background_none) CheckNoKeyframeBackground(r, root["keyframes"], t);

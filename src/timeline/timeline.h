@@ -43,16 +43,16 @@ struct Gaze {
 
 /// A keyframe: every channel it sets; unset channels are interpolated around it.
 struct Keyframe {
-  double time = 0;  ///< seconds
-  FileLoc loc;      ///< of the keyframe's map
+  double time = 0;                         ///< seconds
+  FileLoc loc;                             ///< of the keyframe's map
   std::optional<double> yaw, pitch, roll;  ///< degrees (docs/contract.md, "Angles")
   std::optional<std::vector<ExpressionWeight>> expression;
   FileLoc expression_loc;
   Easing ease;  ///< the segment that starts here (timeline default when not written)
-  std::optional<double> scale;            ///< framing: 1 = the actor's photo fits the canvas
-  std::optional<Eigen::Vector2d> offset;  ///< framing: output pixels from the centred position
+  std::optional<double> scale;                ///< framing: 1 = the actor's photo fits the canvas
+  std::optional<Eigen::Vector2d> offset;      ///< framing: output pixels from the centred position
   std::optional<Eigen::Vector3d> background;  ///< colour, RGB 0..255
-  std::optional<std::string> texture;     ///< "blend" or an expression name; holds
+  std::optional<std::string> texture;         ///< "blend" or an expression name; holds
   FileLoc texture_loc;
   std::optional<double> blink;  ///< the lids: 0 open .. 1 closed
   std::optional<Gaze> gaze;     ///< where the eyes look
@@ -76,14 +76,14 @@ struct IdleSettings {
 };
 
 struct Timeline {
-  std::string file;        ///< the timeline's path, for messages and relative paths
-  std::string actor;       ///< "builtin:synthetic" or a manifest path (resolved)
+  std::string file;   ///< the timeline's path, for messages and relative paths
+  std::string actor;  ///< "builtin:synthetic" or a manifest path (resolved)
   FileLoc actor_loc;
   VideoSettings video;
-  std::string output;      ///< resolved path, empty when not given
+  std::string output;              ///< resolved path, empty when not given
   std::optional<double> duration;  ///< seconds, when written (see VideoLength)
   FileLoc duration_loc;
-  bool smooth = false;     ///< angles and framing through a smooth curve (see Track)
+  bool smooth = false;           ///< angles and framing through a smooth curve (see Track)
   std::string background_image;  ///< resolved path, empty for a plain colour
   FileLoc background_image_loc;
   /// `background: none`: nothing behind the person, transparent where an output has

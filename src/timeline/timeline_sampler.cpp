@@ -124,8 +124,7 @@ int TimelineSampler::TextureOf(const Keyframe& key) const {
   std::vector<std::string> known = expressions_;
   known.insert(known.begin(), "blend");
   throw InputError(key.texture_loc,
-                   "unknown texture '" + *key.texture + "'" +
-                       DidYouMeanHint(*key.texture, known) +
+                   "unknown texture '" + *key.texture + "'" + DidYouMeanHint(*key.texture, known) +
                        " (use blend, or one expression's photos only: " + JoinedList(expressions_) +
                        ")");
 }
@@ -206,8 +205,8 @@ std::ostream& operator<<(std::ostream& os, const FrameState& s) {
   os << "{yaw " << s.pose.yaw << ", pitch " << s.pose.pitch << ", roll " << s.pose.roll
      << ", weights [" << s.expression_weights.transpose() << "], texture " << s.texture_expression
      << ", scale " << s.scale << ", offset [" << s.offset.transpose() << "], background ["
-     << s.background.transpose() << "], blink " << s.blink << ", gaze ["
-     << s.gaze.transpose() << "]}";
+     << s.background.transpose() << "], blink " << s.blink << ", gaze [" << s.gaze.transpose()
+     << "]}";
   return os;
 }
 

@@ -22,7 +22,7 @@ struct FrameState {
   Eigen::VectorXd expression_weights;  ///< #E in the actor's order, sums to 1
   int texture_expression = -1;         ///< -1: blend the textures; else that expression's only
   double scale = 1;                    ///< framing, 1 = the actor's photo fits the canvas
-  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< framing, output pixels
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();      ///< framing, output pixels
   Eigen::Vector3d background = Eigen::Vector3d::Zero();  ///< RGB 0..255
   double blink = 0;  ///< the lids, 0 open .. 1 closed: keyframed and natural blinks
   /// Where the eyes look relative to the head, (yaw, pitch) degrees, within the range
@@ -71,7 +71,7 @@ class TimelineSampler {
   Track yaw_, pitch_, roll_, expression_, scale_, offset_, background_, blink_;
   Track gaze_;  // (yaw, pitch, c): c of the way toward looking into the lens
   std::optional<AutoBlinks> auto_blinks_;
-  std::optional<IdleMotion> idle_;  // none with amount 0: the keyframes exactly
+  std::optional<IdleMotion> idle_;               // none with amount 0: the keyframes exactly
   std::vector<std::pair<double, int>> texture_;  // (time, texture_expression), step channel
 };
 

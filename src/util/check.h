@@ -21,7 +21,7 @@ class InternalError : public std::logic_error {
 }  // namespace omokage
 
 /// Throws InternalError when `condition` is false; `what` says what the caller broke.
-#define OMOKAGE_CHECK(condition, what)                                     \
-  do {                                                                     \
+#define OMOKAGE_CHECK(condition, what)                                            \
+  do {                                                                            \
     if (!(condition)) ::omokage::FailCheck(#condition, __FILE__, __LINE__, what); \
   } while (false)

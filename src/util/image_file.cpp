@@ -22,7 +22,6 @@
 namespace omokage {
 namespace {
 
-
 // Larger pictures are refused before their pixels are allocated (a damaged or hostile
 // header can claim 65535 x 65535): 2^28 is 268 megapixels, beyond any camera's photo.
 constexpr int64_t kMaxPixels = int64_t{1} << 28;
@@ -70,7 +69,8 @@ void RequestBgr(png_structp png, png_infop info) {
   if ((colour & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) {
     png_set_strip_alpha(png);
   }
-  if (colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+  if (colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA)
+    png_set_gray_to_rgb(png);
   png_set_bgr(png);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
@@ -83,7 +83,8 @@ bool ReadPng(png_structp png, png_infop info, PngInput* input, cv::Mat* pixels,
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_read_fn(png, input, ReadPngBytes);
   png_read_info(png, info);
-  const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+  const png_uint_32 width = png_get_image_width(png, info),
+                    height = png_get_image_height(png, info);
   if (!SizeAllowed(width, height)) return false;
   RequestBgr(png, info);
   if (png_get_channels(png, info) != 3 || png_get_bit_depth(png, info) != 8) return false;
@@ -96,7 +97,8 @@ bool ReadPng(png_structp png, png_infop info, PngInput* input, cv::Mat* pixels,
 }
 
 cv::Mat DecodePng(const std::string& bytes) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, QuietPngError, QuietPngWarning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, QuietPngError, QuietPngWarning);
   if (!png) return {};
   png_infop info = png_create_info_struct(png);
   PngInput input{bytes};
@@ -125,14 +127,30 @@ int ExifOrientation(const std::string& jpeg) {
 cv::Mat Upright(const cv::Mat& stored, int orientation) {
   cv::Mat out;
   switch (orientation) {
-    case 2: cv::flip(stored, out, 1); return out;   // mirrored left-right
-    case 3: cv::flip(stored, out, -1); return out;  // upside down
-    case 4: cv::flip(stored, out, 0); return out;   // mirrored top-bottom
-    case 5: cv::transpose(stored, out); return out;
-    case 6: cv::rotate(stored, out, cv::ROTATE_90_CLOCKWISE); return out;
-    case 7: cv::transpose(stored, out); cv::flip(out, out, -1); return out;
-    case 8: cv::rotate(stored, out, cv::ROTATE_90_COUNTERCLOCKWISE); return out;
-    default: return stored;
+    case 2:
+      cv::flip(stored, out, 1);
+      return out;  // mirrored left-right
+    case 3:
+      cv::flip(stored, out, -1);
+      return out;  // upside down
+    case 4:
+      cv::flip(stored, out, 0);
+      return out;  // mirrored top-bottom
+    case 5:
+      cv::transpose(stored, out);
+      return out;
+    case 6:
+      cv::rotate(stored, out, cv::ROTATE_90_CLOCKWISE);
+      return out;
+    case 7:
+      cv::transpose(stored, out);
+      cv::flip(out, out, -1);
+      return out;
+    case 8:
+      cv::rotate(stored, out, cv::ROTATE_90_COUNTERCLOCKWISE);
+      return out;
+    default:
+      return stored;
   }
 }
 

@@ -72,8 +72,8 @@ void CheckOutputPath(const std::string& path) {
   const fs::path p(path);
   std::error_code ec;
   if (fs::is_directory(p, ec)) {
-    throw InputError(FileLoc{path}, "this is a folder; give a file name to write, e.g. " +
-                                        (p / "out").string());
+    throw InputError(FileLoc{path},
+                     "this is a folder; give a file name to write, e.g. " + (p / "out").string());
   }
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   if (!fs::is_directory(dir, ec)) {

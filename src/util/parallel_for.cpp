@@ -25,8 +25,7 @@ void ParallelFor(size_t count, const std::function<void(size_t)>& body) {
       }
     }
   };
-  const size_t threads =
-      std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count);
+  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count);
   std::vector<std::thread> pool;
   for (size_t k = 1; k < threads; ++k) pool.emplace_back(worker);
   worker();

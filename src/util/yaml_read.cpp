@@ -2,8 +2,8 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 
@@ -17,8 +17,8 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    const FileLoc loc = e.mark.is_null() ? FileLoc{file}
-                                         : FileLoc{file, e.mark.line + 1, e.mark.column + 1};
+    const FileLoc loc =
+        e.mark.is_null() ? FileLoc{file} : FileLoc{file, e.mark.line + 1, e.mark.column + 1};
     throw InputError(loc, "not valid YAML: " + e.msg + "; fix the syntax");
   }
   CheckUniqueKeys(root, file);
@@ -47,7 +47,6 @@ std::optional<double> YamlNumber(const YAML::Node& node) {
   return value;
 }
 
-
 FileLoc YamlReader::Loc(const YAML::Node& node) const { return YamlLoc(node, file_); }
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& what_and_fix) const {
@@ -62,18 +61,17 @@ void YamlReader::CheckMap(const YAML::Node& node, const std::string& what,
     bool ok = false;
     for (const auto& k : known) ok = ok || k == key;
     if (ok && entry.second.IsNull()) {
-      Fail(entry.first, "'" + key + "' has no value; give it one (a value starting with # "
-                        "must be quoted, e.g. \"#1c2230\": YAML reads # as a comment)");
+      Fail(entry.first, "'" + key +
+                            "' has no value; give it one (a value starting with # "
+                            "must be quoted, e.g. \"#1c2230\": YAML reads # as a comment)");
     }
     if (ok) continue;
-    Fail(entry.first, "unknown key '" + key + "' in " + what +
-                          DidYouMeanHint(key, known) +
+    Fail(entry.first, "unknown key '" + key + "' in " + what + DidYouMeanHint(key, known) +
                           " (known keys: " + JoinedList(known) + ")");
   }
 }
 
-std::map<std::string, YAML::Node> YamlReader::Keys(const YAML::Node& node,
-                                                   const std::string& what,
+std::map<std::string, YAML::Node> YamlReader::Keys(const YAML::Node& node, const std::string& what,
                                                    const std::vector<std::string>& known) const {
   CheckMap(node, what, known);
   std::map<std::string, YAML::Node> keys;
@@ -149,7 +147,9 @@ Eigen::Vector2d YamlReader::Pair(const YAML::Node& node, const std::string& key)
 }
 
 Eigen::Vector3d YamlReader::Colour(const YAML::Node& node, const std::string& key) const {
-  const std::string fix = key + " must be a colour \"#rrggbb\" (quoted: YAML starts a comment at #), \"#rgb\" or [r, g, b] with 0..255";
+  const std::string fix = key +
+                          " must be a colour \"#rrggbb\" (quoted: YAML starts a comment at #), "
+                          "\"#rgb\" or [r, g, b] with 0..255";
   if (node.IsSequence()) {
     if (node.size() != 3) Fail(node, fix + ", got a list of " + std::to_string(node.size()));
     return {Number(node[0], key + " red", 0, 255), Number(node[1], key + " green", 0, 255),

@@ -22,8 +22,9 @@ Input OpenPiece(const std::string& path) {
   NoteInputFile(path);
   AVFormatContext* raw = nullptr;
   if (avformat_open_input(&raw, path.c_str(), nullptr, nullptr) < 0) {
-    throw InputError(FileLoc{path}, "cannot read this video; join takes the MP4 or MOV "
-                                    "pieces that render --frames A:B wrote");
+    throw InputError(FileLoc{path},
+                     "cannot read this video; join takes the MP4 or MOV "
+                     "pieces that render --frames A:B wrote");
   }
   Input input(raw);
   if (avformat_find_stream_info(raw, nullptr) < 0) {
@@ -54,8 +55,9 @@ Kinds KindsOf(const AVFormatContext* piece, const std::string& path) {
   for (unsigned i = 0; i < piece->nb_streams; ++i) {
     const int k = KindSlot(piece->streams[i]->codecpar->codec_type);
     if (k < 0 || kinds.index[k] >= 0) {
-      throw InputError(FileLoc{path}, "this file has streams render does not write (a data "
-                                      "stream, or two of a kind); join takes render's pieces");
+      throw InputError(FileLoc{path},
+                       "this file has streams render does not write (a data "
+                       "stream, or two of a kind); join takes render's pieces");
     }
     kinds.index[k] = static_cast<int>(i);
   }
@@ -139,8 +141,9 @@ class PacketCopier {
       const int64_t dts = packet->dts != AV_NOPTS_VALUE ? packet->dts : packet->pts;
       if (dts != AV_NOPTS_VALUE && dts <= last_dts_[s]) {
         if (kind == 0) {
-          throw InputError(FileLoc{path}, "this piece's frames start before the end of the "
-                                          "piece before it; give the pieces in order, each once");
+          throw InputError(FileLoc{path},
+                           "this piece's frames start before the end of the "
+                           "piece before it; give the pieces in order, each once");
         }
         // A voice's priming at a piece's start overlaps the end of the piece before.
         av_packet_unref(packet.get());
@@ -169,8 +172,9 @@ void JoinVideos(const std::vector<std::string>& pieces, const std::string& outpu
   if (pieces.empty()) throw InputError("join wants the pieces to join, in order");
   const std::string ext = LowerExtension(output);
   if (ext != ".mp4" && ext != ".mov") {
-    throw InputError(FileLoc{output}, "join writes .mp4 or .mov (the pieces' kind); give such a "
-                                      "name");
+    throw InputError(FileLoc{output},
+                     "join writes .mp4 or .mov (the pieces' kind); give such a "
+                     "name");
   }
   std::vector<Input> inputs;
   std::vector<Kinds> kinds;

@@ -27,13 +27,13 @@ struct Mp4Writer::Impl {
   AVStream* stream = nullptr;  // owned by format
   std::string path;
   bool header_written = false;
-  std::unique_ptr<AudioStream> audio;  // null without an audio track
+  std::unique_ptr<AudioStream> audio;         // null without an audio track
   std::unique_ptr<SubtitleStream> subtitles;  // null without cues
 };
 
 std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
-  return os << s.width << "x" << s.height << " at " << s.fps << " fps, crf " << s.crf
-            << ", preset " << s.preset;
+  return os << s.width << "x" << s.height << " at " << s.fps << " fps, crf " << s.crf << ", preset "
+            << s.preset;
 }
 
 void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_format,

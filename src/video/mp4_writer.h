@@ -14,12 +14,12 @@
 namespace omokage {
 
 struct EncoderSettings {
-  int width = 640;   ///< pixels, even
-  int height = 640;  ///< pixels, even
-  double fps = 30;   ///< frames per second; the time base is 1/fps
-  int crf = 18;      ///< libx264 constant rate factor, 0..51
+  int width = 640;                ///< pixels, even
+  int height = 640;               ///< pixels, even
+  double fps = 30;                ///< frames per second; the time base is 1/fps
+  int crf = 18;                   ///< libx264 constant rate factor, 0..51
   std::string preset = "medium";  ///< libx264 preset
-  int threads = 0;   ///< libx264 threads, 0 = its own choice
+  int threads = 0;                ///< libx264 threads, 0 = its own choice
 };
 std::ostream& operator<<(std::ostream& os, const EncoderSettings& settings);
 

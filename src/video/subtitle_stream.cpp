@@ -36,10 +36,14 @@ constexpr AVRational kMilliseconds = {1, 1000};
 std::string AssText(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '{') out += '(';
-    else if (c == '}') out += ')';
-    else if (c == '\\') out += '/';
-    else out += c;
+    if (c == '{')
+      out += '(';
+    else if (c == '}')
+      out += ')';
+    else if (c == '\\')
+      out += '/';
+    else
+      out += c;
   }
   return out;
 }
@@ -103,7 +107,8 @@ void SubtitleStream::Write(const std::vector<SubtitleCue>& cues) {
     packet->duration = end - start;
     packet->stream_index = s.stream->index;
     av_packet_rescale_ts(packet.get(), kMilliseconds, s.stream->time_base);
-    Check(av_interleaved_write_frame(s.format, packet.get()), "cannot write a subtitle (disk full?)");
+    Check(av_interleaved_write_frame(s.format, packet.get()),
+          "cannot write a subtitle (disk full?)");
   }
 }
 

@@ -123,14 +123,16 @@ TEST_F(ActorFileTest, MalformedYamlNamesTheLine) {
 }
 
 TEST_F(ActorFileTest, KeyErrors) {
-  ExpectError("points: 12", "pionts: 12", 3, "unknown key 'pionts' in the actor manifest; did you mean 'points'?");
+  ExpectError("points: 12", "pionts: 12", 3,
+              "unknown key 'pionts' in the actor manifest; did you mean 'points'?");
   ExpectError("name: exact\n", "name: exact\nname: again\n", 3, "given twice");
   ExpectError("triangles: mesh.tri\n", "", 1, "missing key 'triangles'");
   ExpectError("stable: [0, 1, 2, 3, 4]\n", "", 1, "missing key 'stable'");
   ExpectError("    expression: neutral\n  - image: neutral-1.png",
               "    expresion: neutral\n  - image: neutral-1.png", 15,
               "unknown key 'expresion' in views[0]; did you mean 'expression'?");
-  ExpectError("  - image: neutral-0.png\n", "  - imag: neutral-0.png\n", 13, "did you mean 'image'");
+  ExpectError("  - image: neutral-0.png\n", "  - imag: neutral-0.png\n", 13,
+              "did you mean 'image'");
 }
 
 TEST_F(ActorFileTest, PointCountErrors) {
@@ -139,7 +141,8 @@ TEST_F(ActorFileTest, PointCountErrors) {
   ExpectError("points: 12", "points: 12.5", 3, "points must be a whole number");
   ExpectError("points: 12", "points: 99999999999", 3, "points must be a whole number");
   ExpectError("points: 12", "points: [12]", 3, "points must be a whole number");
-  ExpectError("points: 12", "points: 13", 14, "'neutral-0.pts' has 12 points but the manifest says points: 13");
+  ExpectError("points: 12", "points: 13", 14,
+              "'neutral-0.pts' has 12 points but the manifest says points: 13");
 }
 
 TEST_F(ActorFileTest, TriangleErrors) {
@@ -168,14 +171,16 @@ TEST_F(ActorFileTest, TriangleFlatInEveryPhotoIsAnError) {
     points.row(7) = 0.5 * (points.row(5) + points.row(6));
     SavePts(dir_.File(name), points);
   }
-  ExpectError("triangles: mesh.tri", "triangles: [[0, 1, 2], [5, 6, 7]]", 4, "zero area in every photo");
+  ExpectError("triangles: mesh.tri", "triangles: [[0, 1, 2], [5, 6, 7]]", 4,
+              "zero area in every photo");
   WriteText(dir_.File("mesh.tri"), "0 1 2\n5 6 7\n");
   EXPECT_EQ(ErrorOf(actor_.ManifestText(), 2, "triangle 5 6 7").loc().file, dir_.File("mesh.tri"));
 }
 
 TEST_F(ActorFileTest, StableErrors) {
   const std::string stable = "stable: [0, 1, 2, 3, 4]";
-  ExpectError(stable, "stable: [0, 1, 2, 3, 40]", 5, "stable[4] must be a whole number from 0 to 11");
+  ExpectError(stable, "stable: [0, 1, 2, 3, 40]", 5,
+              "stable[4] must be a whole number from 0 to 11");
   ExpectError(stable, "stable: [0, 1, 2, 3, 3]", 5, "stable point 3 is listed twice");
   ExpectError(stable, "stable: [0, 1, 2]", 5, "at least 4 representative points");
   ExpectError(stable, "stable: 3", 5, "stable must be a list");
@@ -202,11 +207,13 @@ TEST_F(ActorFileTest, ReferenceErrors) {
 }
 
 TEST_F(ActorFileTest, ViewFileErrorsNameWrittenAndResolvedPaths) {
-  const InputError e =
-      ErrorOf(Replaced("image: neutral-0.png", "image: photos/nope.png"), 13, "file 'photos/nope.png' not found");
-  EXPECT_NE(std::string(e.what()).find((dir_.path() / "photos/nope.png").string()), std::string::npos)
+  const InputError e = ErrorOf(Replaced("image: neutral-0.png", "image: photos/nope.png"), 13,
+                               "file 'photos/nope.png' not found");
+  EXPECT_NE(std::string(e.what()).find((dir_.path() / "photos/nope.png").string()),
+            std::string::npos)
       << e.what();
-  ExpectError("points: neutral-1.pts", "points: nope.pts", 17, "views[1].points: file 'nope.pts' not found");
+  ExpectError("points: neutral-1.pts", "points: nope.pts", 17,
+              "views[1].points: file 'nope.pts' not found");
   WriteText(dir_.File("neutral-1.png"), "not an image");
   ExpectError("name: exact", "name: exact", 16, "cannot read the image 'neutral-1.png'");
 }
@@ -245,8 +252,9 @@ TEST_F(ActorFileTest, NameDefaultsToTheFolder) {
 TEST_F(ActorFileTest, InlineTrianglesAndRelativeFolders) {
   std::filesystem::create_directories(dir_.path() / "sub");
   std::filesystem::rename(dir_.File("neutral-0.pts"), dir_.File("sub/n0.pts"));
-  const Actor actor = ParseActor(
-      Replaced("points: neutral-0.pts", "points: sub/../sub/n0.pts").replace(0, 0, ""), actor_.manifest());
+  const Actor actor =
+      ParseActor(Replaced("points: neutral-0.pts", "points: sub/../sub/n0.pts").replace(0, 0, ""),
+                 actor_.manifest());
   EXPECT_EQ(actor.views[0].points_file, "sub/../sub/n0.pts");
   std::filesystem::rename(dir_.File("sub/n0.pts"), dir_.File("neutral-0.pts"));
   const Actor inline_mesh = ParseActor(
@@ -256,8 +264,8 @@ TEST_F(ActorFileTest, InlineTrianglesAndRelativeFolders) {
 }
 
 TEST_F(ActorFileTest, OutlineListsTheSilhouettePoints) {
-  const Actor actor =
-      ParseActor(Replaced("views:", "outline: {head: [5, 6], body: [7]}\nviews:"), actor_.manifest());
+  const Actor actor = ParseActor(Replaced("views:", "outline: {head: [5, 6], body: [7]}\nviews:"),
+                                 actor_.manifest());
   EXPECT_EQ(actor.silhouettes.head, (std::vector<int>{5, 6}));
   EXPECT_EQ(actor.silhouettes.body, (std::vector<int>{7}));
   EXPECT_TRUE(LoadActor(actor_.manifest()).silhouettes.empty());
@@ -279,7 +287,8 @@ TEST_F(ActorFileTest, MattesAreReadGreyAndMustMatchTheirPhoto) {
   cv::Mat matte(8, 8, CV_8U, cv::Scalar(0));
   matte(cv::Rect(0, 0, 4, 8)).setTo(255);
   WriteImageAtomically(dir_.File("neutral-0.matte.png"), matte);
-  const std::string with_matte = Replaced("expression: neutral\n", "expression: neutral\n    matte: neutral-0.matte.png\n");
+  const std::string with_matte =
+      Replaced("expression: neutral\n", "expression: neutral\n    matte: neutral-0.matte.png\n");
   const Actor actor = ParseActor(with_matte, actor_.manifest());
   EXPECT_EQ(actor.views[0].matte_file, "neutral-0.matte.png");
   ASSERT_EQ(actor.views[0].matte.type(), CV_8U);
@@ -343,7 +352,8 @@ TEST(ActorSave, SaveThenLoadGivesTheSameActor) {
 
 TEST(ActorSave, WithoutReferenceAndWithOddExpressionNames) {
   TempDir dir("actor-save");
-  const ExactActor exact(ExactActorSpec{12, {"neutral", "wide/open"}, 2, 3, false}, dir.path() / "in");
+  const ExactActor exact(ExactActorSpec{12, {"neutral", "wide/open"}, 2, 3, false},
+                         dir.path() / "in");
   Actor actor = LoadActor(exact.manifest());
   for (ActorView& view : actor.views) view.image_file = view.points_file = "";
   SaveActor(actor, (dir.path() / "out").string());

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "util/file_io.h"
+#include "../common/temp_dir.h"
 #include "actor/pts_file.h"
 #include "geometry/pose.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
-#include "../common/temp_dir.h"
 
 namespace omokage::testing {
 
@@ -104,9 +104,9 @@ class ExactActor {
         std::replace(stem.begin(), stem.end(), '/', '_');
         SavePts((dir_ / (stem + ".pts")).string(), points);
         WriteImageAtomically((dir_ / (stem + ".png")).string(),
-                    cv::Mat(8, 8, CV_8UC3, cv::Scalar(40.0 * k, 90, 200)));
-        views += "  - image: " + stem + ".png\n    points: " + stem + ".pts\n    expression: " +
-                 spec_.expressions[e] + "\n";
+                             cv::Mat(8, 8, CV_8UC3, cv::Scalar(40.0 * k, 90, 200)));
+        views += "  - image: " + stem + ".png\n    points: " + stem +
+                 ".pts\n    expression: " + spec_.expressions[e] + "\n";
       }
     }
     std::string mesh;
@@ -121,11 +121,10 @@ class ExactActor {
                     shapes_[0](s, 1), shapes_[0](s, 2));
       reference += buffer;
     }
-    WriteText(manifest(), "format: omokage-actor/1\nname: exact\npoints: " +
-                              std::to_string(spec_.points) +
-                              "\ntriangles: mesh.tri\nstable: [0, 1, 2, 3, 4]\n" +
-                              (spec_.with_reference ? "reference:\n" + reference : "") +
-                              "views:\n" + views);
+    WriteText(manifest(),
+              "format: omokage-actor/1\nname: exact\npoints: " + std::to_string(spec_.points) +
+                  "\ntriangles: mesh.tri\nstable: [0, 1, 2, 3, 4]\n" +
+                  (spec_.with_reference ? "reference:\n" + reference : "") + "views:\n" + views);
   }
 
   ExactActorSpec spec_;

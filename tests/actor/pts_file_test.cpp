@@ -26,8 +26,8 @@ InputError PtsError(const std::string& text, bool allow_nan = false) {
 }
 
 TEST(PtsFile, ParsesTheIbugFormat) {
-  const Eigen::MatrixX2d points =
-      ParsePts("version: 1\nn_points:  3\n{\n101.5 220.25\n-3 4e2\n  0.125\t7 \n}\n", "a.pts", false);
+  const Eigen::MatrixX2d points = ParsePts(
+      "version: 1\nn_points:  3\n{\n101.5 220.25\n-3 4e2\n  0.125\t7 \n}\n", "a.pts", false);
   ASSERT_EQ(points.rows(), 3);
   EXPECT_EQ(points(0, 0), 101.5);
   EXPECT_EQ(points(0, 1), 220.25);

@@ -38,9 +38,14 @@ std::string Corrupted(const std::string& text, std::mt19937& rng) {
     const size_t at = std::uniform_int_distribution<size_t>(0, out.size() - 1)(rng);
     const char byte = kBytes[std::uniform_int_distribution<size_t>(0, kBytes.size() - 1)(rng)];
     switch (kind(rng)) {
-      case 0: out[at] = byte; break;
-      case 1: out.insert(out.begin() + at, byte); break;
-      default: out.erase(at, 1);
+      case 0:
+        out[at] = byte;
+        break;
+      case 1:
+        out.insert(out.begin() + at, byte);
+        break;
+      default:
+        out.erase(at, 1);
     }
   }
   return out;
@@ -104,7 +109,8 @@ TEST(Robustness, EveryPrefixAndCorruptionOfAPtsFile) {
     ExpectPtsParsesOrInputError(text.substr(0, length), false);
   }
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 500; ++trial) ExpectPtsParsesOrInputError(Corrupted(text, rng), trial % 2);
+  for (int trial = 0; trial < 500; ++trial)
+    ExpectPtsParsesOrInputError(Corrupted(text, rng), trial % 2);
 }
 
 TEST(Robustness, EveryPrefixOfAPtsFileInsideAnActor) {

@@ -36,7 +36,8 @@ TEST(CliActorPoints, AstronautGivesTheExtendedPointsAndThePlain68) {
   const auto run = RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"}, dir);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
-  EXPECT_NE(run.err.find("wrote " + (dir / "a.pts") + ": 115 points"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("wrote " + (dir / "a.pts") + ": 115 points"), std::string::npos)
+      << run.err;
   const Eigen::MatrixX2d extended = LoadPts(dir / "a.pts");
   ASSERT_EQ(extended.rows(), kPersonPointCount);
 
@@ -91,8 +92,8 @@ TEST(CliActorPoints, PointsOfAPhotoAreASampleForAnActorFromPhotos) {
     ASSERT_EQ(synthesized.rows(), kPersonPointCount) << points.out;
     // (The outline after them is the person's silhouette in each photo, not points of
     // the face: method.md, "The whole person".)
-    const double error = MeanDistance(synthesized.topRows(kExtendedPointCount),
-                                      sample.topRows(kExtendedPointCount));
+    const double error =
+        MeanDistance(synthesized.topRows(kExtendedPointCount), sample.topRows(kExtendedPointCount));
     std::printf(
         "  %s: synthesized points %.3f px from the sample on average (eye distance "
         "%.1f px)\n",
@@ -180,7 +181,8 @@ TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {
       {{dir / "photo.png", "--ibug", "-o", out}, "unknown option '--ibug'"},
       {{dir / "photo.png", "--model", dir / "none.dat", "-o", out}, "apt-get install libdlib-data"},
       // dlib explains a bad model in several lines; the error stays one.
-      {{dir / "photo.png", "--model", dir / "garbage.dat", "-o", out}, "not a dlib shape predictor"},
+      {{dir / "photo.png", "--model", dir / "garbage.dat", "-o", out},
+       "not a dlib shape predictor"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"actor", "points"};

@@ -44,7 +44,8 @@ TEST(CliArgs, Sizes) {
   EXPECT_EQ(ParseSize("size", "640x480"), std::make_pair(640, 480));
   EXPECT_EQ(ParseSize("size", "1X2"), std::make_pair(1, 2));
   EXPECT_EQ(ParseSize("size", "384"), std::make_pair(384, 384));
-  for (const char* bad : {"0", "16385", "+384", "384 ", "0x10", "10x0", "16385x2", "axb", "10x10x", "-5x5", ""}) {
+  for (const char* bad :
+       {"0", "16385", "+384", "384 ", "0x10", "10x0", "16385x2", "axb", "10x10x", "-5x5", ""}) {
     EXPECT_THROW(ParseSize("size", bad), InputError) << bad;
   }
 }

@@ -114,8 +114,10 @@ TEST(FaceEngine, PointsFollowTheFraming) {
   r.scale = 0.5;
   r.offset = Eigen::Vector2d(10, -20);
   const Eigen::MatrixX2d framed = Engine().Points(r);
-  EXPECT_LT((framed.col(0) - (0.5 * base.col(0).array() + 10).matrix()).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((framed.col(1) - (0.5 * base.col(1).array() - 20).matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((framed.col(0) - (0.5 * base.col(0).array() + 10).matrix()).cwiseAbs().maxCoeff(),
+            1e-9);
+  EXPECT_LT((framed.col(1) - (0.5 * base.col(1).array() - 20).matrix()).cwiseAbs().maxCoeff(),
+            1e-9);
   r.canvas = cv::Size(300, 200);
   EXPECT_EQ(Engine().Render(r).size(), cv::Size(300, 200));
 }
@@ -198,8 +200,7 @@ TEST(FaceEngine, TheMatteIsTheOpacityRenderBlendsWith) {
   for (const bool over_image : {false, true}) {
     r.background.colour = cv::Scalar(40, 200, 90);
     r.background.image = over_image ? photo : cv::Mat();
-    const cv::Mat background =
-        over_image ? photo : cv::Mat(kPhoto, CV_8UC3, r.background.colour);
+    const cv::Mat background = over_image ? photo : cv::Mat(kPhoto, CV_8UC3, r.background.colour);
     const MattedFace face = Engine().RenderMatted(r);
     const cv::Mat plain = Engine().Render(r);
     ASSERT_EQ(face.matte.type(), CV_8U);

@@ -6,10 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <string>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "actor/actor_file.h"
 #include "engine/face_engine.h"
@@ -106,8 +105,8 @@ TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
 
 // The face keeps its place in the photo's pixels, so a small canvas can miss it.
 TEST_F(FrameCli, ACanvasThatMissesTheFaceIsTheBackground) {
-  const Result r = RunOmokage("frame " + Actor() + " --size 64x48 --background white -o " +
-                              Out("missed.png"));
+  const Result r =
+      RunOmokage("frame " + Actor() + " --size 64x48 --background white -o " + Out("missed.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat missed = ReadImageFile(Out("missed.png"));
   ASSERT_EQ(missed.size(), cv::Size(64, 48));
@@ -184,7 +183,8 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
 TEST_F(FrameCli, BackgroundNoneIsAnRgbaPngOfThePersonsMatte) {
   const Result r = RunOmokage("frame " + Actor() +
                               " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 "
-                              "--background none -o " + Out("none.png"));
+                              "--background none -o " +
+                              Out("none.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat png = cv::imread(Out("none.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(png.type(), CV_8UC4);
@@ -204,11 +204,11 @@ TEST_F(FrameCli, BackgroundNoneIsAnRgbaPngOfThePersonsMatte) {
   cv::merge(planes, 3, bgr);
   EXPECT_EQ(cv::norm(bgr, face.colour, cv::NORM_INF), 0);
   // Over black, the default background, it is the ordinary frame where opaque.
-  ASSERT_EQ(RunOmokage("frame " + Actor() +
-                       " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 -o " +
-                       Out("black.png"))
-                .status,
-            0);
+  ASSERT_EQ(
+      RunOmokage("frame " + Actor() +
+                 " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 -o " + Out("black.png"))
+          .status,
+      0);
   cv::Mat diff;
   cv::absdiff(ReadImageFile(Out("black.png")), bgr, diff);
   diff.setTo(0, face.matte < 255);

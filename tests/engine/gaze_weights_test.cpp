@@ -14,7 +14,7 @@ Actor WithExpressions(std::vector<std::string> names) {
   return actor;
 }
 
-const std::vector<std::string> kNames = {"smiling",  "neutral",    "eyes_left",
+const std::vector<std::string> kNames = {"smiling",    "neutral", "eyes_left",
                                          "eyes_right", "eyes_up", "eyes_down"};
 
 TEST(GazeWeights, FindsTheTurnedEyesPhotos) {
@@ -23,7 +23,8 @@ TEST(GazeWeights, FindsTheTurnedEyesPhotos) {
   EXPECT_EQ(eyes.open_expression, 1);
   EXPECT_EQ(eyes.left, 2);
   EXPECT_EQ(eyes.down, 5);
-  EXPECT_FALSE(GazeExpressionsOf(WithExpressions({"neutral", "eyes_left", "eyes_right"})).can_look());
+  EXPECT_FALSE(
+      GazeExpressionsOf(WithExpressions({"neutral", "eyes_left", "eyes_right"})).can_look());
 }
 
 TEST(GazeWeights, GeometryAddsEachTurnsShareOfItsStep) {

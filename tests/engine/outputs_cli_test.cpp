@@ -99,10 +99,9 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << command << ": " << r.err;
     // render refuses a .png by its name before it reads the actor.
-    const bool refused =
-        r.err.find("one of the inputs") != std::string::npos ||
-        (command == std::string("render") &&
-         r.err.find("cannot write this kind of output") != std::string::npos);
+    const bool refused = r.err.find("one of the inputs") != std::string::npos ||
+                         (command == std::string("render") &&
+                          r.err.find("cannot write this kind of output") != std::string::npos);
     EXPECT_TRUE(refused) << r.err;
   }
   EXPECT_EQ(Bytes(photo), photo_before);

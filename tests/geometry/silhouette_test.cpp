@@ -1,12 +1,13 @@
 // Silhouette points beyond the photos' directions (geometry/silhouette.h): the nearest
 // covered direction, the outline carried from it, and the geometry that uses them
 // leaving every covered direction as it was.
+#include "geometry/silhouette.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "geometry/face_geometry.h"
-#include "geometry/silhouette.h"
 #include "scene.h"
 #include "util/error.h"
 
@@ -31,8 +32,8 @@ TEST(NearestCoveredPoseTest, InsideThePhotosDirectionsThePoseStays) {
 
 TEST(NearestCoveredPoseTest, OutsideItMovesToTheNearestEdgeAndKeepsTheRoll) {
   const std::vector<Pose> photos = {{-30, -10, 0}, {30, -10, 0}, {0, 25, 0}, {0, 0, 0}};
-  ExpectPose(NearestCoveredPose(photos, {10, -30, 4}), 10, -10, 4);   // below the base
-  ExpectPose(NearestCoveredPose(photos, {60, -20, 0}), 30, -10, 0);   // past a corner
+  ExpectPose(NearestCoveredPose(photos, {10, -30, 4}), 10, -10, 4);  // below the base
+  ExpectPose(NearestCoveredPose(photos, {60, -20, 0}), 30, -10, 0);  // past a corner
 }
 
 TEST(NearestCoveredPoseTest, TwoPhotosCoverTheSegmentBetweenThem) {
@@ -82,7 +83,7 @@ TEST(CarrySilhouettesTest, TheHeadMovesWithTheFaceAndTheFarBodyStays) {
   wanted(7, 0) += 35;
   const Eigen::MatrixX2d carried = CarrySilhouettes(silhouettes, covered, wanted);
   EXPECT_LT((carried.topRows(5) - wanted.topRows(5)).norm(), 1e-12);  // the face as wanted
-  EXPECT_NEAR(carried(5, 0), covered(5, 0) + 20, 1e-9);  // the crown with the face
+  EXPECT_NEAR(carried(5, 0), covered(5, 0) + 20, 1e-9);               // the crown with the face
   EXPECT_NEAR(carried(5, 1), covered(5, 1), 1e-9);
   EXPECT_NEAR(carried(6, 0), covered(6, 0) + 20, 1e-9);  // the neck where it meets the face
   EXPECT_NEAR(carried(7, 0), covered(7, 0), 1e-12);      // the shoulder where it was
@@ -105,8 +106,8 @@ TEST(CarrySilhouettesTest, TheBodyFollowsLessTheFartherItIsFromTheFace) {
 
 // An exact scene whose last points are called silhouettes, as a photo actor's outline.
 Scene SceneWithOutline(unsigned seed, double max_angle) {
-  Scene scene = MakeScene({.seed = seed, .expressions = 2, .views_per_expression = 3,
-                           .max_angle = max_angle});
+  Scene scene = MakeScene(
+      {.seed = seed, .expressions = 2, .views_per_expression = 3, .max_angle = max_angle});
   const int points = static_cast<int>(scene.input.views[0].rows());
   for (int i = points - 12; i < points; ++i) {
     if (std::find(scene.input.stable.begin(), scene.input.stable.end(), i) !=

@@ -9,13 +9,13 @@
 #include <random>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "actor/pts_file.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
 #include "landmarks/person_outline.h"
 #include "landmarks/person_reference.h"
 #include "test_photos.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 
 namespace omokage {

@@ -2,6 +2,8 @@
 // points on its edge, the mesh out to them with area in every photo, frames that show
 // the hair and the shoulders, and, on the synthetic head, outline points near its true
 // silhouette.
+#include "landmarks/person_outline.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -10,15 +12,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "actor/actor_file.h"
-#include "util/file_io.h"
 #include "geometry/face_geometry.h"
 #include "landmarks/actor_builder.h"
 #include "landmarks/head_outline.h"
 #include "landmarks/landmark_detector.h"
-#include "landmarks/person_outline.h"
 #include "landmarks/shape_mesh.h"
 #include "test_photos.h"
 #include "util/error.h"
+#include "util/file_io.h"
 #include "util/image_file.h"
 
 namespace omokage {
@@ -95,18 +96,18 @@ TEST(PersonMatteTest, AstronautMatteCoversTheFaceAndHairNotTheTopCorners) {
   const double hair = Covered(matte, Around(crown, r));
   const Eigen::RowVector2d temple_left = points.row(68) - 0.12 * frame.scale * frame.right;
   const Eigen::RowVector2d temple_right = points.row(82) + 0.12 * frame.scale * frame.right;
-  const double temples = 0.5 * (Covered(matte, Around(temple_left, r)) +
-                                Covered(matte, Around(temple_right, r)));
+  const double temples =
+      0.5 * (Covered(matte, Around(temple_left, r)) + Covered(matte, Around(temple_right, r)));
   // The neck's collar and the shoulders.
   const Eigen::RowVector2d neck = points.row(8) - 0.35 * frame.scale * frame.up;
-  const Eigen::RowVector2d shoulder = points.row(8) - 1.2 * frame.scale * frame.up -
-                                      1.0 * frame.scale * frame.right;
+  const Eigen::RowVector2d shoulder =
+      points.row(8) - 1.2 * frame.scale * frame.up - 1.0 * frame.scale * frame.right;
   const double body = 0.5 * (Covered(matte, Around(neck, r)) + Covered(matte, Around(shoulder, r)));
   const int corner = photo.cols / 8;
   const double corners = 0.5 * (Covered(matte, {0, 0, corner, corner}) +
                                 Covered(matte, {photo.cols - corner, 0, corner, corner}));
-  std::printf("  matte: hair %.2f, temples %.2f, neck and shoulder %.2f, top corners %.3f\n",
-              hair, temples, body, corners);
+  std::printf("  matte: hair %.2f, temples %.2f, neck and shoulder %.2f, top corners %.3f\n", hair,
+              temples, body, corners);
   EXPECT_GT(hair, 0.95);
   EXPECT_GT(temples, 0.95);
   EXPECT_GT(body, 0.95);
@@ -235,7 +236,7 @@ TEST(PersonOutlineTest, BeyondThePhotosTheShouldersStayAndTheHairMovesWithTheFac
   }
   EXPECT_GE(far_from_face, 5);
   // The crown moves as the forehead does, not as a point extrapolated on its own.
-  const int crown = kExtendedPointCount;  // outline point 0, straight up
+  const int crown = kExtendedPointCount;                   // outline point 0, straight up
   const double forehead_moved = far(75, 0) - near(75, 0);  // the arc's middle
   EXPECT_GT(std::abs(forehead_moved), 0.05 * eyes);
   EXPECT_NEAR(far(crown, 0) - near(crown, 0), forehead_moved, 0.5 * std::abs(forehead_moved));
@@ -278,10 +279,10 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
   // The mesh ends at the outline, so part of the matte may be left undrawn; none of
   // the background inside the mesh is drawn.
   const int background_drawn = cv::countNonZero(outside & (green == 0));
-  const double person_drawn = cv::countNonZero(inside & (green == 0)) /
-                              static_cast<double>(cv::countNonZero(inside));
-  std::printf("  background pixels drawn: %d; the matte's person drawn: %.3f\n",
-              background_drawn, person_drawn);
+  const double person_drawn =
+      cv::countNonZero(inside & (green == 0)) / static_cast<double>(cv::countNonZero(inside));
+  std::printf("  background pixels drawn: %d; the matte's person drawn: %.3f\n", background_drawn,
+              person_drawn);
   EXPECT_EQ(background_drawn, 0);
   EXPECT_GT(person_drawn, 0.97);
 
@@ -301,8 +302,8 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
       << err;
   EXPECT_FALSE(std::filesystem::exists(dir / "plain/astronaut.matte.png"));
   ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "plain") + " --sample " +
-                                  (dir / "plain/astronaut.pts") +
-                                  " --background '#00ff00' -o " + (dir / "plain.png"),
+                                  (dir / "plain/astronaut.pts") + " --background '#00ff00' -o " +
+                                  (dir / "plain.png"),
                               &err),
             0)
       << err;
@@ -313,8 +314,8 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
 
 // The picture's colour at `p`, as a vector.
 Eigen::Vector3d ColourAt(const cv::Mat& image, const Eigen::RowVector2d& p) {
-  const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(std::lround(p[1])),
-                                          static_cast<int>(std::lround(p[0])));
+  const cv::Vec3b c =
+      image.at<cv::Vec3b>(static_cast<int>(std::lround(p[1])), static_cast<int>(std::lround(p[0])));
   return Eigen::Vector3d(c[0], c[1], c[2]);
 }
 
@@ -326,16 +327,17 @@ TEST(PersonOutlineTest, AstronautFrameShowsTheHairAndTheShoulders) {
   const cv::Mat photo = WriteAstronautAndMirror(dir);
   ASSERT_FALSE(photo.empty());
   std::string err;
-  ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor build " + (dir / "astronaut.png") +
-                                  " " + (dir / "mirrored.png") + " -o " + (dir / "actor"),
-                              &err),
-            0)
+  ASSERT_EQ(
+      testing::RunShell(std::string(OMOKAGE_BINARY) + " actor build " + (dir / "astronaut.png") +
+                            " " + (dir / "mirrored.png") + " -o " + (dir / "actor"),
+                        &err),
+      0)
       << err;
-  ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
-                                  " --yaw 0 --pitch 0 --background '#00ff00' -o " +
-                                  (dir / "front.png"),
-                              &err),
-            0)
+  ASSERT_EQ(
+      testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
+                            " --yaw 0 --pitch 0 --background '#00ff00' -o " + (dir / "front.png"),
+                        &err),
+      0)
       << err;
   const cv::Mat frame = ReadImageFile(dir / "front.png");
   ASSERT_EQ(frame.size(), photo.size());
@@ -411,7 +413,8 @@ cv::Mat TruePerson(const cv::Mat& image, const cv::Mat& mask) {
       if (!person.data[i]) rows.push_back(i);
     }
     Eigen::MatrixXd a(rows.size(), 6), b(rows.size(), 3);
-    for (size_t k = 0; k < rows.size(); ++k) a.row(k) = basis.row(rows[k]), b.row(k) = colour.row(rows[k]);
+    for (size_t k = 0; k < rows.size(); ++k)
+      a.row(k) = basis.row(rows[k]), b.row(k) = colour.row(rows[k]);
     const Eigen::MatrixXd fit = (a.transpose() * a).ldlt().solve(a.transpose() * b);
     const Eigen::MatrixXd residual = colour - basis * fit;
     for (int i = 0; i < n; ++i) {
@@ -450,14 +453,16 @@ TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
   ASSERT_EQ(actor.point_count, kPersonPointCount);
   for (size_t v = 0; v < inputs.size(); ++v) {
     const Eigen::MatrixX2d& p = actor.views[v].points;
-    const std::vector<double> distance = DistancesToEdge(truths[v], p.bottomRows(kOutlinePointCount));
+    const std::vector<double> distance =
+        DistancesToEdge(truths[v], p.bottomRows(kOutlinePointCount));
     double sum = 0, worst = 0;
     for (double d : distance) sum += d, worst = std::max(worst, d);
     const double mean = sum / distance.size();
     const double scale = FaceFrameOf(p).scale;
-    std::printf("  %s: outline points %.2f px from the true silhouette on average, %.1f at most "
-                "(face size %.0f px)\n",
-                inputs[v].path.c_str(), mean, worst, scale);
+    std::printf(
+        "  %s: outline points %.2f px from the true silhouette on average, %.1f at most "
+        "(face size %.0f px)\n",
+        inputs[v].path.c_str(), mean, worst, scale);
     EXPECT_LT(mean, 0.02 * scale);
     EXPECT_LT(worst, 0.1 * scale);
     const double eyes = (p.row(45) - p.row(36)).norm();

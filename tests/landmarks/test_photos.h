@@ -14,8 +14,8 @@
 #include <random>
 #include <string>
 
-#include "util/image_file.h"
 #include "../common/temp_dir.h"
+#include "util/image_file.h"
 
 namespace omokage::testing {
 

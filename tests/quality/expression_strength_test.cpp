@@ -84,13 +84,14 @@ TEST(ExpressionStrength, EachBasicEmotionMovesItsFeaturesClearly) {
       {"afraid", "lip corners outward", MoveAlong("afraid", kCorners, outward)},
   };
   for (const Check& c : checks) {
-    std::printf("%-10s %-20s %5.1f %% of the eye distance\n", c.expression.c_str(),
-                c.what.c_str(), 100 * c.move);
+    std::printf("%-10s %-20s %5.1f %% of the eye distance\n", c.expression.c_str(), c.what.c_str(),
+                100 * c.move);
     EXPECT_GE(c.move, kClearMove) << c.expression << ": " << c.what;
   }
   // The smile also pulls the corners back into the face and raises the cheeks.
   const Eigen::MatrixX3d neutral = PointsOf("neutral"), smile = PointsOf("smiling");
-  EXPECT_GT(smile(PointIndex("right_mouth_corner"), 2), neutral(PointIndex("right_mouth_corner"), 2));
+  EXPECT_GT(smile(PointIndex("right_mouth_corner"), 2),
+            neutral(PointIndex("right_mouth_corner"), 2));
   EXPECT_LT(smile(PointIndex("right_cheekbone"), 1), neutral(PointIndex("right_cheekbone"), 1));
 }
 

@@ -40,9 +40,9 @@ TEST(GazeQuality, TheIrisesGoWhereTheTruthsGo) {
   }
   double worst = 0;
   for (double yaw : {-20.0, -10.0, 10.0, 20.0}) {
-    for (const Eigen::Vector2d& gaze : {Eigen::Vector2d(15, 0), Eigen::Vector2d(-15, 0),
-                                       Eigen::Vector2d(0, 15), Eigen::Vector2d(0, -15),
-                                       Eigen::Vector2d(10, 10), Eigen::Vector2d(-25, 0)}) {
+    for (const Eigen::Vector2d& gaze :
+         {Eigen::Vector2d(15, 0), Eigen::Vector2d(-15, 0), Eigen::Vector2d(0, 15),
+          Eigen::Vector2d(0, -15), Eigen::Vector2d(10, 10), Eigen::Vector2d(-25, 0)}) {
       const Pose pose{yaw, 5, 0};
       const Eigen::MatrixX2d drawn = EnginePoints(engine, pose, gaze);
       const TruthComparison c = CompareWithTruth(actor, engine, pose, {{"neutral", 1}}, gaze);
@@ -64,18 +64,18 @@ TEST(GazeQuality, TheIrisesGoWhereTheTruthsGo) {
 TEST(GazeQuality, TheTurnedEyesAreDrawnAboutAsWellAsTheOpenOnes) {
   const Actor& actor = BuiltinSyntheticActor();
   const FaceEngine engine(actor);
-  std::printf("%6s %9s %9s %9s %9s %9s %9s\n", "yaw", "ahead", "15,0", "-15,0", "0,15",
-              "0,-15", "10,10");
+  std::printf("%6s %9s %9s %9s %9s %9s %9s\n", "yaw", "ahead", "15,0", "-15,0", "0,15", "0,-15",
+              "10,10");
   for (double yaw : {-20.0, -10.0, 10.0, 20.0}) {
     const Pose pose{yaw, 5, 0};
-    const double ahead = testing::EyeRegionPsnr(CompareWithTruth(actor, engine, pose,
-                                                                 {{"neutral", 1}}));
+    const double ahead =
+        testing::EyeRegionPsnr(CompareWithTruth(actor, engine, pose, {{"neutral", 1}}));
     std::printf("%6.0f %9.2f", yaw, ahead);
-    for (const Eigen::Vector2d& gaze : {Eigen::Vector2d(15, 0), Eigen::Vector2d(-15, 0),
-                                       Eigen::Vector2d(0, 15), Eigen::Vector2d(0, -15),
-                                       Eigen::Vector2d(10, 10)}) {
-      const double turned = testing::EyeRegionPsnr(
-          CompareWithTruth(actor, engine, pose, {{"neutral", 1}}, gaze));
+    for (const Eigen::Vector2d& gaze :
+         {Eigen::Vector2d(15, 0), Eigen::Vector2d(-15, 0), Eigen::Vector2d(0, 15),
+          Eigen::Vector2d(0, -15), Eigen::Vector2d(10, 10)}) {
+      const double turned =
+          testing::EyeRegionPsnr(CompareWithTruth(actor, engine, pose, {{"neutral", 1}}, gaze));
       std::printf(" %9.2f", turned);
       EXPECT_GE(turned, ahead - 3) << "yaw " << yaw << " gaze " << gaze.transpose();
     }

@@ -29,7 +29,8 @@ struct Case {
 
 std::string MixName(const ExpressionMix& mix) {
   std::string s;
-  for (const auto& [name, w] : mix) s += (s.empty() ? "" : "+") + std::to_string(w).substr(0, 4) + name;
+  for (const auto& [name, w] : mix)
+    s += (s.empty() ? "" : "+") + std::to_string(w).substr(0, 4) + name;
   return s;
 }
 
@@ -56,8 +57,8 @@ TEST(SynthesisQuality, NovelPosesAndMixedExpressionsAgainstTheTruth) {
     worst_ssim = std::min(worst_ssim, s.ssim);
     total_psnr += s.psnr;
   }
-  std::printf("mean PSNR %.2f dB, worst PSNR %.2f dB, worst SSIM %.4f\n",
-              total_psnr / cases.size(), worst_psnr, worst_ssim);
+  std::printf("mean PSNR %.2f dB, worst PSNR %.2f dB, worst SSIM %.4f\n", total_psnr / cases.size(),
+              worst_psnr, worst_ssim);
   EXPECT_GE(total_psnr / cases.size(), kMeanPsnrTarget);
   EXPECT_GE(total_psnr / cases.size(), kMeanPsnrFloor);
   EXPECT_GE(worst_psnr, kWorstPsnrFloor);

@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <opencv2/imgproc.hpp>
+#include <string>
 #include <vector>
 
 #include "engine/face_engine.h"
@@ -65,9 +65,10 @@ TEST(WholePerson, PosesAndExpressionsAgainstTheTrueMatte) {
   }
   std::nth_element(face.begin(), face.begin() + face.size() / 2, face.end());
   const double median_face = face[face.size() / 2];
-  std::printf("worst person PSNR %.2f dB (%.2f at pitch >= 0), worst IoU %.4f (%.4f), "
-              "median face PSNR %.2f dB\n",
-              worst_psnr, level_psnr, worst_iou, level_iou, median_face);
+  std::printf(
+      "worst person PSNR %.2f dB (%.2f at pitch >= 0), worst IoU %.4f (%.4f), "
+      "median face PSNR %.2f dB\n",
+      worst_psnr, level_psnr, worst_iou, level_iou, median_face);
   EXPECT_GE(worst_psnr, kWorstPersonPsnrFloor);
   EXPECT_GE(level_psnr, kLevelPersonPsnrFloor);
   EXPECT_GE(worst_iou, kWorstIouFloor);
@@ -121,9 +122,10 @@ TEST(WholePerson, OpenMouthShowsNoBackground) {
       const int in_mouth = cv::countNonZero(green & mouth & truth.mask);
       const double in_matte =
           cv::countNonZero(green & truth.mask) / static_cast<double>(cv::countNonZero(truth.mask));
-      std::printf("%-10s yaw %+3.0f: %d of %d pixels of the open mouth green, %.4f of the "
-                  "matte\n",
-                  expression, pose.yaw, in_mouth, mouth_area, in_matte);
+      std::printf(
+          "%-10s yaw %+3.0f: %d of %d pixels of the open mouth green, %.4f of the "
+          "matte\n",
+          expression, pose.yaw, in_mouth, mouth_area, in_matte);
       EXPECT_GT(mouth_area, 200) << expression << " " << pose;  // the mouth is open
       EXPECT_EQ(in_mouth, 0) << expression << " " << pose;
       // Measured 0.010 frontal, 0.023 at yaw -20: where the mesh falls short of the silhouette.

@@ -34,8 +34,7 @@ TEST_F(DeterminismTest, RenderingTwiceGivesByteIdenticalVideos) {
   ASSERT_EQ(second.status, 0) << second.err;
   const std::string a = Bytes(Path("a.mp4")), b = Bytes(Path("b.mp4"));
   ASSERT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == b) << "the two renders differ (" << a.size() << " and " << b.size()
-                      << " bytes)";
+  EXPECT_TRUE(a == b) << "the two renders differ (" << a.size() << " and " << b.size() << " bytes)";
 }
 
 TEST_F(DeterminismTest, StillsOfTheSameTimeAreByteIdentical) {

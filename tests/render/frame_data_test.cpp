@@ -1,5 +1,7 @@
 // `render --data`: what every frame shows, as the engine drew it, written as CSV and
 // JSON Lines; on the synthetic actor against the true projections of its 3D points.
+#include "render/frame_data.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_data.h"
 #include "render/frame_renderer.h"
 #include "render_cli.h"
 #include "synthetic/head_render.h"
@@ -84,7 +85,8 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
     ASSERT_EQ(row.size(), header.size());
     EXPECT_EQ(std::stoi(row[Column(header, "frame")]), frame);
     const FrameState state = frames.StateAt(frame);
-    EXPECT_NEAR(std::stod(row[Column(header, "yaw")]), state.pose.yaw, 1e-7);  // ten significant digits
+    EXPECT_NEAR(std::stod(row[Column(header, "yaw")]), state.pose.yaw,
+                1e-7);  // ten significant digits
     EXPECT_NEAR(std::stod(row[Column(header, "w_smiling")]), state.expression_weights[1], 1e-7);
     const FaceRequest request = frames.RequestAt(frame, 1);
     const Eigen::MatrixX2d engine = frames.engine().Points(request);
@@ -105,8 +107,7 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
       const std::string t = "t" + std::to_string(i);
       EXPECT_NEAR(std::stod(row[Column(header, t + "_x")]), truth(i, 0), 1e-6);
       if (shown) {
-        worst_truth = std::max(worst_truth,
-                               std::hypot(x - truth(i, 0), y - truth(i, 1)));
+        worst_truth = std::max(worst_truth, std::hypot(x - truth(i, 0), y - truth(i, 1)));
       }
     }
     spoke |= !row[Column(header, "speech")].empty();
@@ -115,17 +116,17 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
     }
   }
   EXPECT_TRUE(spoke);
-  EXPECT_LE(worst_truth, 0.5);     // the synthesized points where the truth is
-  EXPECT_GT(hidden_total, 0);      // at 35 degrees some points turn away
+  EXPECT_LE(worst_truth, 0.5);              // the synthesized points where the truth is
+  EXPECT_GT(hidden_total, 0);               // at 35 degrees some points turn away
   EXPECT_GT(shown_total, 11 * points / 3);  // the rings round the head are mostly behind it
 }
 
 TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWhole) {
   const std::string timeline = Write("t.yaml", kTurning);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("a.mp4") + " --data " + Path("a.jsonl") +
-                " --quiet")
-                .status,
-            0);
+  ASSERT_EQ(
+      Run("render " + timeline + " -o " + Path("a.mp4") + " --data " + Path("a.jsonl") + " --quiet")
+          .status,
+      0);
   ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --frames 4:7 --data " +
                 Path("b.jsonl") + " --quiet")
                 .status,
@@ -149,15 +150,16 @@ TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWh
 TEST_F(FrameDataCli, BadRequestsExitWith2BeforeRendering) {
   const std::string timeline = Write("t.yaml", kTurning);
   ASSERT_EQ(Run("actor synth --out " + Path("actor")).status, 0);
-  const std::string folder_actor =
-      Write("f.yaml", std::string(kTurning).replace(std::string(kTurning).find("builtin:synthetic"),
-                                                    17, "actor"));
+  const std::string folder_actor = Write(
+      "f.yaml",
+      std::string(kTurning).replace(std::string(kTurning).find("builtin:synthetic"), 17, "actor"));
   std::filesystem::create_symlink(Path("v.mp4"), Path("d.csv"));  // d.csv would be the video
   struct Case {
     std::string args, says;
   };
   const std::vector<Case> cases = {
-      {timeline + " -o " + Path("v.mp4") + " --data " + Path("d.txt"), "give a name ending in .jsonl or .csv"},
+      {timeline + " -o " + Path("v.mp4") + " --data " + Path("d.txt"),
+       "give a name ending in .jsonl or .csv"},
       {timeline + " -o " + Path("v.mp4") + " --truth", "give --data too"},
       {folder_actor + " -o " + Path("v.mp4") + " --data " + Path("e.csv") + " --truth",
        "only for the built-in synthetic actor"},
@@ -187,9 +189,13 @@ speech:
 TEST_F(FrameDataCli, SubtitlesAreTheSpokenLinesInTheVideosTime) {
   const std::string timeline = Write("t.yaml", kTwoLines);
   ASSERT_EQ(Run("render " + timeline + " -o " + Path("a.mp4") + " --subtitles " + Path("a.srt") +
-                " --quiet").status, 0);
+                " --quiet")
+                .status,
+            0);
   ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --frames 20: --subtitles " +
-                Path("b.vtt") + " --quiet").status, 0);
+                Path("b.vtt") + " --quiet")
+                .status,
+            0);
   const std::vector<std::string> srt = Lines(Path("a.srt"));
   ASSERT_EQ(srt.size(), 8u);
   EXPECT_EQ(srt[0], "1");
@@ -205,8 +211,9 @@ TEST_F(FrameDataCli, SubtitlesAreTheSpokenLinesInTheVideosTime) {
   EXPECT_EQ(vtt[0], "WEBVTT");
   EXPECT_EQ(vtt[2].substr(0, 17), "00:00:00.500 --> ");
   EXPECT_EQ(vtt[3], "Second &lt;line&gt; &amp; more.");
-  EXPECT_EQ(Run("render " + timeline + " -o " + Path("c.mp4") + " --subtitles " + Path("c.txt"))
-                .status, 2);
+  EXPECT_EQ(
+      Run("render " + timeline + " -o " + Path("c.mp4") + " --subtitles " + Path("c.txt")).status,
+      2);
   EXPECT_FALSE(std::filesystem::exists(Path("c.mp4")));
 }
 

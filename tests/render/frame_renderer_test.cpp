@@ -1,11 +1,12 @@
 // Frames from reused buffers equal frames drawn from scratch.
+#include "render/frame_renderer.h"
+
 #include <gtest/gtest.h>
 
 #include <deque>
 #include <set>
 #include <string>
 
-#include "render/frame_renderer.h"
 #include "timeline/timeline.h"
 
 namespace omokage {

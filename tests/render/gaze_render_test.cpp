@@ -3,14 +3,13 @@
 // are drawn where its true ones are; an actor without photos of its eyes turned says so.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
-#include <cmath>
-
 #include "geometry/pose.h"
-#include "timeline/idle_motion.h"
 #include "render_cli.h"
+#include "timeline/idle_motion.h"
 
 namespace omokage {
 namespace {
@@ -41,7 +40,9 @@ std::string Turning(const std::string& actor, const std::string& gaze) {
   return "format: omokage-timeline/1\nactor: " + actor +
          "\nvideo: {width: 256, height: 256, fps: 5, preset: veryfast}\nduration: 2\n"
          "blink: off\nkeyframes:\n"
-         "  - {time: 0, yaw: -20, pitch: 8, expression: {neutral: 1}, gaze: " + gaze + "}\n"
+         "  - {time: 0, yaw: -20, pitch: 8, expression: {neutral: 1}, gaze: " +
+         gaze +
+         "}\n"
          "  - {time: 2, yaw: 20, pitch: -4}\n";
 }
 
@@ -75,8 +76,10 @@ TEST_F(GazeRender, CameraKeepsTheEyesOnTheLensAndTheIrisesOnTheTruth) {
 
 TEST_F(GazeRender, AnActorThatCannotLookSaysSoAndDrawsTheEyesAhead) {
   // The synthetic actor written with neutral photos only has no eyes_* photos.
-  ASSERT_EQ(Run("actor synth --out " + Path("plain") + " --size 256 --views "
-                "neutral:-30:5,neutral:30:-5,neutral:0:-25,neutral:0:25").status,
+  ASSERT_EQ(Run("actor synth --out " + Path("plain") +
+                " --size 256 --views "
+                "neutral:-30:5,neutral:30:-5,neutral:0:-25,neutral:0:25")
+                .status,
             0);
   const std::string looking = Write("look.yaml", Turning("plain", "[15, 5]"));
   const std::string ahead = Write("ahead.yaml", Turning("plain", "[0, 0]"));
@@ -85,8 +88,8 @@ TEST_F(GazeRender, AnActorThatCannotLookSaysSoAndDrawsTheEyesAhead) {
   EXPECT_NE(check.err.find("no photos of its eyes turned"), std::string::npos) << check.err;
   EXPECT_EQ(Run("check " + ahead).err.find("eyes turned"), std::string::npos);
   for (const char* name : {"look", "ahead"}) {
-    const Result r = Run(std::string("still ") + Path(name) + ".yaml --time 1 -o " +
-                         Path(name) + ".png");
+    const Result r =
+        Run(std::string("still ") + Path(name) + ".yaml --time 1 -o " + Path(name) + ".png");
     ASSERT_EQ(r.status, 0) << r.err;
   }
   EXPECT_EQ(testing::Bytes(Path("look.png")), testing::Bytes(Path("ahead.png")));

@@ -22,9 +22,9 @@ namespace omokage {
 namespace {
 
 using testing::Bytes;
-using testing::Lines;
 using testing::JsonNumberAt;
 using testing::JsonPoints;
+using testing::Lines;
 using IdleRender = testing::RenderCliFixture;
 using testing::Result;
 

@@ -43,7 +43,6 @@ inline double JsonNumberAt(const std::string& line, const std::string& key) {
   return std::stod(line.substr(at + key.size() + 4));
 }
 
-
 // The point list under `key` ("points", "true_points") of a JSON Lines row, as written.
 inline Eigen::MatrixX2d JsonPoints(const std::string& line, const std::string& key = "points") {
   const size_t start = line.find("\"" + key + "\": [[");

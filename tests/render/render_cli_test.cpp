@@ -1,5 +1,7 @@
 // The real `omokage render` and `still` commands, run as processes; their MP4s decoded
 // with libav.
+#include "render_cli.h"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,7 +16,6 @@
 
 #include "../video/mp4_probe.h"
 #include "util/image_file.h"
-#include "render_cli.h"
 
 namespace omokage {
 namespace {
@@ -64,8 +65,8 @@ TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
   ASSERT_EQ(Run("render " + timeline + " -o " + out + " --quiet --threads 2").status, 0);
   const testing::ProbedVideo v = testing::ProbeVideo(out);
   ASSERT_EQ(v.frames.size(), 12u);
-  for (const auto& [time, frame] : std::vector<std::pair<std::string, int>>{
-           {"0.52", 5}, {"1.2", 11}}) {
+  for (const auto& [time, frame] :
+       std::vector<std::pair<std::string, int>>{{"0.52", 5}, {"1.2", 11}}) {
     const std::string png = (dir_ / "still.png").string();
     const Result r = Run("still " + timeline + " --time " + time + " -o " + png);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -89,16 +90,17 @@ TEST_F(RenderCliTest, StripIsTheStillsSideBySide) {
   const cv::Mat strip = ReadImageFile(strip_png);
   ASSERT_EQ(strip.cols, 256);
   ASSERT_EQ(strip.rows, 128);
-  for (const auto& [time, left] : std::vector<std::pair<std::string, int>>{{"0.52", 0},
-                                                                           {"1.2", 128}}) {
+  for (const auto& [time, left] :
+       std::vector<std::pair<std::string, int>>{{"0.52", 0}, {"1.2", 128}}) {
     ASSERT_EQ(Run("still " + timeline + " --time " + time + " -o " + Path("one.png")).status, 0);
     const cv::Mat one = ReadImageFile(Path("one.png"));
     const cv::Rect above_label(0, 0, 128, 100);
     EXPECT_EQ(cv::norm(strip(above_label + cv::Point(left, 0)), one(above_label), cv::NORM_INF), 0)
         << "the strip's frame at " << time;
     // The label is drawn below that.
-    EXPECT_GT(cv::norm(strip(cv::Rect(left, 100, 128, 28)), one(cv::Rect(0, 100, 128, 28)),
-                       cv::NORM_INF), 100);
+    EXPECT_GT(
+        cv::norm(strip(cv::Rect(left, 100, 128, 28)), one(cv::Rect(0, 100, 128, 28)), cv::NORM_INF),
+        100);
   }
   const Result small = Run("still " + timeline + " --times 0,0.6,1.2 -o " + Path("s.png"));
   ASSERT_EQ(small.status, 0) << small.err;
@@ -144,9 +146,9 @@ TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
   EXPECT_NEAR(p.duration, 0.5, 0.01);
   for (int k = 0; k < 5; ++k) {
     EXPECT_NEAR(p.frames[k].time, k / 10.0, 1e-6);
-    EXPECT_GT(testing::Psnr(p.frames[k].bgr.data(), w.frames[4 + k].bgr.data(),
-                            p.frames[k].bgr.size()),
-              35)
+    EXPECT_GT(
+        testing::Psnr(p.frames[k].bgr.data(), w.frames[4 + k].bgr.data(), p.frames[k].bgr.size()),
+        35)
         << k;
   }
 }

@@ -33,13 +33,15 @@ speech:
 
 // Runs a tool script in the test's folder with OMOKAGE set to the program under test.
 int RunTool(const std::string& dir, const std::string& command) {
-  const std::string line = "cd '" + dir + "' && OMOKAGE='" + OMOKAGE_BINARY + "' " + command +
-                           " > tool.log 2>&1";
+  const std::string line =
+      "cd '" + dir + "' && OMOKAGE='" + OMOKAGE_BINARY + "' " + command + " > tool.log 2>&1";
   const int raw = std::system(line.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-std::string Tool(const std::string& name) { return std::string(OMOKAGE_SOURCE_DIR) + "/tools/" + name; }
+std::string Tool(const std::string& name) {
+  return std::string(OMOKAGE_SOURCE_DIR) + "/tools/" + name;
+}
 
 // The joined file decodes to the whole render's frames, at the same times.
 void ExpectSameFrames(const std::string& whole_path, const std::string& joined_path) {
@@ -78,18 +80,19 @@ TEST_F(SplitRenderTest, SlurmArrayTasksJoinIntoTheWholeRender) {
               0)
         << Bytes(Path("tool.log"));
   }
-  const Result r = Run("join " + Path("joined.mp4.pieces/00000.mp4") + " " +
-                       Path("joined.mp4.pieces/00001.mp4") + " " +
-                       Path("joined.mp4.pieces/00002.mp4") + " " +
-                       Path("joined.mp4.pieces/00003.mp4") + " -o " + Path("joined.mp4"));
+  const Result r =
+      Run("join " + Path("joined.mp4.pieces/00000.mp4") + " " +
+          Path("joined.mp4.pieces/00001.mp4") + " " + Path("joined.mp4.pieces/00002.mp4") + " " +
+          Path("joined.mp4.pieces/00003.mp4") + " -o " + Path("joined.mp4"));
   ASSERT_EQ(r.status, 0) << r.err;
   ExpectSameFrames(Path("whole.mp4"), Path("joined.mp4"));
 }
 
 TEST_F(SplitRenderTest, ASweepSpreadWithGnuParallelIsTheSweepRenderedInOneProcess) {
-  const std::string sweep = Write("s.yaml", std::string(kTimeline) +
-                                                "sweep:\n  count: 2\n  variables:\n"
-                                                "    turn: {path: keyframes.1.yaw, range: [0, 30]}\n");
+  const std::string sweep =
+      Write("s.yaml", std::string(kTimeline) +
+                          "sweep:\n  count: 2\n  variables:\n"
+                          "    turn: {path: keyframes.1.yaw, range: [0, 30]}\n");
   ASSERT_EQ(Run("render " + sweep + " --quiet -o " + Path("one/%d.mp4")).status, 0);
   ASSERT_EQ(RunTool(dir_, Tool("render-parallel.sh") + " s.yaml -- -j 2"), 0)
       << Bytes(Path("tool.log"));

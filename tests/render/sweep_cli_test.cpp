@@ -18,8 +18,8 @@ namespace omokage {
 namespace {
 
 using testing::Bytes;
-using testing::Lines;
 using testing::JsonNumberAt;
+using testing::Lines;
 using SweepCliTest = testing::RenderCliFixture;
 using testing::Result;
 
@@ -91,9 +91,11 @@ TEST_F(SweepCliTest, AVariationIsItsTimelineRenderedAlone) {
   plain << "format: omokage-timeline/1\nactor: builtin:synthetic\n"
            "video: {width: 64, height: 64, fps: 10, preset: ultrafast}\nduration: 0.5\n"
            "keyframes:\n  - {time: 0, yaw: 0, expression: {neutral: 1}}\n"
-        << "  - {time: 0.4, yaw: " << row.substr(row.find("\"turn\": ") + 8, row.find(", \"mood\"") - row.find("\"turn\": ") - 8)
-        << ", expression: {"
-        << (row.find("\"angry\"") != std::string::npos ? "angry" : "surprised") << ": 1}}\n"
+        << "  - {time: 0.4, yaw: "
+        << row.substr(row.find("\"turn\": ") + 8,
+                      row.find(", \"mood\"") - row.find("\"turn\": ") - 8)
+        << ", expression: {" << (row.find("\"angry\"") != std::string::npos ? "angry" : "surprised")
+        << ": 1}}\n"
         << "speech:\n  - {time: 0.05, text: \""
         << (row.find("\"line\": \"Hi\"") != std::string::npos ? "Hi" : "Oh no")
         << "\", voice: en}\n";
@@ -110,8 +112,8 @@ TEST_F(SweepCliTest, RerunsWithAnyJobsGiveTheSameBytes) {
   const Result r = Run("render " + sweep + " --quiet --jobs 3 -o " + Path("b/%03d.mp4") +
                        " --manifest " + Path("b/manifest.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name : {"000.mp4", "001.mp4", "002.mp4", "000.jsonl", "002.jsonl",
-                           "manifest.jsonl"}) {
+  for (const char* name :
+       {"000.mp4", "001.mp4", "002.mp4", "000.jsonl", "002.jsonl", "manifest.jsonl"}) {
     const std::string a = Bytes(Path(std::string("a/") + name));
     ASSERT_GT(a.size(), 100u) << name;
     EXPECT_TRUE(a == Bytes(Path(std::string("b/") + name))) << name << " differs";
@@ -146,7 +148,10 @@ TEST_F(SweepCliTest, BadSweepsWriteNothing) {
       {kSweep, "--variation 3", "--variation 3 is not one of the sweep's 3 variations"},
       {kSweep, "--jobs 0", "--jobs wants 1..8"},
       {kSweep, "--frames 0:2", "--frames cuts one video"},
-      {kSweep, "-o " "out.mp4", "needs its number"},
+      {kSweep,
+       "-o "
+       "out.mp4",
+       "needs its number"},
   };
   for (const auto& c : cases) {
     const std::string sweep = Write("s.yaml", std::string(kTimeline) + c.sweep);

@@ -6,9 +6,9 @@
 #include "render/check_timeline.h"
 #include "render/frame_renderer.h"
 #include "render/render_video.h"
-#include "util/file_io.h"
 #include "timeline/sweep.h"
 #include "timeline/timeline.h"
+#include "util/file_io.h"
 
 namespace omokage {
 namespace {
@@ -36,14 +36,14 @@ TEST(TimelinesTest, EveryShippedTimelineChecksAndRenders) {
 }
 
 TEST(TimelinesTest, Fig5ShowsThreeTextureModesInTurn) {
-  const Timeline t = LoadTimeline(std::string(OMOKAGE_SOURCE_DIR) +
-                                  "/timelines/fig5-neutral-to-angry.yaml");
+  const Timeline t =
+      LoadTimeline(std::string(OMOKAGE_SOURCE_DIR) + "/timelines/fig5-neutral-to-angry.yaml");
   const FrameRenderer frames(t);
   const auto& names = frames.sampler().expressions();
-  const int angry = static_cast<int>(std::find(names.begin(), names.end(), "angry") -
-                                     names.begin());
-  const int neutral = static_cast<int>(std::find(names.begin(), names.end(), "neutral") -
-                                       names.begin());
+  const int angry =
+      static_cast<int>(std::find(names.begin(), names.end(), "angry") - names.begin());
+  const int neutral =
+      static_cast<int>(std::find(names.begin(), names.end(), "neutral") - names.begin());
   EXPECT_EQ(frames.sampler().At(1).texture_expression, neutral);
   EXPECT_EQ(frames.sampler().At(4).texture_expression, angry);
   EXPECT_EQ(frames.sampler().At(7).texture_expression, -1);

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "recorded_take.h"
 #include "speech/speech_track.h"
 #include "speech/visemes.h"
-#include "recorded_take.h"
 #include "speech_test_util.h"
 
 namespace omokage {
@@ -54,8 +54,8 @@ TEST_F(AlignmentTest, PhonemesFollowAnotherVoiceAtAnotherSpeed) {
   std::vector<PhonemeEvent> unaligned;
   const EspeakUtterance own = EspeakSpeak(text, "en", std::nullopt, std::nullopt);
   for (size_t k = 0; k < own.phonemes.size(); ++k) {
-    unaligned.push_back({2.0 + own.phonemes[k].start, 2.0 + own.phonemes[k].start + 0.01,
-                         own.phonemes[k].name});
+    unaligned.push_back(
+        {2.0 + own.phonemes[k].start, 2.0 + own.phonemes[k].start + 0.01, own.phonemes[k].name});
   }
   EXPECT_GT(testing::MedianStartError(unaligned, take, 2.0, &matched), 0.15);
   // Sorted, not overlapping, within the take; and how well it matched is kept.
@@ -168,12 +168,11 @@ TEST_F(AlignmentTest, RecordingsAtDifferentRatesAlignInOneTrack) {
   Take low, high;
   low.Say(first, "en-us+m1", 190, 0.25).Silence(0.2);
   high.Say(second, "en-us+f3", 150, 0.25).Silence(0.2);
-  WriteWavMono((dir_ / "low.wav").string(), Resampled(low.samples, EspeakSampleRate(), 8000),
-               8000);
+  WriteWavMono((dir_ / "low.wav").string(), Resampled(low.samples, EspeakSampleRate(), 8000), 8000);
   high.Write((dir_ / "high.wav").string());
-  const SpeechTrack track = SynthesizeSpeech(Parse(
-      "speech:\n  - {time: 0.5, audio: low.wav, text: \"" + first +
-      "\"}\n  - {time: 4, audio: high.wav, text: \"" + second + "\"}\n"));
+  const SpeechTrack track =
+      SynthesizeSpeech(Parse("speech:\n  - {time: 0.5, audio: low.wav, text: \"" + first +
+                             "\"}\n  - {time: 4, audio: high.wav, text: \"" + second + "\"}\n"));
   EXPECT_EQ(track.sound.sample_rate, 48000);
   ASSERT_EQ(track.alignments.size(), 2u);
   std::vector<PhonemeEvent> early, late;

@@ -16,9 +16,8 @@ extern "C" {
 #include <string>
 #include <vector>
 
-#include "util/libav_handles.h"
-
 #include "lag_correlation.h"
+#include "util/libav_handles.h"
 
 namespace omokage::testing {
 

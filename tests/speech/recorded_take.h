@@ -46,8 +46,8 @@ struct Take {
       }
     }
     std::mt19937 random(seed);
-    std::normal_distribution<double> noise(0, std::sqrt(power / std::max<size_t>(count, 1) /
-                                                        std::pow(10.0, snr_db / 10)));
+    std::normal_distribution<double> noise(
+        0, std::sqrt(power / std::max<size_t>(count, 1) / std::pow(10.0, snr_db / 10)));
     for (float& s : samples) s = static_cast<float>(std::clamp(s + noise(random), -1.0, 1.0));
     return *this;
   }
@@ -67,11 +67,13 @@ inline std::vector<std::pair<size_t, size_t>> SamePhonemes(
   std::vector<std::vector<int>> cost(n + 1, std::vector<int>(m + 1, 0));
   for (size_t i = 0; i <= n; ++i) cost[i][0] = int(i);
   for (size_t j = 0; j <= m; ++j) cost[0][j] = int(j);
-  const auto differ = [&](size_t i, size_t j) { return events[i].phoneme == truth[j].name ? 0 : 1; };
+  const auto differ = [&](size_t i, size_t j) {
+    return events[i].phoneme == truth[j].name ? 0 : 1;
+  };
   for (size_t i = 1; i <= n; ++i) {
     for (size_t j = 1; j <= m; ++j) {
-      cost[i][j] = std::min({cost[i - 1][j - 1] + differ(i - 1, j - 1), cost[i - 1][j] + 1,
-                             cost[i][j - 1] + 1});
+      cost[i][j] = std::min(
+          {cost[i - 1][j - 1] + differ(i - 1, j - 1), cost[i - 1][j] + 1, cost[i][j - 1] + 1});
     }
   }
   std::vector<std::pair<size_t, size_t>> pairs;

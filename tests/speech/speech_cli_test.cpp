@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
+#include "recorded_take.h"
 #include "speech/cue_files.h"
 #include "speech/visemes.h"
-#include "recorded_take.h"
 #include "speech_test_util.h"
 
 namespace omokage {
@@ -61,7 +61,6 @@ TEST_F(SpeechCliTest, BadSpeechLinesExitTwoWithOneLocatedLine) {
       << folder.err;
 }
 
-
 // A recording with its text: `omokage cues` aligns it, and the closed-mouth cues fall on
 // the take's own bilabials (its voice and speed are not the aligned voice's).
 TEST_F(SpeechCliTest, CuesOfAnAlignedRecordingCloseTheMouthOnItsBilabials) {
@@ -69,7 +68,8 @@ TEST_F(SpeechCliTest, CuesOfAnAlignedRecordingCloseTheMouthOnItsBilabials) {
   take.Say("Mama bought a map.", "en-us+f3", 140, 0.3).Silence(0.2);
   take.Write((dir_ / "take.wav").string());
   const std::string path = Write(
-      "t.yaml", std::string(kHead) + "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
+      "t.yaml", std::string(kHead) +
+                    "speech:\n  - {time: 0.5, audio: take.wav, text: \"Mama bought a map.\"}\n");
   const std::string cues = (dir_ / "cues.tsv").string();
   const CommandResult run = Omokage("cues " + path + " -o " + cues);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -88,7 +88,8 @@ TEST_F(SpeechCliTest, CuesOfAnAlignedRecordingCloseTheMouthOnItsBilabials) {
     ++bilabials;
     const double when = 0.5 + p.start;
     bool found = false;
-    for (const auto& [seconds, shape] : read) found = found || (shape == closed && std::abs(seconds - when) < 0.05);
+    for (const auto& [seconds, shape] : read)
+      found = found || (shape == closed && std::abs(seconds - when) < 0.05);
     EXPECT_TRUE(found) << p.name << " said at " << when << " s has no " << closed << " cue near it";
   }
   EXPECT_EQ(bilabials, 5);
@@ -130,8 +131,9 @@ TEST_F(SpeechCliTest, CheckNotesHowWellAnAlignedLineMatched) {
   const CommandResult run = Omokage("check " + path, /*with_stdout=*/true);
   EXPECT_EQ(run.status, 0) << run.err;
   const std::string& out = run.err;
-  const std::regex note(":8:5: timing aligned from its text, said by espeak-ng \\(voice en\\): "
-                        "cost 0\\.[0-9]{2}, excess 0\\.[01][0-9], confidence 0\\.[0-9]{2}");
+  const std::regex note(
+      ":8:5: timing aligned from its text, said by espeak-ng \\(voice en\\): "
+      "cost 0\\.[0-9]{2}, excess 0\\.[01][0-9], confidence 0\\.[0-9]{2}");
   EXPECT_TRUE(std::regex_search(out, note)) << out;
 }
 

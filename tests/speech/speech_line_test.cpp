@@ -12,8 +12,8 @@
 
 #include "speech/timing_file.h"
 #include "speech/wav_file.h"
-#include "util/yaml_read.h"
 #include "speech_test_util.h"
+#include "util/yaml_read.h"
 
 namespace omokage {
 namespace {
@@ -107,8 +107,8 @@ TEST_F(SpeechLineTest, TextWithTimingOrNeitherAreErrors) {
 
 TEST_F(SpeechLineTest, RecordingWithTextIsAlignedWithTheLinesVoice) {
   WriteWavMono((dir_ / "a.wav").string(), Tone(16000, 0.5), 16000);
-  const auto lines = Parse(
-      "speech:\n  - {time: 1, audio: a.wav, text: \"Hi there.\", voice: en-us, rate: 150}\n");
+  const auto lines =
+      Parse("speech:\n  - {time: 1, audio: a.wav, text: \"Hi there.\", voice: en-us, rate: 150}\n");
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(lines[0].IsAligned());
   EXPECT_EQ(std::filesystem::path(lines[0].audio_file), dir_ / "a.wav");
@@ -117,8 +117,9 @@ TEST_F(SpeechLineTest, RecordingWithTextIsAlignedWithTheLinesVoice) {
   EXPECT_EQ(lines[0].voice, "en-us");
   EXPECT_EQ(lines[0].rate, 150);
   // The text rules of text lines hold, and the WAV must be there.
-  EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav, text: \" \"}\n").detail().find("empty text"),
-            std::string::npos);
+  EXPECT_NE(
+      ParseError("speech:\n  - {time: 1, audio: a.wav, text: \" \"}\n").detail().find("empty text"),
+      std::string::npos);
   EXPECT_NE(ParseError("speech:\n  - {time: 1, audio: a.wav, text: hi, voice: elvish}\n")
                 .detail()
                 .find("unknown voice"),

@@ -17,8 +17,8 @@
 namespace omokage {
 
 struct CommandResult {
-  int status = -1;   ///< the exit status, -1 when omokage did not exit (a signal)
-  std::string err;   ///< stderr (and stdout too when asked for)
+  int status = -1;  ///< the exit status, -1 when omokage did not exit (a signal)
+  std::string err;  ///< stderr (and stdout too when asked for)
 };
 
 /// Runs the omokage binary with `args` (a shell word list) after `env` (e.g.
@@ -43,8 +43,8 @@ class SpeechTest : public ::testing::Test {
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           (std::string("omokage-speech-") + info->test_suite_name() + "-" + info->name() +
-            "-p" + std::to_string(::getpid()));  // test runs of other build trees at once
+           (std::string("omokage-speech-") + info->test_suite_name() + "-" + info->name() + "-p" +
+            std::to_string(::getpid()));  // test runs of other build trees at once
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lag_correlation.h"
 #include "speech/visemes.h"
 #include "speech/wav_file.h"
-#include "lag_correlation.h"
 #include "speech_test_util.h"
 
 namespace omokage {

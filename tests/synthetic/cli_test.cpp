@@ -29,8 +29,8 @@ class ActorSynthCli : public ::testing::Test {
   // Runs omokage with `args`; returns the exit status, stderr in *err.
   int Run(const std::string& args, std::string* err = nullptr) {
     const fs::path err_file = dir_ / "stderr.txt";
-    const std::string cmd = std::string(OMOKAGE_BINARY) + " " + args + " >/dev/null 2>" +
-                            err_file.string();
+    const std::string cmd =
+        std::string(OMOKAGE_BINARY) + " " + args + " >/dev/null 2>" + err_file.string();
     const int status = std::system(cmd.c_str());
     if (err) *err = Read(err_file);
     fs::remove(err_file);
@@ -50,7 +50,8 @@ class ActorSynthCli : public ::testing::Test {
 };
 
 TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
-  const std::string views = " --size 96 --views neutral:-30:5,neutral:30:-5,smiling:-25:0,smiling:20:4";
+  const std::string views =
+      " --size 96 --views neutral:-30:5,neutral:30:-5,smiling:-25:0,smiling:20:4";
   ASSERT_EQ(Run("actor synth --out " + Path("a") + views), 0);
   ASSERT_EQ(Run("actor synth --out " + Path("b") + views), 0);
   int files = 0;
@@ -67,11 +68,14 @@ TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   // Writing again over an earlier actor replaces it.
   EXPECT_EQ(Run("actor synth --out " + Path("a") + views), 0);
 
-  const std::string truth = " --truth --yaw 12.5 --pitch -8 --roll 3 --expression smiling=0.4,mouth_o=0.6 --size 128";
+  const std::string truth =
+      " --truth --yaw 12.5 --pitch -8 --roll 3 --expression smiling=0.4,mouth_o=0.6 --size 128";
   ASSERT_EQ(Run("actor synth" + truth + " -o " + Path("t1.png") + " --points " + Path("t1.pts") +
-                " --mask " + Path("m1.png")), 0);
+                " --mask " + Path("m1.png")),
+            0);
   ASSERT_EQ(Run("actor synth" + truth + " -o " + Path("t2.png") + " --points " + Path("t2.pts") +
-                " --mask " + Path("m2.png")), 0);
+                " --mask " + Path("m2.png")),
+            0);
   EXPECT_EQ(Read(Path("t1.png")), Read(Path("t2.png")));
   EXPECT_EQ(Read(Path("t1.pts")), Read(Path("t2.pts")));
   EXPECT_EQ(Read(Path("m1.png")), Read(Path("m2.png")));
@@ -83,7 +87,7 @@ TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string out = " -o " + Path("x.png") + " --points " + Path("x.pts");
   const std::string cases[] = {
       "actor synth",
-      "actor synth --truth --yaw 10" ,  // no -o
+      "actor synth --truth --yaw 10",  // no -o
       "actor synth --truth --yaw ten" + out,
       "actor synth --truth --expression grin=1" + out,
       "actor synth --truth --expression neutral=1,smiling=-1" + out,
@@ -112,8 +116,6 @@ TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(Read(dir_ / "busy" / "notes.txt"), "mine");
 }
 
-TEST_F(ActorSynthCli, HelpExitsZero) {
-  EXPECT_EQ(Run("actor synth --help"), 0);
-}
+TEST_F(ActorSynthCli, HelpExitsZero) { EXPECT_EQ(Run("actor synth --help"), 0); }
 
 }  // namespace

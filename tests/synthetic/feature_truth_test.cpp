@@ -32,22 +32,26 @@ Eigen::Vector2d SampleToPixel(int i, int j) {
 Eigen::Vector2f ParamOf(const FeaturePoint& f) {
   const MeshPart& skin = Head().parts[0];
   const std::array<int, 3>& t = skin.triangles[f.triangle];
-  return static_cast<float>(f.bary[0]) * skin.uv[t[0]] + static_cast<float>(f.bary[1]) * skin.uv[t[1]] +
+  return static_cast<float>(f.bary[0]) * skin.uv[t[0]] +
+         static_cast<float>(f.bary[1]) * skin.uv[t[1]] +
          static_cast<float>(f.bary[2]) * skin.uv[t[2]];
 }
 
 // Of the skin samples within `radius` pixels of `p`, the one showing the surface point
 // nearest (in parameters) to `param`: where the render shows `param` (refined between
 // samples with the local parameter gradient) and the parameter distance of that sample.
-std::pair<Eigen::Vector2d, double> NearestSurfaceSample(const HeadRender& r, const Eigen::Vector2d& p,
+std::pair<Eigen::Vector2d, double> NearestSurfaceSample(const HeadRender& r,
+                                                        const Eigen::Vector2d& p,
                                                         const Eigen::Vector2f& param,
                                                         double radius) {
   std::pair<Eigen::Vector2d, double> best{p, 1e9};
   int bi = -1, bj = -1;
   const int i0 = static_cast<int>(std::floor((p.x() - radius + 0.5) * kSs));
   const int j0 = static_cast<int>(std::floor((p.y() - radius + 0.5) * kSs));
-  for (int j = std::max(0, j0); j <= std::min(r.param.rows - 1, j0 + int(2 * radius * kSs) + 1); ++j) {
-    for (int i = std::max(0, i0); i <= std::min(r.param.cols - 1, i0 + int(2 * radius * kSs) + 1); ++i) {
+  for (int j = std::max(0, j0); j <= std::min(r.param.rows - 1, j0 + int(2 * radius * kSs) + 1);
+       ++j) {
+    for (int i = std::max(0, i0); i <= std::min(r.param.cols - 1, i0 + int(2 * radius * kSs) + 1);
+         ++i) {
       const cv::Vec2f st = r.param.at<cv::Vec2f>(j, i);
       if (st[0] < 0) continue;
       const double d = std::hypot(st[0] - param.x(), st[1] - param.y());
@@ -117,12 +121,19 @@ TEST_P(FeatureTruth, VisiblePointsSitOnTheirSurfacePoints) {
     // surface turns away: the sub-sample estimate is coarser there.
     const bool rim = Head().features[i].name.find("eye_") != std::string::npos;
     const bool beyond_face = i >= static_cast<size_t>(synthetic::kFacePoints);
-    EXPECT_LT((at - p).norm(), beyond_face ? 2.5 : rim ? 1.0 : 0.5)
+    EXPECT_LT((at - p).norm(), beyond_face ? 2.5
+                               : rim       ? 1.0
+                                           : 0.5)
         << Head().features[i].name << " at " << p.transpose();
   }
   EXPECT_GE(visible, 66);
   std::printf("pose %s, %s: %d visible points, farthest %.3f px from their surface points\n",
-              ([&] { std::ostringstream s; s << c.pose; return s.str(); })().c_str(),
+              ([&] {
+                std::ostringstream s;
+                s << c.pose;
+                return s.str();
+              })()
+                  .c_str(),
               ExpressionNames()[c.expression].c_str(), visible, worst);
 }
 
@@ -143,7 +154,8 @@ TEST_P(FeatureTruth, EyeballPointsSitOnTheBalls) {
     const Eigen::Vector2d p = r.points.row(static_cast<Eigen::Index>(i)).transpose();
     const int si = static_cast<int>(std::lround((p.x() + 0.5) * kSs - 0.5));
     const int sj = static_cast<int>(std::lround((p.y() + 0.5) * kSs - 0.5));
-    const bool shows_ball = r.part.at<unsigned char>(sj, si) == static_cast<unsigned char>(Part::kEyeball);
+    const bool shows_ball =
+        r.part.at<unsigned char>(sj, si) == static_cast<unsigned char>(Part::kEyeball);
     // At steep views the lids and the nose hide part of the far side of a ball.
     if (std::abs(c.pose.yaw) <= 15) {
       EXPECT_TRUE(shows_ball) << f.name << " at " << p.transpose();
@@ -168,7 +180,8 @@ TEST_P(FeatureTruth, EyeCornersAreTheEndsOfTheOpenEye) {
   for (const char* side : {"left_", "right_"}) {
     const int outer = FeatureIndex(std::string(side) + "eye_outer");
     const int inner = FeatureIndex(std::string(side) + "eye_inner");
-    const Eigen::Vector2d po = r.points.row(outer).transpose(), pi = r.points.row(inner).transpose();
+    const Eigen::Vector2d po = r.points.row(outer).transpose(),
+                          pi = r.points.row(inner).transpose();
     const Eigen::Vector2d axis = (po - pi).normalized();
     // Eyeball samples of this eye: near the segment between its corners.
     double lo = 1e9, hi = -1e9;
@@ -232,7 +245,8 @@ TEST(FeatureTruthMouth, MouthPointsBoundTheOpenMouth) {
           const int i = static_cast<int>(std::lround((p.x() + 0.5) * kSs - 0.5)) + di;
           const int j = static_cast<int>(std::lround((p.y() + 0.5) * kSs - 0.5)) + dj;
           if (interior(i, j)) hole = true;
-          if (r.part.at<unsigned char>(j, i) == static_cast<unsigned char>(Part::kSkin)) skin = true;
+          if (r.part.at<unsigned char>(j, i) == static_cast<unsigned char>(Part::kSkin))
+            skin = true;
         }
       }
       EXPECT_TRUE(skin && hole) << name << " " << nth << " is not on the lip's inner edge";

@@ -42,8 +42,8 @@ TEST(GeometryTruth, EngineMatchesTruePointsOnThePaperGrid) {
   std::printf("%-10s %-6s %-19s %-19s %-19s\n", "expression", "pitch", "yaw -30", "yaw 0",
               "yaw 30");
   double worst = 0;
-  for (const std::string name : {"neutral", "smiling", "angry", "surprised", "mouth_a", "sad", "afraid",
-                                 "disgusted"}) {
+  for (const std::string name :
+       {"neutral", "smiling", "angry", "surprised", "mouth_a", "sad", "afraid", "disgusted"}) {
     const int e = actor.ExpressionIndex(name);
     ASSERT_GE(e, 0) << name;
     Eigen::VectorXd weights = Eigen::VectorXd::Zero(geometry.expression_count());

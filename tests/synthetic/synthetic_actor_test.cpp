@@ -38,12 +38,10 @@ Eigen::MatrixX2d Project(const Eigen::MatrixX3d& q, const std::vector<int>& stab
 }
 
 TEST(SyntheticActor, ExpressionNamesInContractOrder) {
-  const std::vector<std::string> expected = {"neutral", "smiling", "angry",   "surprised",
-                                             "mouth_a", "mouth_e", "mouth_o", "mouth_u",
-                                             "mouth_m", "mouth_f", "mouth_l", "blink",
-                                             "sad",     "afraid",  "disgusted",
-                                             "eyes_left", "eyes_right", "eyes_up",
-                                             "eyes_down"};
+  const std::vector<std::string> expected = {
+      "neutral",   "smiling",   "angry",      "surprised", "mouth_a",  "mouth_e", "mouth_o",
+      "mouth_u",   "mouth_m",   "mouth_f",    "mouth_l",   "blink",    "sad",     "afraid",
+      "disgusted", "eyes_left", "eyes_right", "eyes_up",   "eyes_down"};
   EXPECT_EQ(SyntheticExpressionNames(), expected);
 }
 
@@ -87,8 +85,7 @@ TEST(SyntheticActor, TruePointsAreExactProjectionsAtNovelPoses) {
                {{3, 0, 0}, {{"angry", 2}, {"neutral", -1}}}};  // extrapolation
   for (const auto& c : cases) {
     const TrueView view = RenderTrueView(c.pose, c.mix, 200);
-    const Eigen::MatrixX2d expected =
-        Project(SyntheticFeaturePoints3d(c.mix, 200), stable, c.pose);
+    const Eigen::MatrixX2d expected = Project(SyntheticFeaturePoints3d(c.mix, 200), stable, c.pose);
     ASSERT_EQ(view.points.rows(), expected.rows());
     EXPECT_LT((view.points - expected).cwiseAbs().maxCoeff(), 1e-9) << c.pose;
   }
@@ -191,8 +188,9 @@ TEST(SyntheticActor, FaceMeshIsSoundAndSplitsTheMouth) {
   }
   for (size_t i = 0; i < uses.size(); ++i) EXPECT_GT(uses[i], 0) << Head().features[i].name;
   const Eigen::Vector2d centre = MouthCentre(frontal);
-  const Eigen::Vector2d opening = (frontal.row(MouthPoint("lower_lip_inner")) -
-                                   frontal.row(MouthPoint("upper_lip_inner"))).transpose();
+  const Eigen::Vector2d opening =
+      (frontal.row(MouthPoint("lower_lip_inner")) - frontal.row(MouthPoint("upper_lip_inner")))
+          .transpose();
   EXPECT_GT(opening.norm(), 12.0);  // the mouth is open
   for (const Triangle& t : mesh) EXPECT_FALSE(Covers(frontal, t, centre)) << t[0] << " " << t[1];
 }

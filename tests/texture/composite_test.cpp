@@ -25,10 +25,10 @@ TEST(FaceAlpha, RampsFromTheBorderInwards) {
   const FaceLayer layer = SquareLayer({10, 10, 80, 80}, {20, 20, 60, 60}, cv::Scalar::all(255));
   const cv::Mat alpha = FaceAlpha(layer, 4.0);
   const auto at = [&](int x, int y) { return alpha.at<float>(y - 10, x - 10); };
-  EXPECT_EQ(at(19, 50), 0.0f);       // outside
+  EXPECT_EQ(at(19, 50), 0.0f);           // outside
   EXPECT_NEAR(at(20, 50), 0.125, 1e-3);  // border pixel: (1 - 0.5) / 4
-  EXPECT_EQ(at(50, 50), 1.0f);       // deep inside
-  EXPECT_EQ(at(24, 50), 1.0f);       // 4.5 pixels in
+  EXPECT_EQ(at(50, 50), 1.0f);           // deep inside
+  EXPECT_EQ(at(24, 50), 1.0f);           // 4.5 pixels in
   for (int x = 20; x < 25; ++x) EXPECT_LE(at(x, 50), at(x + 1, 50)) << x;  // monotone
   // Symmetric on the far side.
   EXPECT_NEAR(at(79, 50), at(20, 50), 1e-6);
@@ -132,8 +132,8 @@ TEST(Composite, AReusedOutputIsRewrittenWhole) {
   // output, above, beside and below the layer, must come from the new background.
   const cv::Size canvas(90, 70);
   const cv::Mat background = testing::MakePhoto(canvas, 26);
-  for (const cv::Rect roi : {cv::Rect(20, 15, 50, 40), cv::Rect(0, 0, 60, 30),
-                             cv::Rect(30, 40, 60, 30)}) {
+  for (const cv::Rect roi :
+       {cv::Rect(20, 15, 50, 40), cv::Rect(0, 0, 60, 30), cv::Rect(30, 40, 60, 30)}) {
     const FaceLayer layer = BlobLayer(roi, 27);
     const cv::Mat fresh = Composite(layer, background, 3.0);
     cv::Mat reused(canvas, CV_8UC3, cv::Scalar(1, 2, 3));

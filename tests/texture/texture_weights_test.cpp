@@ -62,7 +62,8 @@ TEST(BlendWeights, ZeroAngleTakesItsExpressionsWholeShare) {
   EXPECT_DOUBLE_EQ(w[2], 0.5);
   EXPECT_EQ(w[3], 0.0);
   // Approaching zero is continuous with the limit: a tiny but not-zero angle dominates.
-  const Eigen::VectorXd near = BlendWeights(Eigen::Vector2d(0.2, 25), {0, 0}, Eigen::VectorXd::Ones(1));
+  const Eigen::VectorXd near =
+      BlendWeights(Eigen::Vector2d(0.2, 25), {0, 0}, Eigen::VectorXd::Ones(1));
   EXPECT_GT(near[0], 0.999);
   EXPECT_EQ(near[1], 0.0);  // below kNegligibleWeight: dropped
 }

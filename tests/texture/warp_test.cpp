@@ -336,8 +336,7 @@ TEST(WarpFace, RejectsMismatchedSizes) {
   // Sizes that do not match are the caller's bug, not bad input.
   EXPECT_THROW(WarpFace(source, Request(g.points.topRows(4), Eigen::VectorXd::Ones(1), kSize)),
                InternalError);
-  EXPECT_THROW(WarpFace(source, Request(g.points, Eigen::VectorXd::Ones(2), kSize)),
-               InternalError);
+  EXPECT_THROW(WarpFace(source, Request(g.points, Eigen::VectorXd::Ones(2), kSize)), InternalError);
   Eigen::MatrixX2d nan = g.points;
   nan(0, 0) = NAN;
   EXPECT_THROW(WarpFace(source, Request(nan, Eigen::VectorXd::Ones(1), kSize)), Failure);

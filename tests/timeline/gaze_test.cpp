@@ -1,12 +1,13 @@
 // The timeline's gaze channel: degrees relative to the head or `camera`, interpolated
 // between keyframes, resolved per frame against the head's pose.
+#include "engine/gaze.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "../common/located_error.h"
-#include "engine/gaze.h"
 #include "timeline/timeline.h"
 #include "timeline/timeline_sampler.h"
 
@@ -79,13 +80,11 @@ InputError ErrorOf(const std::string& keyframes) {
 TEST(GazeTimeline, BadGazesAreLocatedErrors) {
   // Line 7 holds the first keyframe (after the header's six lines).
   testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [30, 0]}\n"), "t.yaml", 7, 22, "gaze yaw");
-  testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [0, -16]}\n"), "t.yaml", 7, 25,
-                         "gaze pitch");
+  testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [0, -16]}\n"), "t.yaml", 7, 25, "gaze pitch");
   testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [1, 2, 3]}\n"), "t.yaml", 7, 21,
                          "[yaw, pitch]");
   testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: lens}\n"), "t.yaml", 7, 21, "camera");
-  testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [.nan, 0]}\n"), "t.yaml", 7, 22,
-                         "gaze yaw");
+  testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: [.nan, 0]}\n"), "t.yaml", 7, 22, "gaze yaw");
   testing::ExpectLocated(ErrorOf("  - {time: 0, gaze: {yaw: 3}}\n"), "t.yaml", 7, 21,
                          "[yaw, pitch]");
 }

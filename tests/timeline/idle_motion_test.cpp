@@ -209,8 +209,8 @@ TEST(IdleMotionTest, TheEyesJumpNowAndThenAndHoldStillBetween) {
       }
       last = now;
     }
-    std::printf("%d saccades a minute, at least %.2f s apart, up to %.2f and %.2f degrees\n",
-                jumps, closest, widest_yaw, widest_pitch);
+    std::printf("%d saccades a minute, at least %.2f s apart, up to %.2f and %.2f degrees\n", jumps,
+                closest, widest_yaw, widest_pitch);
     EXPECT_GE(jumps, 30);  // about 60 / 1.6
     EXPECT_LE(jumps, 38);
     EXPECT_GE(closest, 0.4 * kSaccadeSlot - kStep);

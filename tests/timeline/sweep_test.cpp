@@ -14,15 +14,15 @@ namespace {
 
 // Lines 1-9: a timeline; line 10 on: the sweep.
 const std::string kTimeline =
-    "format: omokage-timeline/1\n"                                     // 1
-    "actor: builtin:synthetic\n"                                       // 2
-    "video: {width: 64, height: 48, fps: 10}\n"                        // 3
-    "background: \"#102030\"\n"                                        // 4
-    "keyframes:\n"                                                     // 5
-    "  - {time: 0, yaw: 0, expression: {neutral: 1}}\n"                // 6
-    "  - {time: 1, yaw: 20, expression: {smiling: 1}}\n"               // 7
-    "  - {time: 2, yaw: -20}\n"                                        // 8
-    "speech: [{time: 0.1, text: Hello, voice: en}]\n";                 // 9
+    "format: omokage-timeline/1\n"                        // 1
+    "actor: builtin:synthetic\n"                          // 2
+    "video: {width: 64, height: 48, fps: 10}\n"           // 3
+    "background: \"#102030\"\n"                           // 4
+    "keyframes:\n"                                        // 5
+    "  - {time: 0, yaw: 0, expression: {neutral: 1}}\n"   // 6
+    "  - {time: 1, yaw: 20, expression: {smiling: 1}}\n"  // 7
+    "  - {time: 2, yaw: -20}\n"                           // 8
+    "speech: [{time: 0.1, text: Hello, voice: en}]\n";    // 9
 
 std::string WithSweep(const std::string& sweep) { return kTimeline + "sweep:\n" + sweep; }
 
@@ -67,8 +67,8 @@ TEST(Sweep, VariationsTakeTheirValuesIntoTheTimeline) {
     amplitudes.insert(a);
     const auto& mood = *t.keyframes[1].expression;
     moods.insert(mood.front().name);
-    EXPECT_EQ(ShownValue(v.values[1].value), mood.size() == 1 ? "{angry: 1}"
-                                                              : "{smiling: 0.5, neutral: 0.5}");
+    EXPECT_EQ(ShownValue(v.values[1].value),
+              mood.size() == 1 ? "{angry: 1}" : "{smiling: 0.5, neutral: 0.5}");
     lines.insert(t.speech[0].text);
     EXPECT_EQ(t.speech[0].text, ShownValue(v.values[2].value));
     // What no variable names stays as written.
@@ -99,11 +99,11 @@ TEST(Sweep, TheSeedAloneDecides) {
 }
 
 TEST(Sweep, WithoutACountEveryCombinationInOrder) {
-  const Sweep sweep = ParseSweep(
-      WithSweep("  variables:\n"
-                "    yaw: {path: keyframes.1.yaw, range: [10, 30], step: 10}\n"
-                "    voice: {path: speech.0.voice, list: [en, de]}\n"),
-      "s.yaml");
+  const Sweep sweep =
+      ParseSweep(WithSweep("  variables:\n"
+                           "    yaw: {path: keyframes.1.yaw, range: [10, 30], step: 10}\n"
+                           "    voice: {path: speech.0.voice, list: [en, de]}\n"),
+                 "s.yaml");
   EXPECT_TRUE(sweep.grid);
   ASSERT_EQ(sweep.count, 6);
   const char* voices[] = {"en", "de"};
@@ -120,7 +120,8 @@ TEST(Sweep, ARangeWithAStepTakesOnlyItsSteps) {
                                            "step: 0.5}\n"),
                                  "s.yaml");
   std::set<double> seen;
-  for (int k = 0; k < sweep.count; ++k) seen.insert(*MakeVariation(sweep, k).timeline.keyframes[1].yaw);
+  for (int k = 0; k < sweep.count; ++k)
+    seen.insert(*MakeVariation(sweep, k).timeline.keyframes[1].yaw);
   EXPECT_EQ(seen, (std::set<double>{-1, -0.5, 0, 0.5, 1}));
 }
 
@@ -152,8 +153,8 @@ TEST(Sweep, PathsThatNameNoValueOfTheTimelineAreLocated) {
 }
 
 TEST(Sweep, EmptyListsAndRangesAreLocated) {
-  ExpectError(WithSweep("  count: 2\n  variables:\n    y: {path: keyframes.1.yaw, list: []}\n"),
-              13, 38, "empty list");
+  ExpectError(WithSweep("  count: 2\n  variables:\n    y: {path: keyframes.1.yaw, list: []}\n"), 13,
+              38, "empty list");
   ExpectError(WithSweep("  count: 2\n  variables:\n"
                         "    y: {path: keyframes.1.yaw, range: [30, 5]}\n"),
               13, 39, "is empty: its low end is above its high end");
@@ -161,14 +162,15 @@ TEST(Sweep, EmptyListsAndRangesAreLocated) {
 }
 
 TEST(Sweep, MoreVariationsThanTheMaximumAreRefused) {
-  ExpectError(WithSweep("  count: 10001\n  variables:\n    y: {path: keyframes.1.yaw, list: [1]}\n"),
-              11, 10, "more than the 10000 variations");
+  ExpectError(
+      WithSweep("  count: 10001\n  variables:\n    y: {path: keyframes.1.yaw, list: [1]}\n"), 11,
+      10, "more than the 10000 variations");
   ExpectError(WithSweep("  variables:\n"
                         "    a: {path: keyframes.1.yaw, range: [0, 10], step: 0.01}\n"
                         "    b: {path: keyframes.2.yaw, range: [0, 10], step: 0.01}\n"),
               12, 5, "every combination of these variables makes more than the 10000");
-  ExpectError(WithSweep("  variables:\n    a: {path: keyframes.1.yaw, range: [0, 10]}\n"),
-              12, 5, "give it a `step`, or give the sweep a `count`");
+  ExpectError(WithSweep("  variables:\n    a: {path: keyframes.1.yaw, range: [0, 10]}\n"), 12, 5,
+              "give it a `step`, or give the sweep a `count`");
 }
 
 TEST(Sweep, UnknownKeysOfTheSweepAreLocated) {

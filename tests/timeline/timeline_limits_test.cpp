@@ -61,8 +61,8 @@ TEST(TimelineLimits, OutputKindsByName) {
   EXPECT_EQ(OutputKindOfName("b.webm"), OutputKind::kWebm);
   EXPECT_EQ(OutputKindOfName("frames/%05d.png"), OutputKind::kPngFrames);
   EXPECT_EQ(OutputKindOfName("100%.mp4"), OutputKind::kMp4);  // a '%' alone is a character
-  for (const std::string name : {"a.avi", "a.png", "%d", "a%d.jpg", "a%d.mp4", "%x.png",
-                                 "%-5d.png", "%10d.png", "a%d/b.png", "a.mp4/"}) {
+  for (const std::string name : {"a.avi", "a.png", "%d", "a%d.jpg", "a%d.mp4", "%x.png", "%-5d.png",
+                                 "%10d.png", "a%d/b.png", "a.mp4/"}) {
     EXPECT_EQ(OutputKindOfName(name), std::nullopt) << name;
   }
   const auto pattern = ParseFramePattern("out/take%%1-%04d.PNG");
@@ -81,8 +81,8 @@ TEST(TimelineLimits, BackgroundNoneSetsNoColours) {
   const Timeline t = ParseTimeline(kHead + "background: none\n" + kKeyframes, "t.yaml");
   EXPECT_TRUE(t.background_none);
   EXPECT_FALSE(ParseTimeline(kHead + kKeyframes, "t.yaml").background_none);
-  ExpectError(kHead + "background: none\nkeyframes:\n  - {time: 0, background: '#102030'}\n", 5,
-              27, "the timeline's background is none (dir/t.yaml:3:13), so a keyframe cannot set");
+  ExpectError(kHead + "background: none\nkeyframes:\n  - {time: 0, background: '#102030'}\n", 5, 27,
+              "the timeline's background is none (dir/t.yaml:3:13), so a keyframe cannot set");
 }
 
 TEST(TimelineLimits, FramesBeyondH264sLargestLevelAreRefused) {

@@ -84,7 +84,7 @@ keyframes:
                                    "t.yaml");
   const TimelineSampler s(t, kExpressions);
   EXPECT_NEAR(s.At(1).pose.yaw, 10, 1e-12);  // not reset by the keyframe at 1
-  EXPECT_EQ(s.At(0).pose.pitch, 10);          // held before its only keyframe
+  EXPECT_EQ(s.At(0).pose.pitch, 10);         // held before its only keyframe
   EXPECT_NEAR(s.At(1).expression_weights[0], 0.5, 1e-12);
   EXPECT_NEAR(s.At(1).expression_weights[2], 0.5, 1e-12);  // {angry: 2} normalised to 1
   EXPECT_EQ(s.At(3).texture_expression, 2);  // held before its only keyframe, as all channels
@@ -105,8 +105,8 @@ TEST(TimelineTest, DefaultsWhenNothingIsSet) {
 }
 
 TEST(TimelineTest, DurationAndFrameTimes) {
-  const Timeline t = ParseTimeline(Header() + "duration: 3.05\nkeyframes:\n  - {time: 1}\n",
-                                   "t.yaml");
+  const Timeline t =
+      ParseTimeline(Header() + "duration: 3.05\nkeyframes:\n  - {time: 1}\n", "t.yaml");
   const VideoLength length(t, 0);
   EXPECT_EQ(length.FrameCount(), 31);  // round(3.05 * 10)
   EXPECT_DOUBLE_EQ(t.FrameTime(7), 0.7);
@@ -140,8 +140,8 @@ TEST(TimelineTest, SpeechStartingAfterAWrittenDurationIsAnError) {
   const std::string h = Header() + "duration: 2\nkeyframes:\n  - {time: 0}\n";  // six lines
   ExpectError(h + "speech:\n  - {time: 0.5, text: hi}\n  - {time: 2, text: late}\n", 9, 5,
               "when the video has ended (duration 2 s at t.yaml:4:11)");
-  EXPECT_NO_THROW(ParseTimeline(h + "speech:\n  - {time: 1.9, text: \"runs past the end\"}\n",
-                                "t.yaml"));
+  EXPECT_NO_THROW(
+      ParseTimeline(h + "speech:\n  - {time: 1.9, text: \"runs past the end\"}\n", "t.yaml"));
 }
 
 TEST(TimelineTest, FramingAndBackground) {
@@ -173,8 +173,7 @@ TEST(TimelineTest, ErrorsNameTheirPlaceAndTheFix) {
               "did you mean 'smiling'");
   ExpectError(h + "keyframes:\n  - {time: 0, texture: angy}\n", 5, 24, "did you mean 'angry'");
   ExpectError(h + "keyframes:\n  - {time: 0, ease: bounce}\n", 5, 21, "cubic-bezier");
-  ExpectError(h + "keyframes:\n  - {time: 0, ease: 'cubic-bezier(2, 0, 1, 1)'}\n", 5, 21,
-              "[0, 1]");
+  ExpectError(h + "keyframes:\n  - {time: 0, ease: 'cubic-bezier(2, 0, 1, 1)'}\n", 5, 21, "[0, 1]");
   ExpectError(h + "keyframes:\n  - {time: -1}\n", 5, 12, "between 0 and");
   // A key twice: yaml-cpp would keep the first value and drop the second unseen.
   ExpectError(h + "keyframes:\n  - time: 0\n    yaw: 10\n    yaw: 20\n", 7, 5,

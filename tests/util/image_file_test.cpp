@@ -22,8 +22,9 @@ cv::Mat Gradient(int width, int height) {
   cv::Mat image(height, width, CV_8UC3);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      image.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uint8_t>(7 * x), static_cast<uint8_t>(5 * y),
-                                            static_cast<uint8_t>(100 + x + y));
+      image.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(static_cast<uint8_t>(7 * x), static_cast<uint8_t>(5 * y),
+                    static_cast<uint8_t>(100 + x + y));
     }
   }
   return image;
@@ -49,15 +50,24 @@ std::string PngOf(const void* pixels, int width, int height, png_uint_32 format)
 
 // `jpeg` with an EXIF block (APP1, big-endian TIFF) whose orientation tag is `value`.
 std::string WithExifOrientation(const std::string& jpeg, int value) {
-  const unsigned char tiff[] = {
-      'M', 'M', 0, 42, 0, 0, 0, 8,          // header, first IFD at offset 8
-      0, 1,                                 // one entry
-      0x01, 0x12, 0, 3, 0, 0, 0, 1,         // tag 274 (orientation), SHORT, count 1
-      0, static_cast<unsigned char>(value), 0, 0,
-      0, 0, 0, 0};                          // no next IFD
-  std::string app1 = std::string("Exif\0\0", 6) + std::string(reinterpret_cast<const char*>(tiff), sizeof tiff);
+  const unsigned char tiff[] = {'M',  'M',
+                                0,    42,
+                                0,    0,
+                                0,    8,  // header, first IFD at offset 8
+                                0,    1,  // one entry
+                                0x01, 0x12,
+                                0,    3,
+                                0,    0,
+                                0,    1,  // tag 274 (orientation), SHORT, count 1
+                                0,    static_cast<unsigned char>(value),
+                                0,    0,
+                                0,    0,
+                                0,    0};  // no next IFD
+  std::string app1 =
+      std::string("Exif\0\0", 6) + std::string(reinterpret_cast<const char*>(tiff), sizeof tiff);
   const size_t length = app1.size() + 2;
-  const std::string marker = {'\xff', '\xe1', static_cast<char>(length >> 8), static_cast<char>(length & 255)};
+  const std::string marker = {'\xff', '\xe1', static_cast<char>(length >> 8),
+                              static_cast<char>(length & 255)};
   return jpeg.substr(0, 2) + marker + app1 + jpeg.substr(2);
 }
 
@@ -132,7 +142,8 @@ TEST(ImageFile, PaletteWithTransparencyGivesThePaletteColours) {
 
 TEST(ImageFile, SixteenBitSamplesAreScaledNotGammaConverted) {
   // RGB, 16 bits per sample: 0, 1000, 30000, 65535 in turn.
-  const uint16_t samples[4 * 3] = {0, 1000, 30000, 65535, 0, 1000, 30000, 65535, 0, 1000, 30000, 65535};
+  const uint16_t samples[4 * 3] = {0,     1000,  30000, 65535, 0,     1000,
+                                   30000, 65535, 0,     1000,  30000, 65535};
   const cv::Mat back = DecodeImage(PngOf(samples, 4, 1, PNG_FORMAT_LINEAR_RGB));
   ASSERT_EQ(back.size(), cv::Size(4, 1));
   for (int k = 0; k < 12; ++k) {
@@ -161,8 +172,8 @@ TEST(ImageFile, JpegIsTurnedUprightByItsExifOrientation) {
     cv::Size size;
     cv::Point corner;  // where the stored top-left corner lands
   };
-  const Case cases[] = {{1, {40, 20}, {0, 0}},   {2, {40, 20}, {39, 0}},  {3, {40, 20}, {39, 19}},
-                        {4, {40, 20}, {0, 19}},  {5, {20, 40}, {0, 0}},   {6, {20, 40}, {19, 0}},
+  const Case cases[] = {{1, {40, 20}, {0, 0}},   {2, {40, 20}, {39, 0}}, {3, {40, 20}, {39, 19}},
+                        {4, {40, 20}, {0, 19}},  {5, {20, 40}, {0, 0}},  {6, {20, 40}, {19, 0}},
                         {7, {20, 40}, {19, 39}}, {8, {20, 40}, {0, 39}}};
   for (const Case& c : cases) {
     const cv::Mat upright = DecodeImage(WithExifOrientation(jpeg, c.orientation));
@@ -194,8 +205,8 @@ TEST(ImageFile, AbsurdSizeInAHeaderIsRefusedBeforeAllocating) {
 }
 
 TEST(ImageFile, ReadsFilesAndRefusesMissingOnes) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("omokage-image-test-" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("omokage-image-test-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const cv::Mat image = Gradient(12, 10);
   std::ofstream(dir / "a.png", std::ios::binary) << EncodeImage(image, "a.png");

@@ -22,8 +22,7 @@ std::string ErrorOf(Read read) {
 }
 
 TEST(YamlRead, BadSyntaxAndRepeatedKeysAreLocated) {
-  EXPECT_NE(ErrorOf([] { ParseYaml("a: [1, 2\n", "f.yaml"); }).find("f.yaml:"),
-            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseYaml("a: [1, 2\n", "f.yaml"); }).find("f.yaml:"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseYaml("a: [1, 2\n", "f.yaml"); }).find("not valid YAML"),
             std::string::npos);
   const std::string twice = ErrorOf([] { ParseYaml("a: 1\na: 2\n", "f.yaml"); });

@@ -21,7 +21,7 @@ extern "C" {
 namespace omokage::testing {
 
 struct DecodedFrame {
-  double time = 0;              ///< seconds, from the frame's pts
+  double time = 0;                ///< seconds, from the frame's pts
   std::vector<std::uint8_t> bgr;  ///< height rows of width BGR pixels, packed
 };
 
@@ -46,24 +46,24 @@ inline std::ostream& operator<<(std::ostream& out, const StreamCounts& s) {
 
 struct ProbedVideo {
   StreamCounts streams;
-  std::string codec;       ///< e.g. "h264"
+  std::string codec;         ///< e.g. "h264"
   std::string pixel_format;  ///< e.g. "yuv420p"
   int width = 0, height = 0;
-  double duration = 0;     ///< seconds (container)
-  double frame_rate = 0;   ///< avg_frame_rate
+  double duration = 0;               ///< seconds (container)
+  double frame_rate = 0;             ///< avg_frame_rate
   std::vector<DecodedFrame> frames;  ///< in presentation order
 };
 
 struct ProbedAudio {
   StreamCounts streams;
-  std::string codec;           ///< of the first audio stream, e.g. "aac"
-  int sample_rate = 0;         ///< Hz
+  std::string codec;             ///< of the first audio stream, e.g. "aac"
+  int sample_rate = 0;           ///< Hz
   double container_seconds = 0;  ///< the whole file's duration
   double stream_seconds = 0;     ///< the audio stream's duration as the file states it (its
                                  ///< edit list hides the encoder's priming and padding)
-  std::vector<float> samples;  ///< the first audio stream decoded (first channel); libav
-                               ///< drops the encoder's priming but keeps the last frame's
-                               ///< padding, so this may run up to 1024 samples long
+  std::vector<float> samples;    ///< the first audio stream decoded (first channel); libav
+                                 ///< drops the encoder's priming but keeps the last frame's
+                                 ///< padding, so this may run up to 1024 samples long
 
   double DecodedSeconds() const {
     return sample_rate > 0 ? double(samples.size()) / sample_rate : 0;
@@ -229,10 +229,9 @@ inline ProbedVideo ProbeVideo(const std::string& path) {
   SwsContext* sws = nullptr;
   auto drain = [&] {
     while (avcodec_receive_frame(dec, frame) == 0) {
-      sws = sws_getCachedContext(sws, frame->width, frame->height,
-                                 static_cast<AVPixelFormat>(frame->format), frame->width,
-                                 frame->height, AV_PIX_FMT_BGR24, SWS_BICUBIC, nullptr, nullptr,
-                                 nullptr);
+      sws = sws_getCachedContext(
+          sws, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+          frame->height, AV_PIX_FMT_BGR24, SWS_BICUBIC, nullptr, nullptr, nullptr);
       DecodedFrame d;
       d.time = frame->best_effort_timestamp * av_q2d(st->time_base);
       d.bgr.resize(size_t(frame->width) * frame->height * 3);
@@ -269,7 +268,8 @@ inline std::vector<std::string> TopLevelBoxes(const std::string& path) {
     in.seekg(static_cast<std::streamoff>(at));
     unsigned char head[16] = {};
     in.read(reinterpret_cast<char*>(head), 16);
-    std::uint64_t size = (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
+    std::uint64_t size =
+        (std::uint64_t(head[0]) << 24) | (head[1] << 16) | (head[2] << 8) | head[3];
     boxes.emplace_back(reinterpret_cast<char*>(head + 4), 4);
     if (size == 1) {  // 64-bit size follows the type
       size = 0;

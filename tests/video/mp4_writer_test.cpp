@@ -151,7 +151,8 @@ TEST_F(Mp4WriterTest, CrfChangesTheSize) {
     std::uint32_t seed = 1;
     std::vector<std::uint8_t> frame(64 * 64 * 3);
     for (int k = 0; k < 4; ++k) {
-      for (auto& b : frame) b = static_cast<std::uint8_t>((seed = seed * 1664525u + 1013904223u) >> 24);
+      for (auto& b : frame)
+        b = static_cast<std::uint8_t>((seed = seed * 1664525u + 1013904223u) >> 24);
       w.WriteBgr(frame.data(), 64 * 3);
     }
     w.Finish();

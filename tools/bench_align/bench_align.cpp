@@ -112,8 +112,9 @@ void Measure(const std::string& text, const Take& take, int rate, Result& result
     result.errors.push_back(std::abs(aligned.starts[k] - take.phonemes[l].start));
     if (g_show && result.errors.back() > 0.05) {
       std::printf("    %-6s after %-6s true %.3f aligned %.3f (ref %.3f)\n",
-                  reference.phonemes[k].name.c_str(), k > 0 ? reference.phonemes[k - 1].name.c_str() : "-",
-                  take.phonemes[l].start, aligned.starts[k], reference.phonemes[k].start);
+                  reference.phonemes[k].name.c_str(),
+                  k > 0 ? reference.phonemes[k - 1].name.c_str() : "-", take.phonemes[l].start,
+                  aligned.starts[k], reference.phonemes[k].start);
     }
   }
 }
@@ -142,10 +143,11 @@ void MeasureOtherWords(const std::string& text, const Take& take, int rate, Othe
 }
 
 void Report(const std::string& what, const Result& r) {
-  std::printf("%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f excess %.2f%s\n",
-              what.c_str(), r.errors.size(), 1000 * Quantile(r.errors, 0.5),
-              1000 * Quantile(r.errors, 0.9), r.worst_cost, r.worst_excess,
-              r.refused ? ("  (" + std::to_string(r.refused) + " refused)").c_str() : "");
+  std::printf(
+      "%-28s %5zu boundaries  median %5.1f ms  p90 %5.1f ms  worst cost %.2f excess %.2f%s\n",
+      what.c_str(), r.errors.size(), 1000 * Quantile(r.errors, 0.5), 1000 * Quantile(r.errors, 0.9),
+      r.worst_cost, r.worst_excess,
+      r.refused ? ("  (" + std::to_string(r.refused) + " refused)").c_str() : "");
 }
 
 }  // namespace
@@ -183,10 +185,11 @@ int main(int argc, char** argv) {
   }
   Report("all sentences", all);
   const omokage::AlignmentLimits limits;
-  std::printf("other words: %d takes aligned to the next sentence's text, %d refused, "
-              "lowest cost %.2f excess %.2f (accepted: cost up to %.2f, excess up to %.2f)\n",
-              other_words.takes, other_words.refused, other_words.lowest_cost,
-              other_words.lowest_excess, limits.max_cost, limits.max_excess);
+  std::printf(
+      "other words: %d takes aligned to the next sentence's text, %d refused, "
+      "lowest cost %.2f excess %.2f (accepted: cost up to %.2f, excess up to %.2f)\n",
+      other_words.takes, other_words.refused, other_words.lowest_cost, other_words.lowest_excess,
+      limits.max_cost, limits.max_excess);
 
   // A minute-long take: every sentence twice, each said apart with a pause after it, and
   // the whole text aligned at once.
@@ -212,8 +215,9 @@ int main(int argc, char** argv) {
   omokage::EspeakSpeak(text, kAlignedVoice.name, kAlignedVoice.rate, std::nullopt);
   const double speaking =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - speak_start).count();
-  std::printf("speed: %.2f s to align %.2f min of audio (%.2f s per minute; espeak-ng's "
-              "speech of the text %.2f s of it), SNR %.0f dB\n",
-              seconds, minutes, seconds / minutes, speaking, snr_db);
+  std::printf(
+      "speed: %.2f s to align %.2f min of audio (%.2f s per minute; espeak-ng's "
+      "speech of the text %.2f s of it), SNR %.0f dB\n",
+      seconds, minutes, seconds / minutes, speaking, snr_db);
   return 0;
 }

@@ -82,8 +82,8 @@ std::string WriteTimeline(const fs::path& dir, int w, int h, double seconds) {
 }
 
 // libx264 alone: `frames` frames from `pool` (played back and forth) at the same settings.
-double EncodeOnly(const std::vector<omokage::testing::DecodedFrame>& pool, int w, int h,
-                  int frames, const fs::path& out) {
+double EncodeOnly(const std::vector<omokage::testing::DecodedFrame>& pool, int w, int h, int frames,
+                  const fs::path& out) {
   omokage::EncoderSettings s;
   s.width = w;
   s.height = h;
@@ -126,15 +126,16 @@ void BenchSpeed(const fs::path& dir, int w, int h, int frames, int runs) {
   // a render of a single frame.
   std::vector<double> startup;
   for (int r = 0; r < runs; ++r) {
-    startup.push_back(RunOmokage({"render", timeline, "-o", out, "--quiet", "--frames", "0:1"})
-                          .seconds);
+    startup.push_back(
+        RunOmokage({"render", timeline, "-o", out, "--quiet", "--frames", "0:1"}).seconds);
   }
   const double mr = Median(render), me = Median(encode), ms = Median(startup);
-  std::printf("%dx%d, %d frames, medium crf 18: render %.2f s (%.1f fps), libx264 alone %.2f s "
-              "(%.1f fps), ratio %.2f; start-up %.2f s, render without start-up %.2f s "
-              "(%.1f fps), ratio %.2f\n",
-              w, h, frames, mr, frames / mr, me, frames / me, mr / me, ms, mr - ms,
-              frames / (mr - ms), (mr - ms) / me);
+  std::printf(
+      "%dx%d, %d frames, medium crf 18: render %.2f s (%.1f fps), libx264 alone %.2f s "
+      "(%.1f fps), ratio %.2f; start-up %.2f s, render without start-up %.2f s "
+      "(%.1f fps), ratio %.2f\n",
+      w, h, frames, mr, frames / mr, me, frames / me, mr / me, ms, mr - ms, frames / (mr - ms),
+      (mr - ms) / me);
   std::fflush(stdout);
   pool_.clear();
 }
@@ -150,10 +151,11 @@ void BenchMemory(const fs::path& dir, int w, int h, double short_s, double long_
     rss[i] = c.max_rss_kb;
     secs[i] = c.seconds;
   }
-  std::printf("memory at %dx%d: %g s video peak RSS %.1f MB (%.0f s), %g s video %.1f MB (%.0f s), "
-              "long/short %.3f\n",
-              w, h, short_s, rss[0] / 1024.0, secs[0], long_s, rss[1] / 1024.0, secs[1],
-              double(rss[1]) / rss[0]);
+  std::printf(
+      "memory at %dx%d: %g s video peak RSS %.1f MB (%.0f s), %g s video %.1f MB (%.0f s), "
+      "long/short %.3f\n",
+      w, h, short_s, rss[0] / 1024.0, secs[0], long_s, rss[1] / 1024.0, secs[1],
+      double(rss[1]) / rss[0]);
 }
 
 }  // namespace

@@ -34,7 +34,12 @@ void BM_BuiltinActor(benchmark::State& state) {
   std::filesystem::remove_all(dir);
   unsetenv("OMOKAGE_CACHE_DIR");
 }
-BENCHMARK(BM_BuiltinActor)->ArgName("cached")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuiltinActor)
+    ->ArgName("cached")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

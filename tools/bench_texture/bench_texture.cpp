@@ -165,8 +165,10 @@ void Sizes(benchmark::internal::Benchmark* b, bool threads) {
       });
 }
 
-BENCHMARK(BM_Scanline)->Apply([](auto* b) { Sizes(b, true); })->ArgNames({"hd", "photos", "threads"});
-BENCHMARK(BM_WarpAffineBaseline)->Apply([](auto* b) { Sizes(b, false); })->ArgNames({"hd", "photos"});
+BENCHMARK(BM_Scanline)
+    ->Apply([](auto* b) { Sizes(b, true); }) -> ArgNames({"hd", "photos", "threads"});
+BENCHMARK(BM_WarpAffineBaseline)
+    ->Apply([](auto* b) { Sizes(b, false); }) -> ArgNames({"hd", "photos"});
 
 }  // namespace
 }  // namespace omokage
