@@ -18,7 +18,7 @@ namespace {
 // (its lookahead, references, B-frames and frame threads) of about 6 bytes per pixel (the
 // planes, their half-pixel copies and the lookahead's quarter-size ones), and every
 // synthesis thread has two BGR frames in flight, the pool a few more.
-double EstimatedRenderBytes(const EncoderSettings& e, int synthesis_threads) {
+double EstimatedRenderBytes(const VideoSettings& e, int synthesis_threads) {
   const double pixels = double(e.width) * e.height;
   const double x264_frames = 50;
   const double our_frames = kFramesInFlightPerThread * synthesis_threads + 4;
@@ -63,13 +63,8 @@ void CheckMemoryFits(const RenderJob& job, const std::string& timeline_file, int
   throw InputError(FileLoc{timeline_file}, text);
 }
 
-EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
-  EncoderSettings e;
-  e.width = t.video.width;
-  e.height = t.video.height;
-  e.fps = t.video.fps;
-  e.crf = t.video.crf;
-  e.preset = t.video.preset;
+VideoSettings EncoderFor(const Timeline& t, const ParsedArgs& args) {
+  VideoSettings e = t.video;
   if (auto crf = args.GetInt("crf")) {
     if (*crf < 0 || *crf > 51)
       throw InputError("--crf wants 0..51 (lower is better), got " + std::to_string(*crf));

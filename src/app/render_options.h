@@ -15,7 +15,7 @@ namespace omokage {
 OutputKind KindOfOutput(const std::string& path);
 
 /// The timeline's encoding with --crf and --preset applied.
-EncoderSettings EncoderFor(const Timeline& t, const ParsedArgs& args);
+VideoSettings EncoderFor(const Timeline& t, const ParsedArgs& args);
 
 /// Refused before anything is loaded: otherwise libx264 runs out of memory midway.
 /// `videos_at_once` such jobs run together.

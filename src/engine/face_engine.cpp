@@ -236,7 +236,7 @@ cv::Rect FaceEngine::Draw(const FaceRequest& request, const cv::Rect& stale, cv:
     canvas.create(size, CV_8UC3);
     redraw = cv::Rect(cv::Point(0, 0), size);
   }
-  Backdrop backdrop{cv::Mat(), request.background.colour};
+  Background backdrop{request.background.colour, cv::Mat()};
   if (!request.background.image.empty()) {
     backdrop.image = BackgroundImage(request.background, size);
   }

@@ -11,6 +11,7 @@
 #include "engine/eyelids.h"
 #include "engine/gaze.h"
 #include "geometry/face_geometry.h"
+#include "texture/composite.h"
 #include "texture/texture_source.h"
 
 namespace omokage {
@@ -22,12 +23,6 @@ enum class TextureMode {
   kBlend,             ///< weighted average of every photo (method §3.2)
   kNearest,           ///< only the single highest-weight photo
   kSingleExpression,  ///< only the photos of FaceRequest::texture_expression
-};
-
-/// What lies behind the face.
-struct Background {
-  cv::Scalar colour{0, 0, 0};  ///< BGR, 0..255; used when `image` is empty
-  cv::Mat image;               ///< CV_8UC3 BGR; resized to the canvas when its size differs
 };
 
 /// One face to synthesize.

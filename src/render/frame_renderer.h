@@ -14,7 +14,7 @@
 #include "speech/speech_track.h"
 #include "timeline/timeline.h"
 #include "timeline/timeline_sampler.h"
-#include "video/audio_track.h"
+#include "util/sound.h"
 
 namespace omokage {
 
@@ -70,7 +70,7 @@ class FrameRenderer {
   /// The timeline's speech (voice and phoneme timing), or null when it has none.
   const SpeechTrack* speech() const { return speech_ ? &*speech_ : nullptr; }
   /// The voice of the timeline's speech lines, or null when it has none.
-  const AudioTrack* audio() const { return speech_ ? &speech_->sound : nullptr; }
+  const Sound* audio() const { return speech_ ? &speech_->sound : nullptr; }
 
  private:
   const Timeline& timeline_;

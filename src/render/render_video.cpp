@@ -153,8 +153,8 @@ int SynthesisThreads(int requested) {
 
 /// The timeline's voice during frames [first, end), starting at frame `first` (a
 /// range's file starts there), if it has one.
-std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, int end) {
-  const AudioTrack* full = frames.audio();
+std::optional<Sound> AudioOfRange(const FrameRenderer& frames, int first, int end) {
+  const Sound* full = frames.audio();
   if (!full) return std::nullopt;
   const auto sample_at = [&](int frame) {
     const double seconds = frames.timeline().FrameTime(frame);
@@ -165,7 +165,7 @@ std::optional<AudioTrack> AudioOfRange(const FrameRenderer& frames, int first, i
 
 class Mp4Sink : public FrameSink {
  public:
-  Mp4Sink(const std::string& output, const EncoderSettings& settings, const AudioTrack* audio,
+  Mp4Sink(const std::string& output, const VideoSettings& settings, const Sound* audio,
           const std::vector<SubtitleCue>& subtitles)
       : out_(output), writer_(out_.temp_path(), settings, audio, subtitles) {}
   bool wants_matte() const override { return false; }
@@ -182,8 +182,8 @@ class Mp4Sink : public FrameSink {
 
 class AlphaVideoSink : public FrameSink {
  public:
-  AlphaVideoSink(const std::string& output, AlphaCodec codec, const EncoderSettings& settings,
-                 const AudioTrack* audio)
+  AlphaVideoSink(const std::string& output, AlphaCodec codec, const VideoSettings& settings,
+                 const Sound* audio)
       : out_(output), writer_(out_.temp_path(), codec, settings, audio) {}
   void Write(int, const RenderedFrame& frame) override {
     writer_.Write(frame.colour.data, static_cast<int>(frame.colour.step), frame.matte.data,
@@ -229,7 +229,7 @@ class PngFramesSink : public FrameSink {
 };
 
 std::unique_ptr<FrameSink> SinkFor(const FrameRenderer& frames, const RenderJob& job,
-                                   const AudioTrack* audio) {
+                                   const Sound* audio) {
   switch (job.kind) {
     case OutputKind::kMp4:
       return std::make_unique<Mp4Sink>(job.output, job.encoder, audio,
@@ -250,7 +250,7 @@ std::unique_ptr<FrameSink> SinkFor(const FrameRenderer& frames, const RenderJob&
 }  // namespace
 
 VideoLength VideoLengthOf(const FrameRenderer& frames) {
-  const AudioTrack* voice = frames.audio();
+  const Sound* voice = frames.audio();
   const double voice_end = voice ? voice->Seconds() : 0;
   return VideoLength(frames.timeline(), voice_end);
 }
@@ -261,7 +261,7 @@ int RenderVideo(const FrameRenderer& frames, const RenderJob& job) {
   // From here on the work notices a signal between frames and removes its output itself.
   const InterruptPolling polling;
   const bool sound = job.kind != OutputKind::kPngFrames;
-  const std::optional<AudioTrack> audio =
+  const std::optional<Sound> audio =
       sound ? AudioOfRange(frames, job.first_frame, job.end_frame) : std::nullopt;
   const std::unique_ptr<FrameSink> sink = SinkFor(frames, job, audio ? &*audio : nullptr);
   ReorderQueue queue(job.first_frame, job.end_frame, threads * kFramesInFlightPerThread);

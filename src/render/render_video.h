@@ -18,7 +18,7 @@ struct RenderJob {
   int first_frame = 0;                 ///< range of timeline frames [first_frame, end_frame)
   int end_frame = 0;
   int threads = 0;  ///< synthesis threads, 0 = one per core
-  EncoderSettings encoder;
+  VideoSettings encoder;
   bool quiet = false;  ///< no progress on stderr
 };
 

@@ -361,7 +361,8 @@ void CompositeRow(const RowIo<Sum>& io, int n, const SeamAlpha& seam) {
 // image's own row, or one row of the colour (for every y).
 class BackdropRows {
  public:
-  BackdropRows(const Backdrop& backdrop, const cv::Rect& roi) : image_(backdrop.image), x_(roi.x) {
+  BackdropRows(const Background& backdrop, const cv::Rect& roi)
+      : image_(backdrop.image), x_(roi.x) {
     if (!image_.empty()) return;
     colour_.resize(3 * static_cast<size_t>(roi.width));
     for (size_t i = 0; i < colour_.size(); ++i) {
@@ -404,7 +405,7 @@ void CompositeRows(const FaceLayer& layer, const SeamAlpha& seam, const Backdrop
 constexpr int kMinRowsPerThread = 64;
 
 template <typename Sum>
-void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, const Backdrop& backdrop,
+void CompositeRoi(const FaceLayer& layer, const SeamAlpha& seam, const Background& backdrop,
                   int threads, cv::Mat& canvas) {
   const BackdropRows back(backdrop, layer.roi);
   const int rows = layer.roi.height;
@@ -425,7 +426,7 @@ bool SumsFit16(const SeamAlpha& seam) {
 }
 
 // `area` of the canvas put back to the backdrop.
-void Restore(const Backdrop& backdrop, const cv::Rect& area, cv::Mat& canvas) {
+void Restore(const Background& backdrop, const cv::Rect& area, cv::Mat& canvas) {
   if (area.area() == 0) return;
   if (backdrop.image.empty()) {
     canvas(area).setTo(backdrop.colour);
@@ -436,7 +437,7 @@ void Restore(const Backdrop& backdrop, const cv::Rect& area, cv::Mat& canvas) {
 
 // The parts of `stale` outside `roi` put back to the backdrop: the rows above and below
 // the roi, and beside it on its rows.
-void RestoreAround(const Backdrop& backdrop, const cv::Rect& stale, const cv::Rect& roi,
+void RestoreAround(const Background& backdrop, const cv::Rect& stale, const cv::Rect& roi,
                    cv::Mat& canvas) {
   const cv::Rect inside = stale & cv::Rect(0, 0, canvas.cols, canvas.rows);
   if (roi.area() == 0) return Restore(backdrop, inside, canvas);
@@ -474,7 +475,7 @@ cv::Mat FaceAlpha(const FaceLayer& layer, double feather) {
   return alpha;
 }
 
-void CompositeFrame(const FaceLayer& layer, const Backdrop& backdrop, double feather,
+void CompositeFrame(const FaceLayer& layer, const Background& backdrop, double feather,
                     const cv::Rect& stale, cv::Mat& canvas, int threads) {
   if (canvas.type() != CV_8UC3 || layer.colour.type() != CV_8UC4 ||
       (layer.roi & cv::Rect(0, 0, canvas.cols, canvas.rows)) != layer.roi) {
@@ -501,11 +502,11 @@ void CompositeInto(const FaceLayer& layer, const cv::Mat& background, double fea
   }
   // Over itself: the canvas holds its backdrop already, nothing is stale.
   if (background.data == out.data) {
-    return CompositeFrame(layer, Backdrop{out, {}}, feather, cv::Rect(), out, threads);
+    return CompositeFrame(layer, Background{{}, out}, feather, cv::Rect(), out, threads);
   }
   out.create(background.size(), CV_8UC3);
-  CompositeFrame(layer, Backdrop{background, {}}, feather, cv::Rect(0, 0, out.cols, out.rows), out,
-                 threads);
+  CompositeFrame(layer, Background{{}, background}, feather, cv::Rect(0, 0, out.cols, out.rows),
+                 out, threads);
 }
 
 cv::Mat Composite(const FaceLayer& layer, const cv::Mat& background, double feather) {

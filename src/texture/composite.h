@@ -17,11 +17,12 @@ namespace omokage {
 void FaceAlpha(const FaceLayer& layer, double feather, cv::Mat& alpha);
 cv::Mat FaceAlpha(const FaceLayer& layer, double feather);
 
-/// What shows behind the face: an image (CV_8UC3, canvas-sized) or, when that is empty,
-/// a colour.
-struct Backdrop {
+/// What shows behind the face: an image or, when that is empty, a colour. The engine
+/// takes any 8-bit image and resizes it to its canvas (FaceEngine); CompositeFrame wants
+/// it CV_8UC3 and canvas-sized already.
+struct Background {
+  cv::Scalar colour{0, 0, 0};  ///< B, G, R, 0..255; used when `image` is empty
   cv::Mat image;
-  cv::Scalar colour;  ///< B, G, R
 };
 
 /// One frame of a sequence drawn into the same canvas (CV_8UC3 BGR): `canvas` shows the
@@ -30,7 +31,7 @@ struct Backdrop {
 /// layer over the backdrop. Only `stale` and the layer's roi are written, each pixel once:
 /// under the face the backdrop is read only where the seam or no triangle lets it show.
 /// Up to `threads` threads share the roi's rows (RunTogether), each at least 64 of them.
-void CompositeFrame(const FaceLayer& layer, const Backdrop& backdrop, double feather,
+void CompositeFrame(const FaceLayer& layer, const Background& backdrop, double feather,
                     const cv::Rect& stale, cv::Mat& canvas, int threads = 1);
 
 /// The face layer over `background` (CV_8UC3, canvas-sized) into `out` (its buffer is

@@ -298,11 +298,6 @@ const std::vector<std::string>& X264Presets() {
   return presets;
 }
 
-std::ostream& operator<<(std::ostream& os, const VideoSettings& v) {
-  return os << v.width << "x" << v.height << " at " << v.fps << " fps, crf " << v.crf << ", preset "
-            << v.preset;
-}
-
 Timeline ParseTimeline(const std::string& yaml_text, const std::string& file) {
   return ParseTimelineYaml(ParseTimelineText(yaml_text, file), file);
 }

@@ -11,21 +11,13 @@
 #include "speech/speech_line.h"
 #include "timeline/easing.h"
 #include "util/error.h"
+#include "util/video_settings.h"
 
 namespace YAML {
 class Node;
 }
 
 namespace omokage {
-
-/// The `video:` settings. Encoding options are libx264's.
-struct VideoSettings {
-  int width = 640;   ///< pixels, even (yuv420p)
-  int height = 640;  ///< pixels, even
-  double fps = 30;   ///< frames per second, (0, 240]
-  int crf = 18;      ///< 0 (lossless) .. 51
-  std::string preset = "medium";
-};
 
 /// One `name: weight` of a keyframe's expression map, with where it was written.
 struct ExpressionWeight {
@@ -99,7 +91,6 @@ struct Timeline {
   /// speech too: see VideoLength (timeline/video_length.h).
   double FrameTime(int frame) const { return frame / video.fps; }
 };
-std::ostream& operator<<(std::ostream& os, const VideoSettings& video);
 
 /// Whether `path` names a kind of output render writes (timeline/output_name.h).
 bool IsVideoFileName(const std::string& path);

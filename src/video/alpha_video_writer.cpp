@@ -37,7 +37,7 @@ Codec CodecOf(AlphaCodec codec) {
   return {"webm", "libvpx-vp9", AV_PIX_FMT_YUVA420P, AV_PIX_FMT_YUV420P, "VP9"};
 }
 
-void SetEncoderOptions(AlphaCodec codec, const EncoderSettings& s, AVCodecContext* c) {
+void SetEncoderOptions(AlphaCodec codec, const VideoSettings& s, AVCodecContext* c) {
   using libav::Check;
   if (codec == AlphaCodec::kProRes4444) {
     Check(av_opt_set(c->priv_data, "profile", "4444", 0), "prores_ks profile 4444");
@@ -53,7 +53,7 @@ void SetEncoderOptions(AlphaCodec codec, const EncoderSettings& s, AVCodecContex
   Check(av_opt_set_int(c->priv_data, "row-mt", 1, 0), "libvpx-vp9 row-mt");
 }
 
-libav::Codec OpenEncoder(AlphaCodec kind, const EncoderSettings& s, bool global_header) {
+libav::Codec OpenEncoder(AlphaCodec kind, const VideoSettings& s, bool global_header) {
   const Codec codec = CodecOf(kind);
   const AVCodec* encoder = avcodec_find_encoder_by_name(codec.encoder);
   if (!encoder) {
@@ -75,7 +75,7 @@ libav::Codec OpenEncoder(AlphaCodec kind, const EncoderSettings& s, bool global_
 }  // namespace
 
 AlphaVideoWriter::AlphaVideoWriter(const std::string& path, AlphaCodec codec,
-                                   const EncoderSettings& settings, const AudioTrack* audio)
+                                   const VideoSettings& settings, const Sound* audio)
     : codec_(codec), settings_(settings), impl_(std::make_unique<Impl>()) {
   using libav::Check;
   av_log_set_level(AV_LOG_ERROR);  // the encoders' own reports would drown the progress

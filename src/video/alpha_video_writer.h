@@ -8,14 +8,14 @@
 #include <memory>
 #include <string>
 
-#include "video/audio_track.h"
+#include "util/sound.h"
 #include "video/mp4_writer.h"
 
 namespace omokage {
 
 enum class AlphaCodec {
   kProRes4444,  ///< .mov; near lossless, alpha kept exactly (16 bits per sample)
-  kVp9,         ///< .webm; lossy at EncoderSettings::crf (VP9's constant quality)
+  kVp9,         ///< .webm; lossy at VideoSettings::crf (VP9's constant quality)
 };
 
 /// Writes one video file with alpha. Frame n is shown at n / fps seconds. Nothing is
@@ -27,8 +27,8 @@ class AlphaVideoWriter {
   /// (and crf for VP9; ProRes has no quality setting, preset is libx264's). `audio` (may
   /// be null) becomes an AAC (MOV) or Opus (WebM) track and must outlive the writer.
   /// Failure when libav cannot do it.
-  AlphaVideoWriter(const std::string& path, AlphaCodec codec, const EncoderSettings& settings,
-                   const AudioTrack* audio = nullptr);
+  AlphaVideoWriter(const std::string& path, AlphaCodec codec, const VideoSettings& settings,
+                   const Sound* audio = nullptr);
   ~AlphaVideoWriter();
   AlphaVideoWriter(const AlphaVideoWriter&) = delete;
   AlphaVideoWriter& operator=(const AlphaVideoWriter&) = delete;
@@ -48,7 +48,7 @@ class AlphaVideoWriter {
   void FillAlpha(const std::uint8_t* alpha, int stride);
 
   AlphaCodec codec_;
-  EncoderSettings settings_;
+  VideoSettings settings_;
   std::int64_t next_pts_ = 0;
   std::unique_ptr<Impl> impl_;
 };

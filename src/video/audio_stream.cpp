@@ -64,7 +64,7 @@ int OutputRate(const AVCodec* codec, int track_rate) {
 
 struct AudioStream::State {
   AVFormatContext* format = nullptr;
-  const AudioTrack* track = nullptr;
+  const Sound* track = nullptr;
   AVStream* stream = nullptr;  // owned by format
   std::unique_ptr<AVCodecContext, CodecDeleter> codec;
   std::unique_ptr<SwrContext, SwrDeleter> swr;
@@ -80,7 +80,7 @@ struct AudioStream::State {
   void Send(const AVFrame* f);
 };
 
-AudioStream::AudioStream(AVFormatContext* format, const AudioTrack& track, AudioCodec kind)
+AudioStream::AudioStream(AVFormatContext* format, const Sound& track, AudioCodec kind)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.format = format;

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "video/audio_track.h"
+#include "util/sound.h"
 
 struct AVFormatContext;
 
@@ -19,8 +19,7 @@ enum class AudioCodec {
 class AudioStream {
  public:
   /// Adds the stream to `format` (before avformat_write_header). `track` must outlive this.
-  AudioStream(AVFormatContext* format, const AudioTrack& track,
-              AudioCodec codec = AudioCodec::kAac);
+  AudioStream(AVFormatContext* format, const Sound& track, AudioCodec codec = AudioCodec::kAac);
   ~AudioStream();
   AudioStream(const AudioStream&) = delete;
   AudioStream& operator=(const AudioStream&) = delete;

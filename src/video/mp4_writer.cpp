@@ -31,12 +31,7 @@ struct Mp4Writer::Impl {
   std::unique_ptr<SubtitleStream> subtitles;  // null without cues
 };
 
-std::ostream& operator<<(std::ostream& os, const EncoderSettings& s) {
-  return os << s.width << "x" << s.height << " at " << s.fps << " fps, crf " << s.crf << ", preset "
-            << s.preset;
-}
-
-void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_format,
+void SetUpVideoEncoder(AVCodecContext* c, const VideoSettings& s, int pixel_format,
                        bool global_header) {
   const AVRational rate = av_d2q(s.fps, 1000000);
   c->width = s.width;
@@ -54,7 +49,7 @@ void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_fo
 
 namespace {
 
-libav::Codec OpenEncoder(const EncoderSettings& s, bool global_header) {
+libav::Codec OpenEncoder(const VideoSettings& s, bool global_header) {
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
   if (!codec) throw Failure("this FFmpeg has no libx264 encoder; install libavcodec with x264");
   libav::Codec c(avcodec_alloc_context3(codec));
@@ -73,8 +68,8 @@ libav::Codec OpenEncoder(const EncoderSettings& s, bool global_header) {
 
 }  // namespace
 
-Mp4Writer::Mp4Writer(const std::string& path, const EncoderSettings& settings,
-                     const AudioTrack* audio, const std::vector<SubtitleCue>& subtitles)
+Mp4Writer::Mp4Writer(const std::string& path, const VideoSettings& settings, const Sound* audio,
+                     const std::vector<SubtitleCue>& subtitles)
     : settings_(settings), impl_(std::make_unique<Impl>()) {
   // libx264 and the muxer report their settings and statistics at the default level;
   // the program's own progress is enough.

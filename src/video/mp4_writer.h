@@ -8,22 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "video/audio_track.h"
+#include "util/sound.h"
+#include "util/video_settings.h"
 #include "video/subtitle_stream.h"
-
-namespace omokage {
-
-struct EncoderSettings {
-  int width = 640;                ///< pixels, even
-  int height = 640;               ///< pixels, even
-  double fps = 30;                ///< frames per second; the time base is 1/fps
-  int crf = 18;                   ///< libx264 constant rate factor, 0..51
-  std::string preset = "medium";  ///< libx264 preset
-  int threads = 0;                ///< libx264 threads, 0 = its own choice
-};
-std::ostream& operator<<(std::ostream& os, const EncoderSettings& settings);
-
-}  // namespace omokage
 
 struct AVCodecContext;
 
@@ -34,7 +21,7 @@ namespace omokage {
 /// coefficients in limited range, sRGB primaries and transfer, so that players do not
 /// guess BT.709 for HD sizes and shift the colours). `global_header`: the container keeps
 /// the codec's headers (MP4's avcC), not every keyframe.
-void SetUpVideoEncoder(AVCodecContext* c, const EncoderSettings& s, int pixel_format,
+void SetUpVideoEncoder(AVCodecContext* c, const VideoSettings& s, int pixel_format,
                        bool global_header);
 
 /// Writes one MP4 file. Frame n is shown at n / fps seconds (timestamps start at 0).
@@ -45,8 +32,8 @@ class Mp4Writer {
   /// Opens `path` for writing and sets the encoder up. `audio` (may be null) becomes an
   /// AAC track and must outlive the writer; `subtitles` (may be empty) a mov_text track.
   /// Failure when libav cannot do it; InputError on settings libx264 rejects.
-  Mp4Writer(const std::string& path, const EncoderSettings& settings,
-            const AudioTrack* audio = nullptr, const std::vector<SubtitleCue>& subtitles = {});
+  Mp4Writer(const std::string& path, const VideoSettings& settings, const Sound* audio = nullptr,
+            const std::vector<SubtitleCue>& subtitles = {});
   ~Mp4Writer();
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;
@@ -59,14 +46,14 @@ class Mp4Writer {
   void Finish();
 
   int frames_written() const { return static_cast<int>(next_pts_); }
-  const EncoderSettings& settings() const { return settings_; }
+  const VideoSettings& settings() const { return settings_; }
 
  private:
   struct Impl;
   /// Sends `frame` (null: flush) and writes every packet the encoder gives back.
   void Encode(bool flush);
 
-  EncoderSettings settings_;
+  VideoSettings settings_;
   std::int64_t next_pts_ = 0;
   std::unique_ptr<Impl> impl_;
 };

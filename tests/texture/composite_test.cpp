@@ -169,7 +169,7 @@ TEST(CompositeFrame, PutsBackTheStaleRectangleAndWritesNothingElse) {
       // Where neither the stale rectangle nor the face is, the canvas is left alone.
       const cv::Point untouched(2, 88);
       canvas.at<cv::Vec3b>(untouched) = marker;
-      CompositeFrame(layer, Backdrop{background, {}}, 3.0, stale, canvas, threads);
+      CompositeFrame(layer, Background{{}, background}, 3.0, stale, canvas, threads);
       EXPECT_EQ(canvas.at<cv::Vec3b>(untouched), marker) << stale;
       canvas.at<cv::Vec3b>(untouched) = background.at<cv::Vec3b>(untouched);
       EXPECT_TRUE(SameImage(canvas, expected)) << stale << ", " << threads << " threads";
@@ -177,7 +177,7 @@ TEST(CompositeFrame, PutsBackTheStaleRectangleAndWritesNothingElse) {
   }
 }
 
-TEST(CompositeFrame, AColourBackdropIsThatColourEverywhere) {
+TEST(CompositeFrame, AColourBackgroundIsThatColourEverywhere) {
   const cv::Size size(100, 140);
   const cv::Scalar colour(30, 140, 250);
   const cv::Mat plain(size, CV_8UC3, colour);
@@ -188,7 +188,7 @@ TEST(CompositeFrame, AColourBackdropIsThatColourEverywhere) {
                                 : FaceLayer{roi, cv::Mat(0, 0, CV_8UC4), cv::Mat(0, 0, CV_8U)};
     for (double feather : {0.0, 3.0, 12.4}) {
       cv::Mat canvas(size, CV_8UC3, cv::Scalar(1, 2, 3));  // stale all over
-      CompositeFrame(layer, Backdrop{cv::Mat(), colour}, feather, cv::Rect(cv::Point(0, 0), size),
+      CompositeFrame(layer, Background{colour, cv::Mat()}, feather, cv::Rect(cv::Point(0, 0), size),
                      canvas, 2);
       EXPECT_TRUE(SameImage(canvas, Composite(layer, plain, feather)))
           << roi << ", feather " << feather;
@@ -205,12 +205,12 @@ TEST(CompositeFrame, ACanvasMayBeItsOwnBackground) {
   EXPECT_TRUE(SameImage(canvas, Composite(layer, background, 3.0)));
 }
 
-TEST(CompositeFrame, RefusesABackdropOfAnotherSize) {
+TEST(CompositeFrame, RefusesABackgroundOfAnotherSize) {
   const FaceLayer layer = BlobLayer({5, 5, 20, 20}, 33);
   cv::Mat canvas(40, 40, CV_8UC3, cv::Scalar::all(0));
-  const Backdrop small{cv::Mat(30, 40, CV_8UC3, cv::Scalar::all(9)), {}};
+  const Background small{{}, cv::Mat(30, 40, CV_8UC3, cv::Scalar::all(9))};
   EXPECT_THROW(CompositeFrame(layer, small, 3.0, cv::Rect(), canvas), Failure);
-  const Backdrop grey{cv::Mat(40, 40, CV_8U, cv::Scalar::all(9)), {}};
+  const Background grey{{}, cv::Mat(40, 40, CV_8U, cv::Scalar::all(9))};
   EXPECT_THROW(CompositeFrame(layer, grey, 3.0, cv::Rect(), canvas), Failure);
 }
 

@@ -34,8 +34,8 @@ class AlphaVideoWriterTest : public ::testing::Test {
 
 constexpr int kWidth = 64, kHeight = 48, kFrames = 8;
 
-EncoderSettings Settings() {
-  EncoderSettings s;
+VideoSettings Settings() {
+  VideoSettings s;
   s.width = kWidth;
   s.height = kHeight;
   s.fps = 10;
@@ -62,8 +62,8 @@ Picture Pattern(int k) {
   return p;
 }
 
-AudioTrack Tone(double seconds) {
-  AudioTrack voice;
+Sound Tone(double seconds) {
+  Sound voice;
   voice.sample_rate = 22050;
   std::vector<float> tone(static_cast<size_t>(seconds * 22050));
   for (size_t i = 0; i < tone.size(); ++i) tone[i] = 0.4f * float(std::sin(0.1 * double(i)));
@@ -71,7 +71,7 @@ AudioTrack Tone(double seconds) {
   return voice;
 }
 
-void WriteClip(const std::string& path, AlphaCodec codec, const AudioTrack* audio = nullptr) {
+void WriteClip(const std::string& path, AlphaCodec codec, const Sound* audio = nullptr) {
   AlphaVideoWriter writer(path, codec, Settings(), audio);
   for (int k = 0; k < kFrames; ++k) {
     const Picture p = Pattern(k);
@@ -132,7 +132,7 @@ TEST_F(AlphaVideoWriterTest, Vp9CarriesTheAlphaInWebm) {
 }
 
 TEST_F(AlphaVideoWriterTest, TheVoiceIsAacInMovAndOpusInWebm) {
-  const AudioTrack voice = Tone(2.0);
+  const Sound voice = Tone(2.0);
   for (const auto& [name, codec, audio] : {std::tuple{"talk.mov", AlphaCodec::kProRes4444, "aac"},
                                            std::tuple{"talk.webm", AlphaCodec::kVp9, "opus"}}) {
     const std::string path = (dir_ / name).string();

@@ -34,7 +34,7 @@ class AudioStreamTest : public ::testing::Test {
 };
 
 // Silence with a 1 kHz tone burst of `burst` seconds starting at `at` seconds.
-AudioTrack ToneBurst(int rate, double seconds, double at, double burst) {
+Sound ToneBurst(int rate, double seconds, double at, double burst) {
   std::vector<float> samples(static_cast<size_t>(seconds * rate));
   for (size_t i = 0; i < samples.size(); ++i) {
     const double t = double(i) / rate;
@@ -42,7 +42,7 @@ AudioTrack ToneBurst(int rate, double seconds, double at, double burst) {
       samples[i] = static_cast<float>(0.5 * std::sin(2 * std::numbers::pi * 1000 * t));
     }
   }
-  AudioTrack track;
+  Sound track;
   track.sample_rate = rate;
   track.Append(0, std::move(samples));
   return track;
@@ -50,7 +50,7 @@ AudioTrack ToneBurst(int rate, double seconds, double at, double burst) {
 
 // Writes `track` as the only stream of an MP4, in steps of `step` seconds of video time
 // as a video writer would, finishing at `end`.
-void WriteMp4(const std::string& path, const AudioTrack& track, double step, double end) {
+void WriteMp4(const std::string& path, const Sound& track, double step, double end) {
   AVFormatContext* format = nullptr;
   ASSERT_GE(avformat_alloc_output_context2(&format, nullptr, "mp4", path.c_str()), 0);
   {
@@ -76,7 +76,7 @@ double Onset(const testing::ProbedAudio& d, float level) {
 
 TEST_F(AudioStreamTest, RoundTripKeepsDurationAndTiming) {
   const std::string path = (dir_ / "tone.mp4").string();
-  const AudioTrack track = ToneBurst(22050, 2.0, 0.5, 0.3);
+  const Sound track = ToneBurst(22050, 2.0, 0.5, 0.3);
   WriteMp4(path, track, 1.0 / 30, 2.0);
   const testing::ProbedAudio d = testing::ProbeAudio(path);
   EXPECT_EQ(d.streams.audio, 1);
@@ -92,7 +92,7 @@ TEST_F(AudioStreamTest, RoundTripKeepsDurationAndTiming) {
 
 TEST_F(AudioStreamTest, ResamplesRatesTheEncoderDoesNotTake) {
   const std::string path = (dir_ / "odd-rate.mp4").string();
-  const AudioTrack track = ToneBurst(30000, 1.5, 1.0, 0.2);
+  const Sound track = ToneBurst(30000, 1.5, 1.0, 0.2);
   WriteMp4(path, track, 0.04, 1.5);
   const testing::ProbedAudio d = testing::ProbeAudio(path);
   ASSERT_EQ(d.streams.audio, 1);
@@ -104,7 +104,7 @@ TEST_F(AudioStreamTest, ResamplesRatesTheEncoderDoesNotTake) {
 TEST_F(AudioStreamTest, FinishCutsTheTrackAtTheEnd) {
   const std::string path = (dir_ / "cut.mp4").string();
   // A tone all along: the cut must remove what lies after 0.8 s.
-  const AudioTrack track = ToneBurst(22050, 3.0, 0.0, 3.0);
+  const Sound track = ToneBurst(22050, 3.0, 0.0, 3.0);
   WriteMp4(path, track, 0.1, 0.8);
   const testing::ProbedAudio d = testing::ProbeAudio(path);
   ASSERT_EQ(d.streams.audio, 1);
@@ -113,7 +113,7 @@ TEST_F(AudioStreamTest, FinishCutsTheTrackAtTheEnd) {
 
 TEST_F(AudioStreamTest, TrackShorterThanVideoEndsWithTheTrack) {
   const std::string path = (dir_ / "short.mp4").string();
-  const AudioTrack track = ToneBurst(44100, 0.5, 0.1, 0.2);
+  const Sound track = ToneBurst(44100, 0.5, 0.1, 0.2);
   WriteMp4(path, track, 1.0 / 25, 2.0);
   const testing::ProbedAudio d = testing::ProbeAudio(path);
   ASSERT_EQ(d.streams.audio, 1);

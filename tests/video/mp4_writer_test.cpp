@@ -39,8 +39,8 @@ std::vector<std::uint8_t> Pattern(int w, int h, int k) {
   return bgr;
 }
 
-EncoderSettings Settings(int w, int h, double fps, const std::string& preset) {
-  EncoderSettings s;
+VideoSettings Settings(int w, int h, double fps, const std::string& preset) {
+  VideoSettings s;
   s.width = w;
   s.height = h;
   s.fps = fps;
@@ -49,7 +49,7 @@ EncoderSettings Settings(int w, int h, double fps, const std::string& preset) {
 }
 
 // Writes `frames` pattern frames (Pattern) and finishes the file.
-void WritePatterns(Mp4Writer& w, const EncoderSettings& s, int frames) {
+void WritePatterns(Mp4Writer& w, const VideoSettings& s, int frames) {
   for (int k = 0; k < frames; ++k) {
     const auto frame = Pattern(s.width, s.height, k);
     w.WriteBgr(frame.data(), s.width * 3);
@@ -70,7 +70,7 @@ double MeanBorder(const std::vector<std::uint8_t>& bgr, int w, int h) {
 TEST_F(Mp4WriterTest, WritesH264Yuv420pWithTheFramesAtTheirTimes) {
   const std::string path = (dir_ / "a.mp4").string();
   // Medium has B-frames: pts and dts differ, and timestamps must still be right.
-  const EncoderSettings s = Settings(64, 48, 10, "medium");
+  const VideoSettings s = Settings(64, 48, 10, "medium");
   {
     Mp4Writer w(path, s);
     WritePatterns(w, s, 12);
@@ -96,7 +96,7 @@ TEST_F(Mp4WriterTest, WritesH264Yuv420pWithTheFramesAtTheirTimes) {
 
 TEST_F(Mp4WriterTest, MoovComesBeforeMdat) {
   const std::string path = (dir_ / "b.mp4").string();
-  const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
+  const VideoSettings s = Settings(32, 32, 25, "ultrafast");
   Mp4Writer w(path, s);
   WritePatterns(w, s, 5);
   const auto boxes = testing::TopLevelBoxes(path);
@@ -110,7 +110,7 @@ TEST_F(Mp4WriterTest, MoovComesBeforeMdat) {
 
 TEST_F(Mp4WriterTest, FractionalFrameRateKeepsTimestamps) {
   const std::string path = (dir_ / "c.mp4").string();
-  const EncoderSettings s = Settings(32, 32, 29.97, "veryfast");
+  const VideoSettings s = Settings(32, 32, 29.97, "veryfast");
   Mp4Writer w(path, s);
   WritePatterns(w, s, 6);
   const testing::ProbedVideo v = testing::ProbeVideo(path);
@@ -120,8 +120,8 @@ TEST_F(Mp4WriterTest, FractionalFrameRateKeepsTimestamps) {
 
 TEST_F(Mp4WriterTest, AudioTrackIsTheOneAudioStreamAndEndsWithTheVideo) {
   const std::string path = (dir_ / "talk.mp4").string();
-  const EncoderSettings s = Settings(32, 32, 10, "ultrafast");
-  AudioTrack voice;  // 3 s of tone, three times longer than the video
+  const VideoSettings s = Settings(32, 32, 10, "ultrafast");
+  Sound voice;  // 3 s of tone, three times longer than the video
   voice.sample_rate = 22050;
   std::vector<float> tone(3 * 22050);
   for (size_t i = 0; i < tone.size(); ++i)
@@ -145,7 +145,7 @@ TEST_F(Mp4WriterTest, CrfChangesTheSize) {
   std::vector<std::uintmax_t> sizes;
   for (int crf : {10, 40}) {
     const std::string path = (dir_ / ("crf" + std::to_string(crf) + ".mp4")).string();
-    EncoderSettings s = Settings(64, 64, 25, "ultrafast");
+    VideoSettings s = Settings(64, 64, 25, "ultrafast");
     s.crf = crf;
     Mp4Writer w(path, s);
     std::uint32_t seed = 1;
@@ -167,7 +167,7 @@ TEST_F(Mp4WriterTest, OutputFileAppearsOnlyOnCommit) {
     OutputFile out(dest);
     EXPECT_EQ(fs::path(out.temp_path()).parent_path(), dir_);
     EXPECT_EQ(fs::path(out.temp_path()).extension(), ".mp4");
-    const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
+    const VideoSettings s = Settings(32, 32, 25, "ultrafast");
     Mp4Writer w(out.temp_path(), s);
     const auto frame = Pattern(32, 32, 0);
     w.WriteBgr(frame.data(), 32 * 3);
@@ -177,7 +177,7 @@ TEST_F(Mp4WriterTest, OutputFileAppearsOnlyOnCommit) {
   EXPECT_TRUE(fs::is_empty(dir_));
   {
     OutputFile out(dest);
-    const EncoderSettings s = Settings(32, 32, 25, "ultrafast");
+    const VideoSettings s = Settings(32, 32, 25, "ultrafast");
     Mp4Writer w(out.temp_path(), s);
     WritePatterns(w, s, 1);
     out.Commit();

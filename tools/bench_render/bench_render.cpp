@@ -84,7 +84,7 @@ std::string WriteTimeline(const fs::path& dir, int w, int h, double seconds) {
 // libx264 alone: `frames` frames from `pool` (played back and forth) at the same settings.
 double EncodeOnly(const std::vector<omokage::testing::DecodedFrame>& pool, int w, int h, int frames,
                   const fs::path& out) {
-  omokage::EncoderSettings s;
+  omokage::VideoSettings s;
   s.width = w;
   s.height = h;
   s.fps = 30;

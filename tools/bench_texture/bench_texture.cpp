@@ -85,7 +85,7 @@ void BM_Scanline(benchmark::State& state) {
   const Scene s = MakeScene(SizeOf(state.range(0)), static_cast<int>(state.range(1)));
   const TextureSource source(s.images, s.points, s.mesh);
   WarpRequest request{s.output[0], s.weights, s.depth, s.size, static_cast<int>(state.range(2))};
-  const Backdrop backdrop{s.background, {}};
+  const Background backdrop{{}, s.background};
   FaceLayer layer;
   cv::Mat frame(s.size, CV_8UC3);
   WarpFace(source, request, layer);  // builds the photos' texels, as a render's first frame
