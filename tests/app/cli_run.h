@@ -1,8 +1,8 @@
-// Running the real omokage binary from tests.
+// What the command-line tests share: the actor fixtures, the common runner
+// (tests/common/run_omokage.h) and the `points` answer read back.
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -10,44 +10,9 @@
 #include <vector>
 
 #include "../actor/exact_actor.h"
+#include "../common/run_omokage.h"
 
 namespace omokage::testing {
-
-struct RunResult {
-  int status = -1;  ///< exit status, or -1 when the program did not exit normally (crash)
-  std::string out;
-  std::string err;
-};
-
-inline std::string ShellQuoted(const std::string& arg) {
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-/// Runs `omokage ARGS...`, capturing stdout and stderr through files in `dir`.
-inline RunResult RunOmokage(const std::vector<std::string>& args, const TempDir& dir) {
-  std::string command = ShellQuoted(OMOKAGE_BINARY);
-  for (const auto& arg : args) command += " " + ShellQuoted(arg);
-  const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  command += " >" + ShellQuoted(out) + " 2>" + ShellQuoted(err);
-  const int raw = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = ReadText(out);
-  result.err = ReadText(err);
-  return result;
-}
-
-/// A refusal as every command gives it: exit 2, one "omokage: error: " line that says
-/// `says`, nothing on stdout.
-inline void ExpectOneLineError(const RunResult& run, const std::string& says) {
-  EXPECT_EQ(run.status, 2) << run.err;
-  EXPECT_EQ(run.err.rfind("omokage: error: ", 0), 0u) << run.err;
-  EXPECT_NE(run.err.find(says), std::string::npos) << run.err;
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  EXPECT_TRUE(run.out.empty()) << run.out;
-}
 
 /// The numbers of a `points` JSON answer, as #P by 2; empty when it is not that shape.
 inline Eigen::MatrixX2d PointsFromJson(const std::string& json) {

@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 
+#include "../common/run_omokage.h"
 #include "actor/actor_file.h"
 #include "engine/face_engine.h"
 #include "geometry/pose.h"
@@ -20,29 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using omokage::ReadImageFile;
 
-struct Result {
-  int status;
-  std::string err;
-};
-
-// Runs `omokage args`, or the command line `args` as it is when `prefixed`.
-Result RunOmokage(const std::string& args, bool prefixed = false) {
-  const fs::path err =
-      fs::temp_directory_path() / ("omokage_frame_err_" + std::to_string(::getpid()));
-  const std::string command =
-      (prefixed ? args : std::string(OMOKAGE_BINARY) + " " + args) + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  std::string text;
-  if (FILE* f = std::fopen(err.c_str(), "r")) {
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-    std::fclose(f);
-  }
-  fs::remove(err);
-  // A crash has no exit status: -1 then, so that it never passes for one.
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text};
-}
+using omokage::testing::CommandResult;
+using omokage::testing::RunOmokage;
+using omokage::testing::RunShell;
 
 class FrameCli : public ::testing::Test {
  protected:
@@ -91,11 +72,7 @@ TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
   ASSERT_EQ(RunOmokage(args + Out("fastest.png")).status, 0);
   const cv::Mat fastest = ReadImageFile(Out("fastest.png"));
   for (const std::string path : {"avx2", "portable"}) {
-    ASSERT_EQ(RunOmokage("OMOKAGE_SIMD=" + path + " " + std::string(OMOKAGE_BINARY) + " " + args +
-                             Out(path + ".png"),
-                         /*prefixed=*/true)
-                  .status,
-              0);
+    ASSERT_EQ(RunShell("OMOKAGE_SIMD=" + path + " OMOKAGE " + args + Out(path + ".png")).status, 0);
     const cv::Mat other = ReadImageFile(Out(path + ".png"));
     ASSERT_EQ(other.size(), fastest.size());
     EXPECT_EQ(cv::norm(other, fastest, cv::NORM_INF), 0) << path;
@@ -105,7 +82,7 @@ TEST_F(FrameCli, EveryVectorPathDrawsTheSameFrame) {
 
 // The face keeps its place in the photo's pixels, so a small canvas can miss it.
 TEST_F(FrameCli, ACanvasThatMissesTheFaceIsTheBackground) {
-  const Result r =
+  const CommandResult r =
       RunOmokage("frame " + Actor() + " --size 64x48 --background white -o " + Out("missed.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat missed = ReadImageFile(Out("missed.png"));
@@ -118,13 +95,13 @@ TEST_F(FrameCli, AFaceTurnedAwayIsAWarning) {
   const auto drawn = [this](const std::string& name) {
     return cv::countNonZero(ReadImageFile(Out(name)).reshape(1) != 255);
   };
-  const Result r =
+  const CommandResult r =
       RunOmokage("frame " + Actor() + " --yaw 160 --background white -o " + Out("away.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: the head is turned 160 degrees from the camera"),
             std::string::npos)
       << r.err;
-  const Result facing =
+  const CommandResult facing =
       RunOmokage("frame " + Actor() + " --yaw 60 --background white -o " + Out("side.png"));
   ASSERT_EQ(facing.status, 0) << facing.err;
   EXPECT_EQ(facing.err, "");
@@ -134,9 +111,8 @@ TEST_F(FrameCli, AFaceTurnedAwayIsAWarning) {
 }
 
 TEST_F(FrameCli, AnUnknownVectorPathIsNamedAndIgnored) {
-  const Result r = RunOmokage("OMOKAGE_SIMD=avx3 " + std::string(OMOKAGE_BINARY) + " frame " +
-                                  Actor() + " --size 300x280 -o " + Out("ignored.png"),
-                              /*prefixed=*/true);
+  const CommandResult r = RunShell("OMOKAGE_SIMD=avx3 OMOKAGE frame " + Actor() +
+                                   " --size 300x280 -o " + Out("ignored.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("OMOKAGE_SIMD=avx3 is ignored"), std::string::npos) << r.err;
   EXPECT_FALSE(ReadImageFile(Out("ignored.png")).empty());
@@ -144,10 +120,10 @@ TEST_F(FrameCli, AnUnknownVectorPathIsNamedAndIgnored) {
 
 TEST_F(FrameCli, ExpressionTextureAndImageBackground) {
   const std::string bg = (*dir_ / "actor" / "neutral-0.png").string();
-  const Result r = RunOmokage("frame " + Actor() +
-                              " --yaw -10 --expression neutral=0.5,smiling=0.5 "
-                              "--texture smiling --background " +
-                              bg + " -o " + Out("c.png"));
+  const CommandResult r = RunOmokage("frame " + Actor() +
+                                     " --yaw -10 --expression neutral=0.5,smiling=0.5 "
+                                     "--texture smiling --background " +
+                                     bg + " -o " + Out("c.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(ReadImageFile(Out("c.png")).empty());
 }
@@ -165,7 +141,7 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
       "--yaw 10",
   };
   for (const std::string& args : bad) {
-    const Result r = RunOmokage("frame " + Actor() + " " + args);
+    const CommandResult r = RunOmokage("frame " + Actor() + " " + args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("omokage: error: ", 0), 0u) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
@@ -175,16 +151,17 @@ TEST_F(FrameCli, BadInputIsExitTwoWithOneLineAndNoFile) {
   EXPECT_NE(RunOmokage("frame " + Actor() + " --yaw 10 --texture smilng -o " + Out("x.png"))
                 .err.find("did you mean 'smiling'"),
             std::string::npos);
-  const Result missing = RunOmokage("frame " + Out("none.yaml") + " --yaw 1 -o " + Out("x.png"));
+  const CommandResult missing =
+      RunOmokage("frame " + Out("none.yaml") + " --yaw 1 -o " + Out("x.png"));
   EXPECT_EQ(missing.status, 2) << missing.err;
 }
 
 // An RGBA PNG: the engine's matte as alpha, the face's own colours where it is opaque.
 TEST_F(FrameCli, BackgroundNoneIsAnRgbaPngOfThePersonsMatte) {
-  const Result r = RunOmokage("frame " + Actor() +
-                              " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 "
-                              "--background none -o " +
-                              Out("none.png"));
+  const CommandResult r = RunOmokage("frame " + Actor() +
+                                     " --yaw 12 --pitch 4 --expression neutral=0.5,smiling=0.5 "
+                                     "--background none -o " +
+                                     Out("none.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat png = cv::imread(Out("none.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(png.type(), CV_8UC4);

@@ -15,33 +15,17 @@
 #include <sstream>
 #include <string>
 
+#include "../common/run_omokage.h"
 #include "util/image_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string err;
-};
+using omokage::testing::CommandResult;
+using omokage::testing::RunShell;
 
-std::string Quoted(const std::string& s) { return "'" + s + "'"; }
-
-// Runs the shell command line `command` (OMOKAGE stands for the binary), stderr captured.
-Result Shell(std::string command) {
-  for (size_t at; (at = command.find("OMOKAGE")) != std::string::npos;) {
-    command.replace(at, 7, Quoted(OMOKAGE_BINARY));
-  }
-  const fs::path err =
-      fs::temp_directory_path() / ("omokage_outputs_err_" + std::to_string(::getpid()));
-  const int raw = std::system(("(" + command + ") 2>" + err.string()).c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
-}
+using omokage::testing::ShellQuoted;
 
 std::string Bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -56,7 +40,8 @@ class OutputsCli : public ::testing::Test {
     dir_ = new fs::path(fs::temp_directory_path() /
                         ("omokage_outputs_test_" + std::to_string(std::random_device{}())));
     fs::create_directories(*dir_);
-    ASSERT_EQ(Shell("OMOKAGE actor synth --size 128 --out " + Quoted(Path("actor"))).status, 0);
+    ASSERT_EQ(RunShell("OMOKAGE actor synth --size 128 --out " + ShellQuoted(Path("actor"))).status,
+              0);
     std::ofstream(Path("t.yaml")) << "format: omokage-timeline/1\nactor: builtin:synthetic\n"
                                      "video: {width: 64, height: 64, fps: 10}\nduration: 0.3\n"
                                      "keyframes:\n  - {time: 0, yaw: 10}\n";
@@ -66,7 +51,7 @@ class OutputsCli : public ::testing::Test {
     delete dir_;
   }
   static std::string Path(const std::string& name) { return (*dir_ / name).string(); }
-  static std::string Actor() { return Quoted(Path("actor/actor.yaml")); }
+  static std::string Actor() { return ShellQuoted(Path("actor/actor.yaml")); }
   static fs::path* dir_;
 };
 fs::path* OutputsCli::dir_ = nullptr;
@@ -76,15 +61,16 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
   const std::string photo_before = Bytes(photo), timeline_before = Bytes(timeline);
   fs::create_hard_link(timeline, Path("t-link.mp4"));
   const std::vector<std::string> commands = {
-      "OMOKAGE frame " + Actor() + " --yaw 5 -o " + Quoted(photo),
-      "OMOKAGE render " + Quoted(timeline) + " -o " + Quoted(timeline),
-      "OMOKAGE render " + Quoted(timeline) + " -o " + Quoted(Path("t-link.mp4")),  // same file
+      "OMOKAGE frame " + Actor() + " --yaw 5 -o " + ShellQuoted(photo),
+      "OMOKAGE render " + ShellQuoted(timeline) + " -o " + ShellQuoted(timeline),
+      "OMOKAGE render " + ShellQuoted(timeline) + " -o " +
+          ShellQuoted(Path("t-link.mp4")),  // same file
       // A copy of the photo, which `still` on the built-in actor does not read.
-      "OMOKAGE still " + Quoted(timeline) + " --time 0 -o " + Quoted(Path("copy.png")),
+      "OMOKAGE still " + ShellQuoted(timeline) + " --time 0 -o " + ShellQuoted(Path("copy.png")),
   };
   fs::copy_file(photo, Path("copy.png"));
   for (size_t i = 0; i < 3; ++i) {
-    const Result r = Shell(commands[i]);
+    const CommandResult r = RunShell(commands[i]);
     EXPECT_EQ(r.status, 2) << commands[i] << ": " << r.err;
     EXPECT_NE(r.err.find("one of the inputs"), std::string::npos) << r.err;
   }
@@ -94,8 +80,9 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
                                          "video: {width: 64, height: 64, fps: 10}\n"
                                          "duration: 60\nkeyframes:\n  - {time: 0, yaw: 10}\n";
   for (const std::string command : {"render", "still --time 1"}) {
-    const Result r =
-        Shell("OMOKAGE " + command + " " + Quoted(Path("t-actor.yaml")) + " -o " + Quoted(photo));
+    const CommandResult r =
+        RunShell("OMOKAGE " + command + " " + ShellQuoted(Path("t-actor.yaml")) + " -o " +
+                 ShellQuoted(photo));
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << command << ": " << r.err;
     // render refuses a .png by its name before it reads the actor.
@@ -107,7 +94,7 @@ TEST_F(OutputsCli, AnInputIsNeverTheOutput) {
   EXPECT_EQ(Bytes(photo), photo_before);
   EXPECT_EQ(Bytes(timeline), timeline_before);
   // A file the command does not read may be replaced, as asked.
-  EXPECT_EQ(Shell(commands[3]).status, 0);
+  EXPECT_EQ(RunShell(commands[3]).status, 0);
   EXPECT_NE(Bytes(Path("copy.png")), photo_before);
 }
 
@@ -116,9 +103,9 @@ TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   // The reader takes what the pipe carries; the shell waits for it (a minute at most:
   // were the pipe never opened for writing, the reader would wait for ever).
-  const Result r =
-      Shell("timeout 60 cat " + Quoted(fifo) + " >" + Quoted(copy) + " & OMOKAGE frame " + Actor() +
-            " --yaw 5 -o " + Quoted(fifo) + "; s=$?; wait; exit $s");
+  const CommandResult r = RunShell("timeout 60 cat " + ShellQuoted(fifo) + " >" +
+                                   ShellQuoted(copy) + " & OMOKAGE frame " + Actor() +
+                                   " --yaw 5 -o " + ShellQuoted(fifo) + "; s=$?; wait; exit $s");
   EXPECT_EQ(r.status, 0) << r.err;
   struct stat info;
   ASSERT_EQ(::stat(fifo.c_str(), &info), 0);
@@ -127,10 +114,10 @@ TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
   if (::geteuid() != 0) GTEST_SKIP() << "making a device node (a second /dev/null) needs root";
   const std::string null_device = Path("null.mp4");
   ASSERT_EQ(::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
-  EXPECT_EQ(
-      Shell("OMOKAGE render " + Quoted(Path("t.yaml")) + " -o " + Quoted(null_device) + " --quiet")
-          .status,
-      0);
+  EXPECT_EQ(RunShell("OMOKAGE render " + ShellQuoted(Path("t.yaml")) + " -o " +
+                     ShellQuoted(null_device) + " --quiet")
+                .status,
+            0);
   ASSERT_EQ(::stat(null_device.c_str(), &info), 0);
   EXPECT_TRUE(S_ISCHR(info.st_mode));
 }
@@ -140,23 +127,24 @@ TEST_F(OutputsCli, ADeviceOrPipeStaysWhatItIs) {
 TEST_F(OutputsCli, StdoutTakesAPictureThroughAPipeOrARedirect) {
   const std::string piped = Path("piped"), redirected = Path("redirected.jpg");
   for (const std::string& command :
-       {"OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout | cat > " + Quoted(piped),
-        "OMOKAGE still " + Quoted(Path("t.yaml")) + " --time 0 -o /dev/stdout | cat > " +
-            Quoted(piped),
-        "OMOKAGE actor synth --truth --yaw 5 --size 64 -o /dev/stdout | cat > " + Quoted(piped)}) {
+       {"OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout | cat > " + ShellQuoted(piped),
+        "OMOKAGE still " + ShellQuoted(Path("t.yaml")) + " --time 0 -o /dev/stdout | cat > " +
+            ShellQuoted(piped),
+        "OMOKAGE actor synth --truth --yaw 5 --size 64 -o /dev/stdout | cat > " +
+            ShellQuoted(piped)}) {
     fs::remove(piped);
-    const Result r = Shell(command);
+    const CommandResult r = RunShell(command);
     EXPECT_EQ(r.status, 0) << command << ": " << r.err;
     EXPECT_EQ(Bytes(piped).substr(0, 8), "\x89PNG\r\n\x1a\n") << command;
     EXPECT_FALSE(omokage::ReadImageFile(piped).empty()) << command;
   }
-  const Result r =
-      Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " + Quoted(redirected));
+  const CommandResult r =
+      RunShell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " + ShellQuoted(redirected));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(Bytes(redirected).substr(0, 2), "\xff\xd8") << "a JPEG";
   EXPECT_EQ(omokage::ReadImageFile(redirected).size(), cv::Size(128, 128));
-  const Result untyped =
-      Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " + Quoted(Path("untyped")));
+  const CommandResult untyped = RunShell("OMOKAGE frame " + Actor() + " --yaw 5 -o /dev/stdout > " +
+                                         ShellQuoted(Path("untyped")));
   EXPECT_EQ(untyped.status, 2);
   EXPECT_NE(untyped.err.find("no image type"), std::string::npos) << untyped.err;
   EXPECT_EQ(Bytes(Path("untyped")), "");
@@ -165,8 +153,9 @@ TEST_F(OutputsCli, StdoutTakesAPictureThroughAPipeOrARedirect) {
 
 TEST_F(OutputsCli, ALinkStaysALinkAndItsTargetIsWritten) {
   fs::create_symlink("linked.png", Path("link.png"));  // dangling until written
-  EXPECT_EQ(Shell("OMOKAGE frame " + Actor() + " --yaw 5 -o " + Quoted(Path("link.png"))).status,
-            0);
+  EXPECT_EQ(
+      RunShell("OMOKAGE frame " + Actor() + " --yaw 5 -o " + ShellQuoted(Path("link.png"))).status,
+      0);
   EXPECT_TRUE(fs::is_symlink(Path("link.png")));
   EXPECT_EQ(omokage::ReadImageFile(Path("linked.png")).size(), cv::Size(128, 128));
 }
@@ -176,14 +165,17 @@ TEST_F(OutputsCli, SynthReplacesOnlyAFolderOfAnEarlierActor) {
   fs::create_directories(project / "src");
   std::ofstream(project / "actor.yaml") << "hello\n";
   std::ofstream(project / "notes.txt") << "keep me\n";
-  const Result refused = Shell("OMOKAGE actor synth --size 64 --out " + Quoted(project.string()));
+  const CommandResult refused =
+      RunShell("OMOKAGE actor synth --size 64 --out " + ShellQuoted(project.string()));
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_EQ(Bytes(project / "notes.txt"), "keep me\n");
   EXPECT_TRUE(fs::is_directory(project / "src"));
   EXPECT_EQ(Bytes(project / "actor.yaml"), "hello\n");
   // An earlier actor's folder, and nothing else, is replaced.
-  ASSERT_EQ(Shell("OMOKAGE actor synth --size 64 --out " + Quoted(Path("again"))).status, 0);
-  const Result replaced = Shell("OMOKAGE actor synth --size 96 --out " + Quoted(Path("again")));
+  ASSERT_EQ(RunShell("OMOKAGE actor synth --size 64 --out " + ShellQuoted(Path("again"))).status,
+            0);
+  const CommandResult replaced =
+      RunShell("OMOKAGE actor synth --size 96 --out " + ShellQuoted(Path("again")));
   EXPECT_EQ(replaced.status, 0) << replaced.err;
   EXPECT_EQ(omokage::ReadImageFile(Path("again/neutral-0.png")).size(), cv::Size(96, 96));
 }
@@ -191,7 +183,8 @@ TEST_F(OutputsCli, SynthReplacesOnlyAFolderOfAnEarlierActor) {
 TEST_F(OutputsCli, NoActorIsWrittenThatCheckWouldRefuse) {
   for (const std::string views : {"neutral:-30:5", "neutral:-30:5,neutral:-30:5"}) {
     const std::string out = Path("refused");
-    const Result r = Shell("OMOKAGE actor synth --size 32 --views " + views + " --out " + out);
+    const CommandResult r =
+        RunShell("OMOKAGE actor synth --size 32 --views " + views + " --out " + out);
     EXPECT_EQ(r.status, 2) << views << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << views;
   }
@@ -201,23 +194,23 @@ TEST_F(OutputsCli, AnAnswerThatCannotBeWrittenIsAFailure) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
   for (const std::string& command : {"OMOKAGE points " + Actor() + " --yaw 5",
                                      "OMOKAGE check " + Actor(), std::string("OMOKAGE --help")}) {
-    const Result r = Shell(command + " >/dev/full");
+    const CommandResult r = RunShell(command + " >/dev/full");
     EXPECT_EQ(r.status, 1) << command << ": " << r.err;
     EXPECT_NE(r.err.find("cannot write to standard output"), std::string::npos) << r.err;
   }
 }
 
 TEST_F(OutputsCli, NoOutputAppearsWhenAnotherCannot) {
-  const Result r =
-      Shell("OMOKAGE actor synth --truth --yaw 5 --size 64 -o " + Quoted(Path("t9.png")) +
-            " --mask " + Quoted(Path("no-such-folder/m.png")));
+  const CommandResult r =
+      RunShell("OMOKAGE actor synth --truth --yaw 5 --size 64 -o " + ShellQuoted(Path("t9.png")) +
+               " --mask " + ShellQuoted(Path("no-such-folder/m.png")));
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_FALSE(fs::exists(Path("t9.png")));
 }
 
 TEST_F(OutputsCli, WeightsTooLargeToAddUpAreRefused) {
-  const Result r =
-      Shell("OMOKAGE points " + Actor() + " --yaw 5 --expression neutral=1e308,smiling=1e308");
+  const CommandResult r =
+      RunShell("OMOKAGE points " + Actor() + " --yaw 5 --expression neutral=1e308,smiling=1e308");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("from -10 to 10"), std::string::npos) << r.err;
 }

@@ -14,7 +14,7 @@
 namespace omokage {
 namespace {
 
-using testing::RunShell;
+using testing::ShellStatus;
 using testing::TempDir;
 
 const Actor& PhotoActor() {
@@ -28,8 +28,8 @@ const Actor& PhotoActor() {
     }
     std::string err;
     EXPECT_EQ(
-        RunShell(std::string(OMOKAGE_BINARY) + " actor build" + photos + " -o " + (dir / "actor"),
-                 &err),
+        ShellStatus(
+            std::string(OMOKAGE_BINARY) + " actor build" + photos + " -o " + (dir / "actor"), &err),
         0)
         << err;
     return LoadActor(dir.path() / "actor" / "actor.yaml");

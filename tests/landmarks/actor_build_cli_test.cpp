@@ -39,7 +39,7 @@ std::vector<std::string> WritePhotos(const TempDir& dir) {
 }
 
 int Build(const std::string& args, std::string* err) {
-  return RunShell(kBinary + " actor build " + args, err);
+  return ShellStatus(kBinary + " actor build " + args, err);
 }
 
 bool OneLine(const std::string& text) {
@@ -63,15 +63,15 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
   ASSERT_TRUE(actor.reference.has_value());
   EXPECT_GT(actor.triangles.size(), 100u);
   EXPECT_NE(actor.views[3].image_file, actor.views[4].image_file);  // same photo twice
-  EXPECT_EQ(RunShell(kBinary + " check " + (dir / "actor/actor.yaml"), &err), 0) << err;
+  EXPECT_EQ(ShellStatus(kBinary + " check " + (dir / "actor/actor.yaml"), &err), 0) << err;
   for (const fs::path& entry : fs::directory_iterator(dir.path())) {
     EXPECT_EQ(entry.filename().string().find(".actor."), std::string::npos) << "left behind";
   }
 
   const std::string sheet = dir / "sheet.png";
-  ASSERT_EQ(
-      RunShell(kBinary + " actor sheet " + (dir / "actor") + " -o " + sheet + " --tile 300", &err),
-      0)
+  ASSERT_EQ(ShellStatus(
+                kBinary + " actor sheet " + (dir / "actor") + " -o " + sheet + " --tile 300", &err),
+            0)
       << err;
   const cv::Mat image = ReadImageFile(sheet);
   ASSERT_FALSE(image.empty());
@@ -104,9 +104,9 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
   // Below the photos, the actor as frames draw it at five yaws over grey; --turns none
   // leaves that row out and the rest as it was.
   const std::string bare = dir / "bare.png";
-  ASSERT_EQ(RunShell(kBinary + " actor sheet " + (dir / "actor") + " -o " + bare +
-                         " --tile 300 --turns none",
-                     &err),
+  ASSERT_EQ(ShellStatus(kBinary + " actor sheet " + (dir / "actor") + " -o " + bare +
+                            " --tile 300 --turns none",
+                        &err),
             0)
       << err;
   const cv::Mat without = ReadImageFile(bare);
@@ -123,9 +123,9 @@ TEST(ActorBuildCliTest, BuildsALoadableActorAndASheet) {
     EXPECT_LT(person, 0.9) << "view " << k;
   }
   for (const char* bad : {"100", "a", "0,,10", ""}) {
-    EXPECT_EQ(RunShell(kBinary + " actor sheet " + (dir / "actor") + " -o " + (dir / "bad.png") +
-                           " --turns '" + bad + "'",
-                       &err),
+    EXPECT_EQ(ShellStatus(kBinary + " actor sheet " + (dir / "actor") + " -o " + (dir / "bad.png") +
+                              " --turns '" + bad + "'",
+                          &err),
               2)
         << bad;
     EXPECT_NE(err.find("--turns"), std::string::npos) << err;

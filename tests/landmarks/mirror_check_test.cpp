@@ -34,10 +34,10 @@ Photos Detected(const std::vector<cv::Mat>& images) {
 cv::Mat SyntheticView(const testing::TempDir& dir, int yaw, int pitch) {
   const std::string image = dir / ("view" + std::to_string(yaw) + ".png");
   std::string err;
-  EXPECT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
-                                  std::to_string(yaw) + " --pitch " + std::to_string(pitch) +
-                                  " -o " + image,
-                              &err),
+  EXPECT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
+                                     std::to_string(yaw) + " --pitch " + std::to_string(pitch) +
+                                     " -o " + image,
+                                 &err),
             0)
       << err;
   return ReadImageFile(image);

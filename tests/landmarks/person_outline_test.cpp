@@ -252,9 +252,9 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
   ASSERT_FALSE(photo.empty());
   const std::string omokage = OMOKAGE_BINARY;
   std::string err;
-  ASSERT_EQ(testing::RunShell(omokage + " actor build " + (dir / "astronaut.png") + " " +
-                                  (dir / "mirrored.png") + " --mattes -o " + (dir / "actor"),
-                              &err),
+  ASSERT_EQ(testing::ShellStatus(omokage + " actor build " + (dir / "astronaut.png") + " " +
+                                     (dir / "mirrored.png") + " --mattes -o " + (dir / "actor"),
+                                 &err),
             0)
       << err;
   const Actor actor = LoadActor(dir / "actor/actor.yaml");
@@ -262,9 +262,9 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
   cv::Mat matte = actor.views[0].matte;
   ASSERT_EQ(matte.size(), photo.size());
   const std::string own_pose = " --sample " + (dir / "actor/astronaut.pts");
-  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "actor") + own_pose +
-                                  " --background '#00ff00' -o " + (dir / "green.png"),
-                              &err),
+  ASSERT_EQ(testing::ShellStatus(omokage + " frame " + (dir / "actor") + own_pose +
+                                     " --background '#00ff00' -o " + (dir / "green.png"),
+                                 &err),
             0)
       << err;
   const cv::Mat made = ReadImageFile(dir / "green.png");
@@ -286,25 +286,26 @@ TEST(PersonOutlineTest, KeptMattesCutThePhotosBackgroundsOut) {
   EXPECT_EQ(background_drawn, 0);
   EXPECT_GT(person_drawn, 0.97);
 
-  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "actor") + own_pose + " --background " +
-                                  (dir / "actor/astronaut.png") + " -o " + (dir / "own.png"),
-                              &err),
-            0)
+  ASSERT_EQ(
+      testing::ShellStatus(omokage + " frame " + (dir / "actor") + own_pose + " --background " +
+                               (dir / "actor/astronaut.png") + " -o " + (dir / "own.png"),
+                           &err),
+      0)
       << err;
   const cv::Mat own = ReadImageFile(dir / "own.png");
   EXPECT_GE(cv::PSNR(own, photo), 45.0);
 
   // Without --mattes nothing is cut: the same frame draws background between the points.
-  ASSERT_EQ(testing::RunShell(omokage + " actor build " + (dir / "astronaut.png") + " " +
-                                  (dir / "mirrored.png") + " -o " + (dir / "plain"),
-                              &err),
+  ASSERT_EQ(testing::ShellStatus(omokage + " actor build " + (dir / "astronaut.png") + " " +
+                                     (dir / "mirrored.png") + " -o " + (dir / "plain"),
+                                 &err),
             0)
       << err;
   EXPECT_FALSE(std::filesystem::exists(dir / "plain/astronaut.matte.png"));
-  ASSERT_EQ(testing::RunShell(omokage + " frame " + (dir / "plain") + " --sample " +
-                                  (dir / "plain/astronaut.pts") + " --background '#00ff00' -o " +
-                                  (dir / "plain.png"),
-                              &err),
+  ASSERT_EQ(testing::ShellStatus(omokage + " frame " + (dir / "plain") + " --sample " +
+                                     (dir / "plain/astronaut.pts") + " --background '#00ff00' -o " +
+                                     (dir / "plain.png"),
+                                 &err),
             0)
       << err;
   cv::inRange(ReadImageFile(dir / "plain.png"), cv::Scalar(0, 250, 0), cv::Scalar(5, 255, 5),
@@ -328,16 +329,16 @@ TEST(PersonOutlineTest, AstronautFrameShowsTheHairAndTheShoulders) {
   ASSERT_FALSE(photo.empty());
   std::string err;
   ASSERT_EQ(
-      testing::RunShell(std::string(OMOKAGE_BINARY) + " actor build " + (dir / "astronaut.png") +
-                            " " + (dir / "mirrored.png") + " -o " + (dir / "actor"),
-                        &err),
+      testing::ShellStatus(std::string(OMOKAGE_BINARY) + " actor build " + (dir / "astronaut.png") +
+                               " " + (dir / "mirrored.png") + " -o " + (dir / "actor"),
+                           &err),
       0)
       << err;
-  ASSERT_EQ(
-      testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
-                            " --yaw 0 --pitch 0 --background '#00ff00' -o " + (dir / "front.png"),
-                        &err),
-      0)
+  ASSERT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
+                                     " --yaw 0 --pitch 0 --background '#00ff00' -o " +
+                                     (dir / "front.png"),
+                                 &err),
+            0)
       << err;
   const cv::Mat frame = ReadImageFile(dir / "front.png");
   ASSERT_EQ(frame.size(), photo.size());
@@ -430,9 +431,9 @@ cv::Mat TruePerson(const cv::Mat& image, const cv::Mat& mask) {
 cv::Mat TrueView(const TempDir& dir, int yaw, const std::string& path) {
   const std::string mask = dir / ("mask" + std::to_string(yaw) + ".png");
   std::string err;
-  EXPECT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
-                                  std::to_string(yaw) + " -o " + path + " --mask " + mask,
-                              &err),
+  EXPECT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " actor synth --truth --yaw " +
+                                     std::to_string(yaw) + " -o " + path + " --mask " + mask,
+                                 &err),
             0)
       << err;
   cv::Mat m = ReadImageFile(mask);
@@ -479,10 +480,10 @@ TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
   for (int yaw : {-15, 15}) {
     const cv::Mat truth = TrueView(dir, yaw, dir / "truth.png");
     std::string err;
-    ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
-                                    " --yaw " + std::to_string(yaw) +
-                                    " --background '#00ff00' -o " + (dir / "made.png"),
-                                &err),
+    ASSERT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " frame " + (dir / "actor") +
+                                       " --yaw " + std::to_string(yaw) +
+                                       " --background '#00ff00' -o " + (dir / "made.png"),
+                                   &err),
               0)
         << err;
     const cv::Mat made = ReadImageFile(dir / "made.png");

@@ -125,10 +125,11 @@ TEST(PhotoActorPoseTest, FrontalViewFromTheSidesLooksLikeTheFrontalPhoto) {
   const Eigen::MatrixX2d points = FoundPoints(front);
   SavePts(dir / "front.pts", AddPersonOutline(ReadImageFile(front), points));
   std::string err;
-  ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "sides/actor.yaml") +
-                                  " --sample " + (dir / "front.pts") + " -o " + (dir / "made.png"),
-                              &err),
-            0)
+  ASSERT_EQ(
+      testing::ShellStatus(std::string(OMOKAGE_BINARY) + " frame " + (dir / "sides/actor.yaml") +
+                               " --sample " + (dir / "front.pts") + " -o " + (dir / "made.png"),
+                           &err),
+      0)
       << err;
   std::vector<cv::Point> outline;
   for (int i = 0; i < 68; ++i) outline.emplace_back(int(points(i, 0)), int(points(i, 1)));
@@ -142,9 +143,9 @@ TEST(PhotoActorPoseTest, FrontalViewFromTheSidesLooksLikeTheFrontalPhoto) {
   const double psnr = MaskedPsnr(ReadImageFile(dir / "made.png"), truth, mask);
   std::printf("[ pose ] frontal view from the two 30-degree photos: face PSNR %.2f dB\n", psnr);
   EXPECT_GE(psnr, 22.5);  // measured 23.4 dB; the aim for real photos is 26
-  ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " frame " + (dir / "three") +
-                                  " --yaw 0 --pitch 0 -o " + (dir / "own.png"),
-                              &err),
+  ASSERT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " frame " + (dir / "three") +
+                                     " --yaw 0 --pitch 0 -o " + (dir / "own.png"),
+                                 &err),
             0)
       << err;
   const double own = MaskedPsnr(ReadImageFile(dir / "own.png"), truth, mask);

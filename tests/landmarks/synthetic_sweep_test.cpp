@@ -48,9 +48,9 @@ TEST(SyntheticSweepTest, FoundFacesGiveValidMeshes) {
       const std::string image = dir / "view.png", pts = dir / "view.pts";
       const std::string pose = "--yaw " + std::to_string(yaw) + " --pitch " + std::to_string(pitch);
       std::string err;
-      ASSERT_EQ(testing::RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose +
-                                      " -o " + image + " --points " + pts,
-                                  &err),
+      ASSERT_EQ(testing::ShellStatus(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose +
+                                         " -o " + image + " --points " + pts,
+                                     &err),
                 0)
           << err;
       try {

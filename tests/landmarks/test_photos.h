@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "../common/run_omokage.h"
 #include "../common/temp_dir.h"
 #include "util/image_file.h"
 
@@ -55,29 +56,20 @@ inline cv::Mat Rotated(const cv::Mat& image, double degrees) {
 /// Fails the calling test when it cannot.
 inline void WriteSyntheticView(const std::string& path, int yaw, int pitch = 0);
 
-/// Runs `command` through the shell; its exit status, and stderr in `*err` when given.
-inline int RunShell(const std::string& command, std::string* err = nullptr) {
-  TempDir dir;
-  const std::string err_file = dir / "stderr.txt";
-  const int status = std::system((command + " 2>" + err_file).c_str());
-  if (err) {
-    err->clear();
-    if (std::FILE* f = std::fopen(err_file.c_str(), "rb")) {
-      char buffer[4096];
-      size_t n;
-      while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) err->append(buffer, n);
-      std::fclose(f);
-    }
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+/// The exit status of the shell command line `command` (RunShell), its stderr in `*err`
+/// when given: for the many checks here that want the status and, on failure, stderr.
+inline int ShellStatus(const std::string& command, std::string* err = nullptr) {
+  const CommandResult run = RunShell(command);
+  if (err) *err = run.err;
+  return run.status;
 }
 
 inline void WriteSyntheticView(const std::string& path, int yaw, int pitch) {
   std::string err;
   const std::string pose = "--yaw " + std::to_string(yaw) + " --pitch " + std::to_string(pitch);
-  EXPECT_EQ(
-      RunShell(std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose + " -o " + path, &err),
-      0)
+  EXPECT_EQ(ShellStatus(
+                std::string(OMOKAGE_BINARY) + " actor synth --truth " + pose + " -o " + path, &err),
+            0)
       << err;
 }
 

@@ -25,7 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using AlphaOutputs = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 const char kClip[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic
@@ -117,7 +118,7 @@ TEST_F(AlphaOutputs, AnMp4OfBackgroundNoneShowsBlackAndSaysSo) {
   std::string clear = kClip;
   clear.replace(clear.find("\"#203040\""), 9, "none");
   const std::string timeline = Write("none.yaml", clear);
-  const Result r = Run("render " + timeline + " --quiet -o " + Path("none.mp4"));
+  const CommandResult r = RunOmokage("render " + timeline + " --quiet -o " + Path("none.mp4"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: " + timeline + ": an MP4 has no alpha"), std::string::npos)
       << r.err;
@@ -187,7 +188,8 @@ TEST_F(AlphaOutputs, BackgroundNoneIsBlackWhereThePersonIsNot) {
 
 TEST_F(AlphaOutputs, StillWithBackgroundNoneIsAnRgbaPngOfTheMatte) {
   const std::string timeline = Write("t.yaml", kClip);
-  Result r = Run("still " + timeline + " --time 0.3 --background none -o " + Path("s.png"));
+  CommandResult r =
+      RunOmokage("still " + timeline + " --time 0.3 --background none -o " + Path("s.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat still = cv::imread(Path("s.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(still.type(), CV_8UC4);
@@ -204,7 +206,7 @@ TEST_F(AlphaOutputs, StillWithBackgroundNoneIsAnRgbaPngOfTheMatte) {
   std::string clear = kClip;
   clear.replace(clear.find("\"#203040\""), 9, "none");
   const std::string none = Write("none.yaml", clear);
-  r = Run("still " + none + " --time 0.3 -o " + Path("s2.png"));
+  r = RunOmokage("still " + none + " --time 0.3 -o " + Path("s2.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(cv::norm(cv::imread(Path("s2.png"), cv::IMREAD_UNCHANGED), still, cv::NORM_INF), 0);
   // JPEG has no alpha: refused, nothing written.
@@ -212,7 +214,7 @@ TEST_F(AlphaOutputs, StillWithBackgroundNoneIsAnRgbaPngOfTheMatte) {
        {"still " + timeline + " --time 0.3 --background none -o " + Path("s.jpg"),
         "still " + none + " --time 0.3 -o " + Path("s.jpg"),
         "still " + timeline + " --time 0.3 --background white -o " + Path("w.png")}) {
-    r = Run(command);
+    r = RunOmokage(command);
     EXPECT_EQ(r.status, 2) << command << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
@@ -235,7 +237,8 @@ TEST_F(AlphaOutputs, BadNamesAreRefusedAndNothingIsWritten) {
       {"no/such/%05d.png", "the folder " + Path("no") + " does not exist"},
   };
   for (const Case& c : cases) {
-    const Result r = Run("render " + timeline + " --quiet -o '" + Path(c.output) + "'");
+    const CommandResult r =
+        RunOmokage("render " + timeline + " --quiet -o '" + Path(c.output) + "'");
     EXPECT_EQ(r.status, 2) << c.output << ": " << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << c.output << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -249,7 +252,7 @@ TEST_F(AlphaOutputs, SpeechGoesIntoTheVideosAndIsNamedMissingFromPngs) {
   const std::string timeline =
       Write("talk.yaml", std::string(kClip) + "speech:\n  - {time: 0.1, text: \"Hi.\"}\n");
   for (const auto& [name, audio] : {std::pair{"talk.mov", "aac"}, std::pair{"talk.webm", "opus"}}) {
-    const Result r = Run("render " + timeline + " --quiet -o " + Path(name));
+    const CommandResult r = RunOmokage("render " + timeline + " --quiet -o " + Path(name));
     ASSERT_EQ(r.status, 0) << name << ": " << r.err;
     EXPECT_EQ(r.err, "") << name;
     const testing::ProbedAlphaVideo v = testing::ProbeAlphaVideo(Path(name));
@@ -258,7 +261,7 @@ TEST_F(AlphaOutputs, SpeechGoesIntoTheVideosAndIsNamedMissingFromPngs) {
     EXPECT_FALSE(v.frames.empty());
     EXPECT_FALSE(v.frames.back().alpha.empty());
   }
-  const Result r = Run("render " + timeline + " --quiet -o " + Path("png/%04d.png"));
+  const CommandResult r = RunOmokage("render " + timeline + " --quiet -o " + Path("png/%04d.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("warning: " + timeline + ": a PNG sequence has no sound"), std::string::npos)
       << r.err;

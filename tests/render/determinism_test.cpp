@@ -14,7 +14,8 @@ namespace {
 
 using testing::Bytes;
 using DeterminismTest = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 const char kTalking[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic
@@ -28,9 +29,11 @@ speech:
 
 TEST_F(DeterminismTest, RenderingTwiceGivesByteIdenticalVideos) {
   const std::string timeline = Write("t.yaml", kTalking);
-  const Result first = Run("render " + timeline + " -o " + Path("a.mp4") + " --quiet");
+  const CommandResult first =
+      RunOmokage("render " + timeline + " -o " + Path("a.mp4") + " --quiet");
   ASSERT_EQ(first.status, 0) << first.err;
-  const Result second = Run("render " + timeline + " -o " + Path("b.mp4") + " --quiet");
+  const CommandResult second =
+      RunOmokage("render " + timeline + " -o " + Path("b.mp4") + " --quiet");
   ASSERT_EQ(second.status, 0) << second.err;
   const std::string a = Bytes(Path("a.mp4")), b = Bytes(Path("b.mp4"));
   ASSERT_GT(a.size(), 1000u);
@@ -40,7 +43,7 @@ TEST_F(DeterminismTest, RenderingTwiceGivesByteIdenticalVideos) {
 TEST_F(DeterminismTest, StillsOfTheSameTimeAreByteIdentical) {
   const std::string timeline = Write("t.yaml", kTalking);
   for (const char* name : {"a.png", "b.png"}) {
-    const Result r = Run("still " + timeline + " --time 0.6 -o " + Path(name));
+    const CommandResult r = RunOmokage("still " + timeline + " --time 0.6 -o " + Path(name));
     ASSERT_EQ(r.status, 0) << r.err;
   }
   const std::string a = Bytes(Path("a.png")), b = Bytes(Path("b.png"));

@@ -22,7 +22,8 @@ namespace {
 
 using testing::Lines;
 using FrameDataCli = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 const char kTurning[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic
@@ -65,8 +66,8 @@ int Column(const std::vector<std::string>& header, const std::string& name) {
 
 TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
   const std::string timeline_path = Write("t.yaml", kTurning);
-  const Result r = Run("render " + timeline_path + " -o " + Path("t.mp4") + " --data " +
-                       Path("t.csv") + " --truth --quiet");
+  const CommandResult r = RunOmokage("render " + timeline_path + " -o " + Path("t.mp4") +
+                                     " --data " + Path("t.csv") + " --truth --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> lines = Lines(Path("t.csv"));
   ASSERT_EQ(lines.size(), 2u + 11u);  // comment, header, 11 frames
@@ -123,12 +124,12 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
 
 TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWhole) {
   const std::string timeline = Write("t.yaml", kTurning);
-  ASSERT_EQ(
-      Run("render " + timeline + " -o " + Path("a.mp4") + " --data " + Path("a.jsonl") + " --quiet")
-          .status,
-      0);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --frames 4:7 --data " +
-                Path("b.jsonl") + " --quiet")
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("a.mp4") + " --data " +
+                       Path("a.jsonl") + " --quiet")
+                .status,
+            0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("b.mp4") + " --frames 4:7 --data " +
+                       Path("b.jsonl") + " --quiet")
                 .status,
             0);
   const std::vector<std::string> whole = Lines(Path("a.jsonl")), piece = Lines(Path("b.jsonl"));
@@ -149,7 +150,7 @@ TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWh
 
 TEST_F(FrameDataCli, BadRequestsExitWith2BeforeRendering) {
   const std::string timeline = Write("t.yaml", kTurning);
-  ASSERT_EQ(Run("actor synth --out " + Path("actor")).status, 0);
+  ASSERT_EQ(RunOmokage("actor synth --out " + Path("actor")).status, 0);
   const std::string folder_actor = Write(
       "f.yaml",
       std::string(kTurning).replace(std::string(kTurning).find("builtin:synthetic"), 17, "actor"));
@@ -167,7 +168,7 @@ TEST_F(FrameDataCli, BadRequestsExitWith2BeforeRendering) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
-    const Result r = Run("render " + c.args + " --quiet");
+    const CommandResult r = RunOmokage("render " + c.args + " --quiet");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(Path("v.mp4")));
@@ -188,12 +189,12 @@ speech:
 
 TEST_F(FrameDataCli, SubtitlesAreTheSpokenLinesInTheVideosTime) {
   const std::string timeline = Write("t.yaml", kTwoLines);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("a.mp4") + " --subtitles " + Path("a.srt") +
-                " --quiet")
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("a.mp4") + " --subtitles " +
+                       Path("a.srt") + " --quiet")
                 .status,
             0);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --frames 20: --subtitles " +
-                Path("b.vtt") + " --quiet")
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("b.mp4") +
+                       " --frames 20: --subtitles " + Path("b.vtt") + " --quiet")
                 .status,
             0);
   const std::vector<std::string> srt = Lines(Path("a.srt"));
@@ -212,7 +213,8 @@ TEST_F(FrameDataCli, SubtitlesAreTheSpokenLinesInTheVideosTime) {
   EXPECT_EQ(vtt[2].substr(0, 17), "00:00:00.500 --> ");
   EXPECT_EQ(vtt[3], "Second &lt;line&gt; &amp; more.");
   EXPECT_EQ(
-      Run("render " + timeline + " -o " + Path("c.mp4") + " --subtitles " + Path("c.txt")).status,
+      RunOmokage("render " + timeline + " -o " + Path("c.mp4") + " --subtitles " + Path("c.txt"))
+          .status,
       2);
   EXPECT_FALSE(std::filesystem::exists(Path("c.mp4")));
 }

@@ -15,10 +15,11 @@ namespace omokage {
 namespace {
 
 using GazeRender = testing::RenderCliFixture;
+using testing::CommandResult;
 using testing::JsonNumberAt;
 using testing::JsonPoints;
 using testing::Lines;
-using testing::Result;
+using testing::RunOmokage;
 
 // The synthetic actor's iris centres (tests/quality/gaze_quality_test.cpp).
 constexpr int kIrisCentres[] = {92, 97};
@@ -48,8 +49,8 @@ std::string Turning(const std::string& actor, const std::string& gaze) {
 
 TEST_F(GazeRender, CameraKeepsTheEyesOnTheLensAndTheIrisesOnTheTruth) {
   const std::string timeline = Write("t.yaml", Turning("builtin:synthetic", "camera"));
-  const Result r = Run("render " + timeline + " -o " + Path("t.mp4") + " --data " +
-                       Path("t.jsonl") + " --truth --quiet");
+  const CommandResult r = RunOmokage("render " + timeline + " -o " + Path("t.mp4") + " --data " +
+                                     Path("t.jsonl") + " --truth --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::vector<std::string> rows = Lines(Path("t.jsonl"));
@@ -76,20 +77,20 @@ TEST_F(GazeRender, CameraKeepsTheEyesOnTheLensAndTheIrisesOnTheTruth) {
 
 TEST_F(GazeRender, AnActorThatCannotLookSaysSoAndDrawsTheEyesAhead) {
   // The synthetic actor written with neutral photos only has no eyes_* photos.
-  ASSERT_EQ(Run("actor synth --out " + Path("plain") +
-                " --size 256 --views "
-                "neutral:-30:5,neutral:30:-5,neutral:0:-25,neutral:0:25")
+  ASSERT_EQ(RunOmokage("actor synth --out " + Path("plain") +
+                       " --size 256 --views "
+                       "neutral:-30:5,neutral:30:-5,neutral:0:-25,neutral:0:25")
                 .status,
             0);
   const std::string looking = Write("look.yaml", Turning("plain", "[15, 5]"));
   const std::string ahead = Write("ahead.yaml", Turning("plain", "[0, 0]"));
-  const Result check = Run("check " + looking);
+  const CommandResult check = RunOmokage("check " + looking);
   EXPECT_EQ(check.status, 0) << check.err;
   EXPECT_NE(check.err.find("no photos of its eyes turned"), std::string::npos) << check.err;
-  EXPECT_EQ(Run("check " + ahead).err.find("eyes turned"), std::string::npos);
+  EXPECT_EQ(RunOmokage("check " + ahead).err.find("eyes turned"), std::string::npos);
   for (const char* name : {"look", "ahead"}) {
-    const Result r =
-        Run(std::string("still ") + Path(name) + ".yaml --time 1 -o " + Path(name) + ".png");
+    const CommandResult r =
+        RunOmokage(std::string("still ") + Path(name) + ".yaml --time 1 -o " + Path(name) + ".png");
     ASSERT_EQ(r.status, 0) << r.err;
   }
   EXPECT_EQ(testing::Bytes(Path("look.png")), testing::Bytes(Path("ahead.png")));

@@ -26,7 +26,8 @@ using testing::JsonNumberAt;
 using testing::JsonPoints;
 using testing::Lines;
 using IdleRender = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 // A head held still by its keyframes: whatever moves is idle motion.
 std::string Held(const std::string& idle) {
@@ -40,7 +41,7 @@ TEST_F(IdleRender, ASeedRendersTheSameBytesTwiceAndAnotherSeedOthers) {
   const std::string eight = Write("eight.yaml", Held("idle: {amount: 2, seed: 8}"));
   for (const auto& [timeline, out] : std::vector<std::pair<std::string, std::string>>{
            {seven, "a.mp4"}, {seven, "b.mp4"}, {eight, "c.mp4"}}) {
-    const Result r = Run("render " + timeline + " -o " + Path(out) + " --quiet");
+    const CommandResult r = RunOmokage("render " + timeline + " -o " + Path(out) + " --quiet");
     ASSERT_EQ(r.status, 0) << r.err;
   }
   const std::string a = Bytes(Path("a.mp4")), b = Bytes(Path("b.mp4")), c = Bytes(Path("c.mp4"));
@@ -52,12 +53,12 @@ TEST_F(IdleRender, ASeedRendersTheSameBytesTwiceAndAnotherSeedOthers) {
 
 TEST_F(IdleRender, DataWritesThePoseDrawnAndPiecesAndStillsAgreeWithTheWhole) {
   const std::string timeline = Write("t.yaml", Held("idle: {amount: 3, seed: 2}"));
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("whole.mp4") + " --data " +
-                Path("whole.jsonl") + " --quiet")
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("whole.mp4") + " --data " +
+                       Path("whole.jsonl") + " --quiet")
                 .status,
             0);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("piece.mp4") + " --frames 20:30 --data " +
-                Path("piece.jsonl") + " --quiet")
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("piece.mp4") +
+                       " --frames 20:30 --data " + Path("piece.jsonl") + " --quiet")
                 .status,
             0);
   const std::vector<std::string> whole = Lines(Path("whole.jsonl"));
@@ -92,7 +93,7 @@ TEST_F(IdleRender, DataWritesThePoseDrawnAndPiecesAndStillsAgreeWithTheWhole) {
   EXPECT_GT(widest_move, 1.0) << "the idle motion moves the drawn points by a pixel or more";
 
   // A still at a frame's time is that frame, drawn at the idle pose, not the keyframes'.
-  const Result r = Run("still " + timeline + " --time 1.25 -o " + Path("still.png"));
+  const CommandResult r = RunOmokage("still " + timeline + " --time 1.25 -o " + Path("still.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat still = ReadImageFile(Path("still.png"));
   const cv::Mat frame15 = moving.Render(15, 1).clone();
@@ -115,15 +116,15 @@ TEST_F(IdleRender, CheckAndRenderNameTheSameFramesSwayedPastNinetyDegrees) {
   const std::vector<std::string> expected =
       TurnedAwayFrames(frames, 0, VideoLengthOf(frames).FrameCount());
   ASSERT_FALSE(expected.empty());
-  const Result check = Run("check " + swayed);
-  const Result render = Run("render " + swayed + " -o " + Path("s.mp4") + " --quiet");
+  const CommandResult check = RunOmokage("check " + swayed);
+  const CommandResult render = RunOmokage("render " + swayed + " -o " + Path("s.mp4") + " --quiet");
   EXPECT_EQ(check.status, 0) << check.err;
   EXPECT_EQ(render.status, 0) << render.err;
   for (const std::string& line : expected) {
     EXPECT_NE(check.err.find(line), std::string::npos) << "check does not say: " << line;
     EXPECT_NE(render.err.find(line), std::string::npos) << "render does not say: " << line;
   }
-  const Result quiet = Run("check " + still);
+  const CommandResult quiet = RunOmokage("check " + still);
   EXPECT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find("looks away"), std::string::npos) << quiet.err;
 }
@@ -147,7 +148,7 @@ TEST_F(IdleRender, BadIdleValuesStopEveryCommandWithALocatedError) {
     for (const std::string& command :
          {"check " + timeline, "render " + timeline + " -o " + Path("bad.mp4") + " --quiet",
           "still " + timeline + " --time 0 -o " + Path("bad.png")}) {
-      const Result r = Run(command);
+      const CommandResult r = RunOmokage(command);
       EXPECT_EQ(r.status, 2) << command << ": " << r.err;
       EXPECT_EQ(r.err.rfind("omokage: error: " + timeline + c.where, 0), 0u) << r.err;
       EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;

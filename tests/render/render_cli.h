@@ -3,7 +3,6 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
@@ -15,6 +14,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "../common/run_omokage.h"
 
 namespace omokage::testing {
 
@@ -69,11 +70,6 @@ inline Eigen::MatrixX2d JsonPoints(const std::string& line, const std::string& k
   return points;
 }
 
-struct Result {
-  int status = -1;  ///< exit status, -1 when the program did not exit normally
-  std::string err;
-};
-
 class RenderCliFixture : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -94,21 +90,6 @@ class RenderCliFixture : public ::testing::Test {
 
   /// A path in the test folder.
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
-  /// Runs `omokage ARGS` (a shell word list), capturing stderr.
-  Result Run(const std::string& args) {
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(OMOKAGE_BINARY) + " " + args + " 2> " + err;
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(err);
-    std::stringstream s;
-    s << in.rdbuf();
-    r.err = s.str();
-    std::filesystem::remove(err);
-    return r;
-  }
 
   /// Files in the test folder other than the timelines (.yaml).
   std::vector<std::string> Files() {

@@ -23,7 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using RenderCliTest = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 const char kSmall[] = R"(format: omokage-timeline/1
 actor: builtin:synthetic
@@ -37,7 +38,7 @@ keyframes:
 TEST_F(RenderCliTest, RendersTheFramesTheTimelineAsksFor) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string out = (dir_ / "t.mp4").string();
-  const Result r = Run("render " + timeline + " -o " + out + " --quiet");
+  const CommandResult r = RunOmokage("render " + timeline + " -o " + out + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");  // --quiet
   const testing::ProbedVideo v = testing::ProbeVideo(out);
@@ -62,13 +63,13 @@ TEST_F(RenderCliTest, RendersTheFramesTheTimelineAsksFor) {
 TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string out = (dir_ / "t.mp4").string();
-  ASSERT_EQ(Run("render " + timeline + " -o " + out + " --quiet --threads 2").status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + out + " --quiet --threads 2").status, 0);
   const testing::ProbedVideo v = testing::ProbeVideo(out);
   ASSERT_EQ(v.frames.size(), 12u);
   for (const auto& [time, frame] :
        std::vector<std::pair<std::string, int>>{{"0.52", 5}, {"1.2", 11}}) {
     const std::string png = (dir_ / "still.png").string();
-    const Result r = Run("still " + timeline + " --time " + time + " -o " + png);
+    const CommandResult r = RunOmokage("still " + timeline + " --time " + time + " -o " + png);
     ASSERT_EQ(r.status, 0) << r.err;
     const cv::Mat still = ReadImageFile(png);
     ASSERT_EQ(still.cols, 128);
@@ -85,14 +86,16 @@ TEST_F(RenderCliTest, StillEqualsTheDecodedFrame) {
 TEST_F(RenderCliTest, StripIsTheStillsSideBySide) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string strip_png = Path("strip.png");
-  const Result r = Run("still " + timeline + " --times 0.52,1.2 --tile 128 -o " + strip_png);
+  const CommandResult r =
+      RunOmokage("still " + timeline + " --times 0.52,1.2 --tile 128 -o " + strip_png);
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat strip = ReadImageFile(strip_png);
   ASSERT_EQ(strip.cols, 256);
   ASSERT_EQ(strip.rows, 128);
   for (const auto& [time, left] :
        std::vector<std::pair<std::string, int>>{{"0.52", 0}, {"1.2", 128}}) {
-    ASSERT_EQ(Run("still " + timeline + " --time " + time + " -o " + Path("one.png")).status, 0);
+    ASSERT_EQ(RunOmokage("still " + timeline + " --time " + time + " -o " + Path("one.png")).status,
+              0);
     const cv::Mat one = ReadImageFile(Path("one.png"));
     const cv::Rect above_label(0, 0, 128, 100);
     EXPECT_EQ(cv::norm(strip(above_label + cv::Point(left, 0)), one(above_label), cv::NORM_INF), 0)
@@ -102,7 +105,8 @@ TEST_F(RenderCliTest, StripIsTheStillsSideBySide) {
         cv::norm(strip(cv::Rect(left, 100, 128, 28)), one(cv::Rect(0, 100, 128, 28)), cv::NORM_INF),
         100);
   }
-  const Result small = Run("still " + timeline + " --times 0,0.6,1.2 -o " + Path("s.png"));
+  const CommandResult small =
+      RunOmokage("still " + timeline + " --times 0,0.6,1.2 -o " + Path("s.png"));
   ASSERT_EQ(small.status, 0) << small.err;
   EXPECT_EQ(ReadImageFile(Path("s.png")).size(), cv::Size(384, 128));  // the video's height
 }
@@ -122,22 +126,23 @@ TEST_F(RenderCliTest, StripRefusesBadTimesAndSizes) {
            {"--time 0 --tile 64", "--tile sets a strip's height"},
            {"--times 0 --background none", "a strip is opaque"},
        }) {
-    const Result r = Run("still " + timeline + " " + args + " -o " + out);
+    const CommandResult r = RunOmokage("still " + timeline + " " + args + " -o " + out);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
   std::string many = "0";
   for (int k = 1; k <= 24; ++k) many += ",0";
-  EXPECT_EQ(Run("still " + timeline + " --times " + many + " -o " + out).status, 2);
+  EXPECT_EQ(RunOmokage("still " + timeline + " --times " + many + " -o " + out).status, 2);
 }
 
 TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string whole = (dir_ / "whole.mp4").string();
   const std::string part = (dir_ / "part.mp4").string();
-  ASSERT_EQ(Run("render " + timeline + " -o " + whole + " --quiet --crf 10").status, 0);
-  const Result r = Run("render " + timeline + " -o " + part + " --frames 4:9 --crf 10");
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + whole + " --quiet --crf 10").status, 0);
+  const CommandResult r =
+      RunOmokage("render " + timeline + " -o " + part + " --frames 4:9 --crf 10");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("5/5 frames"), std::string::npos) << r.err;  // progress line
   const testing::ProbedVideo w = testing::ProbeVideo(whole);
@@ -159,10 +164,11 @@ TEST_F(RenderCliTest, FrameRangesStartAtZeroAndMatchTheWhole) {
 TEST_F(RenderCliTest, StdoutTakesTheVideoThroughAPipeOrARedirect) {
   const std::string timeline = Write("t.yaml", kSmall);
   const std::string piped = Path("piped.mp4"), redirected = Path("redirected.mp4");
-  const Result through_pipe =
-      Run("render " + timeline + " -o /dev/stdout --quiet | cat > " + piped);
+  const CommandResult through_pipe =
+      RunOmokage("render " + timeline + " -o /dev/stdout --quiet | cat > " + piped);
   ASSERT_EQ(through_pipe.status, 0) << through_pipe.err;
-  const Result into_file = Run("render " + timeline + " -o /dev/stdout --quiet > " + redirected);
+  const CommandResult into_file =
+      RunOmokage("render " + timeline + " -o /dev/stdout --quiet > " + redirected);
   ASSERT_EQ(into_file.status, 0) << into_file.err;
   EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
   for (const std::string& out : {piped, redirected}) {
@@ -184,16 +190,17 @@ TEST_F(RenderCliTest, FramesWhoseFaceLooksAwayAreAWarning) {
                                      "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
                                      "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.5, -10, 0.5, "
                                      "10)'}\n  - {time: 2, yaw: 30}\n");
-  const Result video = Run("render " + timeline + " -o " + Path("t.mp4") + " --quiet");
+  const CommandResult video =
+      RunOmokage("render " + timeline + " -o " + Path("t.mp4") + " --quiet");
   ASSERT_EQ(video.status, 0) << video.err;
   EXPECT_EQ(video.err.rfind("omokage: warning: " + timeline + ": frames 2-8 (0.200-0.800 s)", 0),
             0u)
       << video.err;
   EXPECT_NE(video.err.find(": frames 12-18 (1.200-1.800 s)"), std::string::npos) << video.err;
-  const Result one = Run("still " + timeline + " --time 0.5 -o " + Path("t.png"));
+  const CommandResult one = RunOmokage("still " + timeline + " --time 0.5 -o " + Path("t.png"));
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_NE(one.err.find(": frame 5 (0.500 s) turns the head"), std::string::npos) << one.err;
-  const Result facing = Run("still " + timeline + " --time 1 -o " + Path("t.png"));
+  const CommandResult facing = RunOmokage("still " + timeline + " --time 1 -o " + Path("t.png"));
   ASSERT_EQ(facing.status, 0) << facing.err;
   EXPECT_EQ(facing.err, "");
 }
@@ -221,19 +228,21 @@ TEST_F(RenderCliTest, BadInputsExitWith2AndOneLineAndWriteNothing) {
   for (const Case& c : cases) {
     const std::string timeline = Write("t.yaml", c.yaml);
     const std::string out = (dir_ / "out.mp4").string();
-    const Result r = Run("render " + timeline + " -o " + out + " " + c.args);
+    const CommandResult r = RunOmokage("render " + timeline + " -o " + out + " " + c.args);
     EXPECT_EQ(r.status, 2) << c.yaml << c.args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("omokage: error: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(c.words), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(Files().empty()) << c.yaml;
   }
-  const Result missing = Run("render " + (dir_ / "none.yaml").string());
+  const CommandResult missing = RunOmokage("render " + (dir_ / "none.yaml").string());
   EXPECT_EQ(missing.status, 2) << missing.err;
   const std::string timeline = Write("t.yaml", head + kf);
-  const Result no_dir = Run("render " + timeline + " -o " + (dir_ / "no/such/x.mp4").string());
+  const CommandResult no_dir =
+      RunOmokage("render " + timeline + " -o " + (dir_ / "no/such/x.mp4").string());
   EXPECT_EQ(no_dir.status, 2) << no_dir.err;
-  const Result late = Run("still " + timeline + " --time 5 -o " + (dir_ / "x.png").string());
+  const CommandResult late =
+      RunOmokage("still " + timeline + " --time 5 -o " + (dir_ / "x.png").string());
   EXPECT_EQ(late.status, 2) << late.err;
   EXPECT_TRUE(Files().empty());
 }

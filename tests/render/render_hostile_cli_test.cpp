@@ -23,7 +23,8 @@ using testing::Bytes;
 namespace fs = std::filesystem;
 
 using RenderHostileTest = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 const char kHead[] = "format: omokage-timeline/1\nactor: builtin:synthetic\n";
 const char kTiny[] =
@@ -35,8 +36,8 @@ int OneLineCount(const std::string& err) { return int(std::count(err.begin(), er
 TEST_F(RenderHostileTest, TheSameTimelineGivesTheSameBytes) {
   const std::string timeline =
       Write("t.yaml", std::string(kHead) + kTiny + "speech:\n  - {time: 0.1, text: \"Hi.\"}\n");
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("a.mp4") + " --quiet").status, 0);
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("b.mp4") + " --quiet").status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("a.mp4") + " --quiet").status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("b.mp4") + " --quiet").status, 0);
   const std::string a = Bytes(Path("a.mp4")), b = Bytes(Path("b.mp4"));
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the two renders differ (" << a.size() << " and " << b.size() << " bytes)";
@@ -62,7 +63,7 @@ TEST_F(RenderHostileTest, CheckAndRenderRefuseTheSameTimelines) {
     const std::string timeline = Write("t.yaml", c.yaml);
     for (const std::string& command : {"check " + timeline, "render " + timeline + " --quiet",
                                        "still " + timeline + " --time 0 -o " + Path("s.png")}) {
-      const Result r = Run(command);
+      const CommandResult r = RunOmokage(command);
       EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
       EXPECT_NE(r.err.find(c.words), std::string::npos) << command << "\n" << r.err;
       EXPECT_EQ(OneLineCount(r.err), 1) << r.err;
@@ -80,8 +81,9 @@ TEST_F(RenderHostileTest, AnOvershootingEasingIsRenderedWhereCheckSaysOk) {
                           "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
                           "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.3, 10, 0.7, -10)'}\n  - "
                           "{time: 1, yaw: 30}\n");
-  const Result check = Run("check " + timeline);
-  const Result render = Run("render " + timeline + " -o " + Path("t.mp4") + " --quiet");
+  const CommandResult check = RunOmokage("check " + timeline);
+  const CommandResult render =
+      RunOmokage("render " + timeline + " -o " + Path("t.mp4") + " --quiet");
   EXPECT_EQ(check.status, 0) << check.err;
   EXPECT_EQ(render.status, 0) << render.err;
   EXPECT_NE(check.err.find("warning"), std::string::npos) << check.err;
@@ -92,7 +94,7 @@ TEST_F(RenderHostileTest, OutputsMustBeAKindRenderWritesByName) {
   const std::string timeline = Write("t.yaml", std::string(kHead) + kTiny);
   // A picture alone, a frame number in a name that is not a PNG's, other videos.
   for (const char* out : {"out.png", "out", "out.avi", "f%05d.jpg", "out%d.mp4", "f%d/%d.png"}) {
-    const Result r = Run("render " + timeline + " -o '" + Path(out) + "'");
+    const CommandResult r = RunOmokage("render " + timeline + " -o '" + Path(out) + "'");
     EXPECT_EQ(r.status, 2) << out << ": " << r.err;
     EXPECT_NE(r.err.find("render cannot write this kind of output; give a name for .mp4 "
                          "(H.264), .mov (ProRes 4444 with alpha), .webm (VP9 with alpha), or a "
@@ -103,7 +105,7 @@ TEST_F(RenderHostileTest, OutputsMustBeAKindRenderWritesByName) {
   }
   EXPECT_TRUE(Files().empty());
   // A device takes MP4 bytes whatever its name.
-  EXPECT_EQ(Run("render " + timeline + " -o /dev/null --quiet").status, 0);
+  EXPECT_EQ(RunOmokage("render " + timeline + " -o /dev/null --quiet").status, 0);
 }
 
 TEST_F(RenderHostileTest, ARenderTooLargeForTheMemoryIsRefusedUpFront) {
@@ -113,7 +115,8 @@ TEST_F(RenderHostileTest, ARenderTooLargeForTheMemoryIsRefusedUpFront) {
   const std::string timeline =
       Write("big.yaml",
             std::string(kHead) + "video: {width: 8192, height: 4352}\nkeyframes:\n  - {time: 0}\n");
-  const Result r = Run("render " + timeline + " -o " + Path("big.mp4") + " --threads 256");
+  const CommandResult r =
+      RunOmokage("render " + timeline + " -o " + Path("big.mp4") + " --threads 256");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("big.yaml: a 8192x4352 video with 256 synthesis threads needs about"),
             std::string::npos)
@@ -177,7 +180,7 @@ TEST_F(RenderHostileTest, PartialsOfDeadProcessesAreRemovedByTheNextRender) {
   Write(".out.partial-" + d + ".mp4", "left by SIGKILL");
   Write(".out.partial-" + d + "-00c0ffee.mp4", "left by SIGKILL");
   Write(".other.partial-" + d + ".mp4", "another output's");
-  ASSERT_EQ(Run("render " + timeline + " -o " + Path("out.mp4") + " --quiet").status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("out.mp4") + " --quiet").status, 0);
   std::vector<std::string> files = Files();
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{".other.partial-" + d + ".mp4", "out.mp4"}));

@@ -17,7 +17,8 @@ namespace {
 
 using testing::Bytes;
 using SplitRenderTest = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 // Lossless (crf 0), so that a piece's frames decode to exactly what was drawn, whatever
 // the encoder did differently at the piece's start.
@@ -33,10 +34,9 @@ speech:
 
 // Runs a tool script in the test's folder with OMOKAGE set to the program under test.
 int RunTool(const std::string& dir, const std::string& command) {
-  const std::string line =
-      "cd '" + dir + "' && OMOKAGE='" + OMOKAGE_BINARY + "' " + command + " > tool.log 2>&1";
-  const int raw = std::system(line.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return testing::RunShell("cd " + testing::ShellQuoted(dir) + " && OMOKAGE=" +
+                           testing::OmokageCommand() + " " + command + " > tool.log 2>&1")
+      .status;
 }
 
 std::string Tool(const std::string& name) {
@@ -61,7 +61,7 @@ TEST_F(SplitRenderTest, PiecesRenderedWithGnuParallelJoinIntoTheWholeRender) {
   ASSERT_EQ(std::system("command -v parallel > /dev/null"), 0)
       << "GNU parallel is missing: run tools/install-deps.sh";
   const std::string timeline = Write("t.yaml", kTimeline);
-  ASSERT_EQ(Run("render " + timeline + " --quiet -o " + Path("whole.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " --quiet -o " + Path("whole.mp4")).status, 0);
   // Two local slots stand in for machines (--sshloginfile would name them).
   ASSERT_EQ(RunTool(dir_, Tool("render-parallel.sh") + " t.yaml joined.mp4 3 -- -j 2"), 0)
       << Bytes(Path("tool.log"));
@@ -71,7 +71,7 @@ TEST_F(SplitRenderTest, PiecesRenderedWithGnuParallelJoinIntoTheWholeRender) {
 
 TEST_F(SplitRenderTest, SlurmArrayTasksJoinIntoTheWholeRender) {
   const std::string timeline = Write("t.yaml", kTimeline);
-  ASSERT_EQ(Run("render " + timeline + " --quiet -o " + Path("whole.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " --quiet -o " + Path("whole.mp4")).status, 0);
   // What sbatch --array=0-3 runs, one task after another.
   for (int task = 0; task < 4; ++task) {
     ASSERT_EQ(RunTool(dir_, "SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
@@ -80,10 +80,10 @@ TEST_F(SplitRenderTest, SlurmArrayTasksJoinIntoTheWholeRender) {
               0)
         << Bytes(Path("tool.log"));
   }
-  const Result r =
-      Run("join " + Path("joined.mp4.pieces/00000.mp4") + " " +
-          Path("joined.mp4.pieces/00001.mp4") + " " + Path("joined.mp4.pieces/00002.mp4") + " " +
-          Path("joined.mp4.pieces/00003.mp4") + " -o " + Path("joined.mp4"));
+  const CommandResult r =
+      RunOmokage("join " + Path("joined.mp4.pieces/00000.mp4") + " " +
+                 Path("joined.mp4.pieces/00001.mp4") + " " + Path("joined.mp4.pieces/00002.mp4") +
+                 " " + Path("joined.mp4.pieces/00003.mp4") + " -o " + Path("joined.mp4"));
   ASSERT_EQ(r.status, 0) << r.err;
   ExpectSameFrames(Path("whole.mp4"), Path("joined.mp4"));
 }
@@ -93,7 +93,7 @@ TEST_F(SplitRenderTest, ASweepSpreadWithGnuParallelIsTheSweepRenderedInOneProces
       Write("s.yaml", std::string(kTimeline) +
                           "sweep:\n  count: 2\n  variables:\n"
                           "    turn: {path: keyframes.1.yaw, range: [0, 30]}\n");
-  ASSERT_EQ(Run("render " + sweep + " --quiet -o " + Path("one/%d.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + sweep + " --quiet -o " + Path("one/%d.mp4")).status, 0);
   ASSERT_EQ(RunTool(dir_, Tool("render-parallel.sh") + " s.yaml -- -j 2"), 0)
       << Bytes(Path("tool.log"));
   for (const char* name : {"0.mp4", "1.mp4", "0.jsonl", "1.jsonl"}) {
@@ -106,10 +106,13 @@ TEST_F(SplitRenderTest, ASweepSpreadWithGnuParallelIsTheSweepRenderedInOneProces
 
 TEST_F(SplitRenderTest, PiecesOfDifferentRendersAreNotJoined) {
   const std::string timeline = Write("t.yaml", kTimeline);
-  ASSERT_EQ(Run("render " + timeline + " --quiet --frames 0:10 -o " + Path("a.mp4")).status, 0);
-  ASSERT_EQ(Run("render " + timeline + " --quiet --frames 10: --crf 30 -o " + Path("b.mp4")).status,
+  ASSERT_EQ(RunOmokage("render " + timeline + " --quiet --frames 0:10 -o " + Path("a.mp4")).status,
             0);
-  const Result r = Run("join " + Path("a.mp4") + " " + Path("b.mp4") + " -o " + Path("ab.mp4"));
+  ASSERT_EQ(RunOmokage("render " + timeline + " --quiet --frames 10: --crf 30 -o " + Path("b.mp4"))
+                .status,
+            0);
+  const CommandResult r =
+      RunOmokage("join " + Path("a.mp4") + " " + Path("b.mp4") + " -o " + Path("ab.mp4"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("b.mp4: this piece's encoder settings (its codec headers) differs"),
             std::string::npos)

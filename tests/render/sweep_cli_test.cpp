@@ -21,7 +21,8 @@ using testing::Bytes;
 using testing::JsonNumberAt;
 using testing::Lines;
 using SweepCliTest = testing::RenderCliFixture;
-using testing::Result;
+using testing::CommandResult;
+using testing::RunOmokage;
 
 // The timeline of every variation; the sweep varies where the head turns to, the
 // expression it turns with and the line it speaks.
@@ -47,7 +48,7 @@ const char kSweep[] = R"(sweep:
 
 TEST_F(SweepCliTest, EveryVariationGetsItsVideoAndDataAndTheManifestListsThem) {
   const std::string sweep = Write("s.yaml", std::string(kTimeline) + kSweep);
-  const Result r = Run("render " + sweep + " --quiet");
+  const CommandResult r = RunOmokage("render " + sweep + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> manifest = Lines(Path("s/manifest.jsonl"));
   ASSERT_EQ(manifest.size(), 4u);
@@ -82,9 +83,11 @@ TEST_F(SweepCliTest, EveryVariationGetsItsVideoAndDataAndTheManifestListsThem) {
 // values, the video has the same bytes.
 TEST_F(SweepCliTest, AVariationIsItsTimelineRenderedAlone) {
   const std::string sweep = Write("s.yaml", std::string(kTimeline) + kSweep);
-  ASSERT_EQ(Run("render " + sweep + " --quiet --variation 1 -o " + Path("v/%d.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + sweep + " --quiet --variation 1 -o " + Path("v/%d.mp4")).status,
+            0);
   EXPECT_FALSE(std::filesystem::exists(Path("v/manifest.jsonl"))) << "one variation: no manifest";
-  ASSERT_EQ(Run("render " + sweep + " --quiet --manifest-only -o " + Path("v/%d.mp4")).status, 0);
+  ASSERT_EQ(
+      RunOmokage("render " + sweep + " --quiet --manifest-only -o " + Path("v/%d.mp4")).status, 0);
   EXPECT_FALSE(std::filesystem::exists(Path("v/0.mp4"))) << "--manifest-only renders nothing";
   const std::string row = Lines(Path("v/manifest.jsonl")).at(2);
   std::ostringstream plain;
@@ -100,7 +103,7 @@ TEST_F(SweepCliTest, AVariationIsItsTimelineRenderedAlone) {
         << (row.find("\"line\": \"Hi\"") != std::string::npos ? "Hi" : "Oh no")
         << "\", voice: en}\n";
   const std::string timeline = Write("plain.yaml", plain.str());
-  ASSERT_EQ(Run("render " + timeline + " --quiet -o " + Path("plain.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " --quiet -o " + Path("plain.mp4")).status, 0);
   const std::string alone = Bytes(Path("v/1.mp4"));
   ASSERT_GT(alone.size(), 1000u);
   EXPECT_TRUE(alone == Bytes(Path("plain.mp4"))) << plain.str();
@@ -108,9 +111,10 @@ TEST_F(SweepCliTest, AVariationIsItsTimelineRenderedAlone) {
 
 TEST_F(SweepCliTest, RerunsWithAnyJobsGiveTheSameBytes) {
   const std::string sweep = Write("s.yaml", std::string(kTimeline) + kSweep);
-  ASSERT_EQ(Run("render " + sweep + " --quiet -o " + Path("a/%03d.mp4")).status, 0);
-  const Result r = Run("render " + sweep + " --quiet --jobs 3 -o " + Path("b/%03d.mp4") +
-                       " --manifest " + Path("b/manifest.jsonl"));
+  ASSERT_EQ(RunOmokage("render " + sweep + " --quiet -o " + Path("a/%03d.mp4")).status, 0);
+  const CommandResult r =
+      RunOmokage("render " + sweep + " --quiet --jobs 3 -o " + Path("b/%03d.mp4") + " --manifest " +
+                 Path("b/manifest.jsonl"));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* name :
        {"000.mp4", "001.mp4", "002.mp4", "000.jsonl", "002.jsonl", "manifest.jsonl"}) {
@@ -122,7 +126,8 @@ TEST_F(SweepCliTest, RerunsWithAnyJobsGiveTheSameBytes) {
 
 TEST_F(SweepCliTest, AManifestInCsvNamesEachValue) {
   const std::string sweep = Write("s.yaml", std::string(kTimeline) + kSweep);
-  ASSERT_EQ(Run("render " + sweep + " --manifest-only --manifest " + Path("m.csv")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + sweep + " --manifest-only --manifest " + Path("m.csv")).status,
+            0);
   const std::vector<std::string> rows = Lines(Path("m.csv"));
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], "variation,video,data,turn,mood,line");
@@ -155,7 +160,7 @@ TEST_F(SweepCliTest, BadSweepsWriteNothing) {
   };
   for (const auto& c : cases) {
     const std::string sweep = Write("s.yaml", std::string(kTimeline) + c.sweep);
-    const Result r = Run("render " + sweep + " " + c.options);
+    const CommandResult r = RunOmokage("render " + sweep + " " + c.options);
     EXPECT_EQ(r.status, 2) << c.message;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -165,7 +170,7 @@ TEST_F(SweepCliTest, BadSweepsWriteNothing) {
 
 TEST_F(SweepCliTest, SweepOptionsOnAPlainTimelineAreRefused) {
   const std::string timeline = Write("t.yaml", kTimeline);
-  const Result r = Run("render " + timeline + " --jobs 2");
+  const CommandResult r = RunOmokage("render " + timeline + " --jobs 2");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--jobs is for a sweep"), std::string::npos) << r.err;
   EXPECT_TRUE(Files().empty());

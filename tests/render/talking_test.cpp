@@ -30,6 +30,7 @@
 namespace omokage {
 namespace {
 
+using testing::RunOmokage;
 using TalkingCliTest = testing::RenderCliFixture;
 using TalkingMouthTest = testing::RenderCliFixture;
 
@@ -76,7 +77,7 @@ TEST_F(TalkingCliTest, SpeechPastTheLastKeyframeLengthensVideoAndVoice) {
   const double speech_end = SpeechEndHere(timeline);
   ASSERT_GT(speech_end, 1.2);  // well past the last keyframe
   const std::string out = Path("talk.mp4");
-  const testing::Result r = Run("render " + timeline + " -o " + out + " --quiet");
+  const testing::CommandResult r = RunOmokage("render " + timeline + " -o " + out + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
 
   const testing::ProbedVideo video = testing::ProbeVideo(out);
@@ -114,7 +115,7 @@ TEST_F(TalkingCliTest, WrittenDurationCutsSpeechAndVoice) {
   const std::string timeline = Write("cut.yaml", text);
   ASSERT_GT(SpeechEndHere(timeline), 1.5);  // the line would run on well past 1 s
   const std::string out = Path("cut.mp4");
-  const testing::Result r = Run("render " + timeline + " -o " + out + " --quiet");
+  const testing::CommandResult r = RunOmokage("render " + timeline + " -o " + out + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(testing::ProbeVideo(out).frames.size(), 10u);
   const testing::ProbedAudio audio = testing::ProbeAudio(out);
@@ -127,7 +128,7 @@ TEST_F(TalkingCliTest, WrittenDurationCutsSpeechAndVoice) {
 TEST_F(TalkingCliTest, StillWorksInTheLengthenedPart) {
   const std::string timeline = Write("talk.yaml", kTalking);
   const std::string out = Path("talk.mp4");
-  ASSERT_EQ(Run("render " + timeline + " -o " + out + " --quiet --crf 10").status, 0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + out + " --quiet --crf 10").status, 0);
   const testing::ProbedVideo video = testing::ProbeVideo(out);
   const double voice_end = testing::ProbeAudio(out).stream_seconds;
   ASSERT_GT(voice_end, 1.2);
@@ -135,8 +136,8 @@ TEST_F(TalkingCliTest, StillWorksInTheLengthenedPart) {
   const auto frame = static_cast<size_t>(std::lround(time * kFps));
   ASSERT_LT(frame + 1, video.frames.size());
   const std::string png = Path("still.png");
-  const testing::Result r =
-      Run("still " + timeline + " --time " + std::to_string(time) + " -o " + png);
+  const testing::CommandResult r =
+      RunOmokage("still " + timeline + " --time " + std::to_string(time) + " -o " + png);
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat still = ReadImageFile(png);
   ASSERT_EQ(still.cols, 96);
@@ -150,9 +151,10 @@ TEST_F(TalkingCliTest, StillWorksInTheLengthenedPart) {
   }
   // The end of the speech is inside the video; a little after it is not.
   const std::string at_end = std::to_string(voice_end - 1e-3);
-  EXPECT_EQ(Run("still " + timeline + " --time " + at_end + " -o " + png).status, 0);
+  EXPECT_EQ(RunOmokage("still " + timeline + " --time " + at_end + " -o " + png).status, 0);
   const std::string late = std::to_string(voice_end + 0.3);
-  const testing::Result after = Run("still " + timeline + " --time " + late + " -o " + png);
+  const testing::CommandResult after =
+      RunOmokage("still " + timeline + " --time " + late + " -o " + png);
   EXPECT_EQ(after.status, 2) << after.err;
   EXPECT_NE(after.err.find("outside the video"), std::string::npos) << after.err;
 }
@@ -175,8 +177,9 @@ TEST_F(TalkingCliTest, FrameRangesCutTheVoiceToMatch) {
   const std::string timeline = Write("talk.yaml", kTalking);
   const std::string whole = Path("whole.mp4");
   const std::string part = Path("part.mp4");
-  ASSERT_EQ(Run("render " + timeline + " -o " + whole + " --quiet").status, 0);
-  const testing::Result r = Run("render " + timeline + " -o " + part + " --frames 4:13 --quiet");
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + whole + " --quiet").status, 0);
+  const testing::CommandResult r =
+      RunOmokage("render " + timeline + " -o " + part + " --frames 4:13 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const testing::ProbedVideo video = testing::ProbeVideo(part);
   EXPECT_EQ(video.streams, testing::kVideoVoiceAndSubtitles);

@@ -1,7 +1,6 @@
 // `omokage cues`: the real binary writes a timeline's mouth cues, refuses bad usage with
 // exit 2, and its files read back as a recording's timing drive the very same video.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -20,35 +19,13 @@
 namespace omokage {
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
 std::string Bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Runs omokage with `args` (shell words), capturing stdout and stderr.
-CommandResult Omokage(const std::string& args, const std::filesystem::path& dir) {
-  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-  const std::string command = std::string(OMOKAGE_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CommandResult run;
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = Bytes(out);
-  run.err = Bytes(err);
-  return run;
-}
-
-void ExpectOneLineError(const CommandResult& run, const std::string& says) {
-  EXPECT_EQ(run.status, 2) << run.err;
-  EXPECT_EQ(run.err.rfind("omokage: error: ", 0), 0u) << run.err;
-  EXPECT_NE(run.err.find(says), std::string::npos) << run.err;
-  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
-}
+using testing::ExpectOneLineError;
+using testing::RunOmokage;
 
 constexpr char kHead[] =
     "format: omokage-timeline/1\n"
@@ -90,15 +67,14 @@ class CuesCliTest : public SpeechTest {
         Write("original.yaml",
               std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
     const std::string cues = (dir / name).string();
-    const CommandResult wrote = Omokage("cues " + original + " -o " + cues + cues_options, dir);
+    const CommandResult wrote = RunOmokage("cues " + original + " -o " + cues + cues_options);
     ASSERT_EQ(wrote.status, 0) << wrote.err;
     const std::string again =
         Write("again.yaml", std::string(kHead) +
                                 "speech:\n  - {time: 0, audio: take.wav, timing: " + name + "}\n");
     for (const auto& [timeline, stem] : {std::pair{original, "a"}, std::pair{again, "b"}}) {
-      const CommandResult r = Omokage("render " + timeline + " -o " + (dir / stem).string() +
-                                          ".mp4 --data " + (dir / stem).string() + ".jsonl --quiet",
-                                      dir);
+      const CommandResult r = RunOmokage("render " + timeline + " -o " + (dir / stem).string() +
+                                         ".mp4 --data " + (dir / stem).string() + ".jsonl --quiet");
       ASSERT_EQ(r.status, 0) << r.err;
     }
     const std::string a = Bytes((dir / "a.mp4").string()), b = Bytes((dir / "b.mp4").string());
@@ -114,40 +90,38 @@ class CuesCliTest : public SpeechTest {
 };
 
 TEST_F(CuesCliTest, HelpNamesTheFormatsAndExitsZero) {
-  const CommandResult run = Omokage("cues --help", dir_);
+  const CommandResult run = RunOmokage("cues --help");
   EXPECT_EQ(run.status, 0) << run.err;
   for (const char* words : {"usage: omokage cues", "Rhubarb", "MohoSwitch1", "--fps"}) {
     EXPECT_NE(run.out.find(words), std::string::npos) << words << "\n" << run.out;
   }
-  EXPECT_NE(Omokage("--help", dir_).out.find("cues"), std::string::npos);
+  EXPECT_NE(RunOmokage("--help").out.find("cues"), std::string::npos);
 }
 
 TEST_F(CuesCliTest, BadUsageExitsTwoWithOneLineAndWritesNothing) {
   const std::string timeline =
       Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0.2, text: hello}\n");
-  ExpectOneLineError(Omokage("cues " + timeline, dir_),
-                     "-o CUES.tsv|CUES.json|CUES.dat is missing");
-  ExpectOneLineError(Omokage("cues " + timeline + " -o " + (dir_ / "c.txt").string(), dir_),
+  ExpectOneLineError(RunOmokage("cues " + timeline), "-o CUES.tsv|CUES.json|CUES.dat is missing");
+  ExpectOneLineError(RunOmokage("cues " + timeline + " -o " + (dir_ / "c.txt").string()),
                      "cues writes .tsv (Rhubarb TSV), .json (Rhubarb JSON) or .dat (Moho switch)");
-  ExpectOneLineError(Omokage("cues -o " + (dir_ / "c.tsv").string(), dir_),
+  ExpectOneLineError(RunOmokage("cues -o " + (dir_ / "c.tsv").string()),
                      "give exactly one timeline");
   ExpectOneLineError(
-      Omokage("cues " + timeline + " -o " + (dir_ / "c.tsv").string() + " --fps 30", dir_),
+      RunOmokage("cues " + timeline + " -o " + (dir_ / "c.tsv").string() + " --fps 30"),
       "--fps counts the frames of a .dat file");
   ExpectOneLineError(
-      Omokage("cues " + timeline + " -o " + (dir_ / "c.dat").string() + " --fps 0", dir_),
+      RunOmokage("cues " + timeline + " -o " + (dir_ / "c.dat").string() + " --fps 0"),
       "give a frame rate from 1 to 1000");
   ExpectOneLineError(
-      Omokage("cues " + timeline + " -o " + (dir_ / "c.dat").string() + " --fsp 30", dir_),
-      "--fps");
-  ExpectOneLineError(Omokage("cues " + timeline + " -o " + (dir_ / "no/c.tsv").string(), dir_),
+      RunOmokage("cues " + timeline + " -o " + (dir_ / "c.dat").string() + " --fsp 30"), "--fps");
+  ExpectOneLineError(RunOmokage("cues " + timeline + " -o " + (dir_ / "no/c.tsv").string()),
                      "no/c.tsv");
   const std::string silent = Write("silent.yaml", kHead);
-  ExpectOneLineError(Omokage("cues " + silent + " -o " + (dir_ / "c.tsv").string(), dir_),
+  ExpectOneLineError(RunOmokage("cues " + silent + " -o " + (dir_ / "c.tsv").string()),
                      "no speech");
   const std::string bad =
       Write("bad.yaml", std::string(kHead) + "speech:\n  - {time: 0.2, text: hi, voice: elvish}\n");
-  ExpectOneLineError(Omokage("cues " + bad + " -o " + (dir_ / "c.tsv").string(), dir_),
+  ExpectOneLineError(RunOmokage("cues " + bad + " -o " + (dir_ / "c.tsv").string()),
                      "unknown voice 'elvish'");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "c.tsv"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "c.dat"));
@@ -162,7 +136,7 @@ TEST_F(CuesCliTest, SpokenLinesBecomeCuesOnTheVideosClock) {
                           "speech:\n  - {time: 0.3, text: \"Mama made muffins.\"}\n"
                           "  - {time: 2.5, text: \"Oh, you.\"}\n");
   const std::string out = (dir_ / "c.tsv").string();
-  const CommandResult run = Omokage("cues " + timeline + " -o " + out, dir_);
+  const CommandResult run = RunOmokage("cues " + timeline + " -o " + out);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("omokage: wrote " + out), std::string::npos) << run.err;
   const std::string text = Bytes(out);
@@ -216,7 +190,7 @@ TEST_F(CuesCliTest, MohoAtAnotherRateReadsBackWithTimingFps) {
       Write("original.yaml",
             std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: take.txt}\n");
   const std::string cues = (dir_ / "cues.dat").string();
-  ASSERT_EQ(Omokage("cues " + original + " -o " + cues + " --fps 30", dir_).status, 0);
+  ASSERT_EQ(RunOmokage("cues " + original + " -o " + cues + " --fps 30").status, 0);
   EXPECT_EQ(Bytes(cues), "MohoSwitch1\n1 rest\n4 AI\n13 MBP\n22 rest\n46 rest\n");
   const auto events = ReadTimingFile(cues, 1.5, 30);
   ASSERT_EQ(events.size(), 4u);
@@ -242,7 +216,7 @@ TEST_F(CuesLineTest, ALinesCuesOnItsOwnClockReadBackAsItsTiming) {
                           "speech:\n  - {time: 2.25, audio: take.wav, timing: take.txt}\n"
                           "  - {time: 0.1, text: \"Hello.\"}\n");
   const std::string cues = (dir_ / "second.json").string();
-  const CommandResult run = Omokage("cues " + timeline + " -o " + cues + " --line 2", dir_);
+  const CommandResult run = RunOmokage("cues " + timeline + " -o " + cues + " --line 2");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto expected = ReadTimingFile(timing, 1.5);
   const auto read = ReadTimingFile(cues, 1.5);
@@ -253,9 +227,9 @@ TEST_F(CuesLineTest, ALinesCuesOnItsOwnClockReadBackAsItsTiming) {
     EXPECT_EQ(VisemeOf(read[i].phoneme).viseme, VisemeOf(expected[i].phoneme).viseme) << i;
     EXPECT_EQ(VisemeOf(read[i].phoneme).strength, VisemeOf(expected[i].phoneme).strength) << i;
   }
-  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line 3", dir_),
+  ExpectOneLineError(RunOmokage("cues " + timeline + " -o " + cues + " --line 3"),
                      "give --line 1 to 2");
-  ExpectOneLineError(Omokage("cues " + timeline + " -o " + cues + " --line first", dir_), "--line");
+  ExpectOneLineError(RunOmokage("cues " + timeline + " -o " + cues + " --line first"), "--line");
 }
 
 }  // namespace
@@ -281,8 +255,8 @@ TEST_F(CueTimingCliTest, BadCueFilesAreRefusedWithTheirLocation) {
     const std::string timeline =
         Write("t.yaml", std::string(kHead) + "speech:\n  - {time: 0, audio: take.wav, timing: " +
                             std::filesystem::path(file).filename().string() + "}\n");
-    ExpectOneLineError(Omokage("check " + timeline, dir_), file + says);
-    ExpectOneLineError(Omokage("render " + timeline + " -o " + (dir_ / "v.mp4").string(), dir_),
+    ExpectOneLineError(RunOmokage("check " + timeline), file + says);
+    ExpectOneLineError(RunOmokage("render " + timeline + " -o " + (dir_ / "v.mp4").string()),
                        file + says);
   }
   EXPECT_FALSE(std::filesystem::exists(dir_ / "v.mp4"));

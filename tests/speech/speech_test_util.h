@@ -2,39 +2,26 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "../common/run_omokage.h"
 #include "speech/speech_line.h"
 
 namespace omokage {
 
-struct CommandResult {
-  int status = -1;  ///< the exit status, -1 when omokage did not exit (a signal)
-  std::string err;  ///< stderr (and stdout too when asked for)
-};
+using testing::CommandResult;
 
-/// Runs the omokage binary with `args` (a shell word list) after `env` (e.g.
-/// "OMOKAGE_X=1"), capturing stderr, or stdout and stderr together with `with_stdout`.
+/// `omokage ARGS` (shell words) after `env` (e.g. "OMOKAGE_X=1"), through the common
+/// runner; `err` holds stderr, or with `with_stdout` stdout and then stderr.
 inline CommandResult Omokage(const std::string& args, bool with_stdout = false,
                              const std::string& env = "") {
-  const std::string command = env + " " + std::string(OMOKAGE_BINARY) + " " + args +
-                              (with_stdout ? " 2>&1" : " 2>&1 >/dev/null");
-  CommandResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.err.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  CommandResult run = testing::RunShell(env + " OMOKAGE " + args);
+  if (with_stdout) run.err = run.all();
   return run;
 }
 

@@ -11,11 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "../common/run_omokage.h"
 #include "synthetic/head_model.h"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using omokage::testing::CommandResult;
+using omokage::testing::RunOmokage;
 
 class ActorSynthCli : public ::testing::Test {
  protected:
@@ -25,17 +29,6 @@ class ActorSynthCli : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs omokage with `args`; returns the exit status, stderr in *err.
-  int Run(const std::string& args, std::string* err = nullptr) {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string cmd =
-        std::string(OMOKAGE_BINARY) + " " + args + " >/dev/null 2>" + err_file.string();
-    const int status = std::system(cmd.c_str());
-    if (err) *err = Read(err_file);
-    fs::remove(err_file);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
 
   static std::string Read(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -52,8 +45,8 @@ class ActorSynthCli : public ::testing::Test {
 TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   const std::string views =
       " --size 96 --views neutral:-30:5,neutral:30:-5,smiling:-25:0,smiling:20:4";
-  ASSERT_EQ(Run("actor synth --out " + Path("a") + views), 0);
-  ASSERT_EQ(Run("actor synth --out " + Path("b") + views), 0);
+  ASSERT_EQ(RunOmokage("actor synth --out " + Path("a") + views).status, 0);
+  ASSERT_EQ(RunOmokage("actor synth --out " + Path("b") + views).status, 0);
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_ / "a")) {
     const fs::path other = dir_ / "b" / entry.path().filename();
@@ -66,15 +59,17 @@ TEST_F(ActorSynthCli, SameCommandWritesIdenticalFiles) {
   EXPECT_NE(manifest.find("reference"), std::string::npos);
   EXPECT_LT(manifest.find("neutral"), manifest.find("smiling"));
   // Writing again over an earlier actor replaces it.
-  EXPECT_EQ(Run("actor synth --out " + Path("a") + views), 0);
+  EXPECT_EQ(RunOmokage("actor synth --out " + Path("a") + views).status, 0);
 
   const std::string truth =
       " --truth --yaw 12.5 --pitch -8 --roll 3 --expression smiling=0.4,mouth_o=0.6 --size 128";
-  ASSERT_EQ(Run("actor synth" + truth + " -o " + Path("t1.png") + " --points " + Path("t1.pts") +
-                " --mask " + Path("m1.png")),
+  ASSERT_EQ(RunOmokage("actor synth" + truth + " -o " + Path("t1.png") + " --points " +
+                       Path("t1.pts") + " --mask " + Path("m1.png"))
+                .status,
             0);
-  ASSERT_EQ(Run("actor synth" + truth + " -o " + Path("t2.png") + " --points " + Path("t2.pts") +
-                " --mask " + Path("m2.png")),
+  ASSERT_EQ(RunOmokage("actor synth" + truth + " -o " + Path("t2.png") + " --points " +
+                       Path("t2.pts") + " --mask " + Path("m2.png"))
+                .status,
             0);
   EXPECT_EQ(Read(Path("t1.png")), Read(Path("t2.png")));
   EXPECT_EQ(Read(Path("t1.pts")), Read(Path("t2.pts")));
@@ -102,8 +97,9 @@ TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
       "actor synth stray --out " + Path("d"),
   };
   for (const std::string& c : cases) {
-    std::string err;
-    EXPECT_EQ(Run(c, &err), 2) << c;
+    const CommandResult run = RunOmokage(c);
+    const std::string& err = run.err;
+    EXPECT_EQ(run.status, 2) << c;
     EXPECT_EQ(err.rfind("omokage: error: ", 0), 0u) << c << "\n" << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << c << "\n" << err;
     EXPECT_FALSE(fs::exists(Path("x.png")) || fs::exists(Path("x.pts")) || fs::exists(Path("d")))
@@ -112,10 +108,10 @@ TEST_F(ActorSynthCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   // A folder holding something else is not overwritten.
   fs::create_directories(dir_ / "busy");
   std::ofstream(dir_ / "busy" / "notes.txt") << "mine";
-  EXPECT_EQ(Run("actor synth --out " + Path("busy") + " --size 64"), 2);
+  EXPECT_EQ(RunOmokage("actor synth --out " + Path("busy") + " --size 64").status, 2);
   EXPECT_EQ(Read(dir_ / "busy" / "notes.txt"), "mine");
 }
 
-TEST_F(ActorSynthCli, HelpExitsZero) { EXPECT_EQ(Run("actor synth --help"), 0); }
+TEST_F(ActorSynthCli, HelpExitsZero) { EXPECT_EQ(RunOmokage("actor synth --help").status, 0); }
 
 }  // namespace
