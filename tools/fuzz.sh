@@ -1,18 +1,34 @@
 #!/usr/bin/env bash
 # Fuzzes every reader of user files: builds the libFuzzer harnesses of tests/fuzz with
 # clang (AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/, then runs each
-# for SECONDS (default 60) on a scratch copy of its seed corpus, two at a time. Prints
-# each harness's executions; exits 1 when one found an input that crashes, hangs or
-# throws anything but an InputError (kept in build-fuzz/findings/).
-#   tools/fuzz.sh [SECONDS] [HARNESS...]     harnesses: timeline actor pts mesh timing wav audio
+# for SECONDS (default 60), or for N executions with --runs N, on a scratch copy of its
+# seed corpus, as many at a time as there are cores. Prints each harness's executions;
+# exits 1 when one found an input that crashes, hangs or throws anything but an
+# InputError (kept in build-fuzz/findings/).
+#   tools/fuzz.sh [SECONDS | --runs N] [HARNESS...]
+#   harnesses: timeline actor pts mesh timing wav audio
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-60}
-if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
-  echo "fuzz.sh: SECONDS must be a positive whole number, not '$seconds'" >&2
-  exit 2
+seconds=60
+runs=
+if [ "${1:-}" = "--runs" ]; then
+  runs=${2:-}
+  if ! [[ "$runs" =~ ^[1-9][0-9]*$ ]]; then
+    echo "fuzz.sh: --runs wants a positive whole number, not '$runs'" >&2
+    exit 2
+  fi
+  shift 2
+elif [ $# -gt 0 ]; then
+  seconds=$1
+  if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
+    echo "fuzz.sh: SECONDS must be a positive whole number, not '$seconds'" >&2
+    exit 2
+  fi
+  shift
 fi
-shift || true
+# Either a time or a number of executions bounds each run.
+limit=(-max_total_time="$seconds")
+[ -n "$runs" ] && limit=(-runs="$runs")
 harnesses=("$@")
 [ ${#harnesses[@]} -eq 0 ] && harnesses=(timeline actor pts mesh timing wav audio)
 for h in "${harnesses[@]}"; do
@@ -40,11 +56,12 @@ fuzz_one() {
     ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$PWD/tests/fuzz/lsan.supp" \
     "build-fuzz/tests/fuzz/fuzz_$h" "$corpus" "tests/fuzz/corpus/$h" \
-    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=16384 \
+    "${limit[@]}" -timeout=20 -rss_limit_mb=3072 -max_len=16384 \
     -artifact_prefix="$findings/$h-" -print_final_stats=1 >"$log" 2>&1; then
-    local runs
-    runs=$(awk '/stat::number_of_executed_units/ {print $2}' "$log")
-    echo "fuzz $h: ${runs:-?} executions in ${seconds} s, no finding"
+    local done_runs took
+    done_runs=$(awk '/stat::number_of_executed_units/ {print $2}' "$log")
+    took=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | awk '{print $5}')
+    echo "fuzz $h: ${done_runs:-?} executions in ${took:-?} s, no finding"
   else
     echo "fuzz $h: FINDING (input kept in $findings/); the end of its log:"
     grep -v "^omokage: warning" "$log" | tail -40
