@@ -9,6 +9,7 @@
 #include "actor/actor_file.h"
 #include "actor/mesh_file.h"
 #include "actor/pts_file.h"
+#include "geometry/mesh.h"
 #include "util/file_io.h"
 #include "util/image_file.h"
 #include "util/parallel_for.h"
@@ -334,10 +335,9 @@ class ManifestLoader {
       const Triangle& t = actor_.triangles[i];
       bool has_area = false;
       for (const ActorView& view : actor_.views) {
-        const Eigen::RowVector2d a = view.points.row(t[0]), b = view.points.row(t[1]),
-                                 c = view.points.row(t[2]);
-        const Eigen::RowVector2d ab = b - a, ac = c - a;
-        const double area = 0.5 * std::abs(ab[0] * ac[1] - ab[1] * ac[0]);
+        const Eigen::RowVector2d ab = view.points.row(t[1]) - view.points.row(t[0]);
+        const Eigen::RowVector2d ac = view.points.row(t[2]) - view.points.row(t[0]);
+        const double area = 0.5 * std::abs(SignedTriangleArea2(view.points, t));
         const double scale = std::max({ab.squaredNorm(), ac.squaredNorm(), 1e-300});
         if (area > 1e-9 * scale && area > 1e-12) has_area = true;
       }

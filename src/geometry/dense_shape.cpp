@@ -4,41 +4,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "geometry/convex_hull.h"
+
 namespace omokage {
-namespace {
-
-double Cross(const Eigen::RowVector2d& o, const Eigen::RowVector2d& a,
-             const Eigen::RowVector2d& b) {
-  return (a(0) - o(0)) * (b(1) - o(1)) - (a(1) - o(1)) * (b(0) - o(0));
-}
-
-// Indices of the convex hull's corners (Andrew's monotone chain; collinear points on
-// an edge do not count as corners).
-std::vector<int> ConvexHull(const Eigen::MatrixX2d& points) {
-  std::vector<int> order(points.rows());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return points(a, 0) < points(b, 0) ||
-           (points(a, 0) == points(b, 0) && points(a, 1) < points(b, 1));
-  });
-  std::vector<int> hull(2 * order.size());
-  size_t k = 0;
-  for (int pass = 0; pass < 2; ++pass) {
-    const size_t start = k;
-    for (int i : order) {
-      while (k >= start + 2 &&
-             Cross(points.row(hull[k - 2]), points.row(hull[k - 1]), points.row(i)) <= 0)
-        --k;
-      hull[k++] = i;
-    }
-    --k;  // the last point of this chain starts the next one
-    std::reverse(order.begin(), order.end());
-  }
-  hull.resize(k);
-  return hull;
-}
-
-}  // namespace
 
 Eigen::MatrixX3d TriangulateAll(const GeometryInput& input, const std::vector<int>& views,
                                 const std::vector<Projection23>& cameras,

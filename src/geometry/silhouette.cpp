@@ -5,43 +5,13 @@
 #include <cmath>
 #include <numeric>
 
+#include "geometry/convex_hull.h"
 #include "util/check.h"
 
 namespace omokage {
 namespace {
 
 using Point = Eigen::Vector2d;
-
-double Cross(const Point& o, const Point& a, const Point& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-// Indices of the convex hull of `points`, counter-clockwise (y up), without repeats or
-// points on an edge (Andrew's monotone chain). One index for coinciding points, two for
-// points on a line.
-std::vector<int> ConvexHull(const std::vector<Point>& points) {
-  std::vector<int> order(points.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return points[a].x() < points[b].x() ||
-           (points[a].x() == points[b].x() && points[a].y() < points[b].y());
-  });
-  if (order.size() < 2) return order;
-  std::vector<int> hull(2 * order.size());
-  size_t k = 0;
-  for (int pass = 0; pass < 2; ++pass) {
-    const size_t floor = k + 2;  // the chain so far (its first point included) stays
-    for (int i : order) {
-      while (k >= floor && Cross(points[hull[k - 2]], points[hull[k - 1]], points[i]) <= 0) --k;
-      hull[k++] = i;
-    }
-    --k;  // the chain's last point starts the other one
-    std::reverse(order.begin(), order.end());
-  }
-  hull.resize(std::max<size_t>(k, 1));
-  if (hull.size() == 2 && points[hull[0]] == points[hull[1]]) hull.resize(1);
-  return hull;
-}
 
 Point NearestOnSegment(const Point& a, const Point& b, const Point& q) {
   const Point ab = b - a;
@@ -53,7 +23,7 @@ Point NearestOnSegment(const Point& a, const Point& b, const Point& q) {
 bool InsideConvex(const std::vector<Point>& points, const std::vector<int>& hull, const Point& q) {
   if (hull.size() < 3) return false;
   for (size_t i = 0; i < hull.size(); ++i) {
-    if (Cross(points[hull[i]], points[hull[(i + 1) % hull.size()]], q) < 0) return false;
+    if (Turn(points[hull[i]], points[hull[(i + 1) % hull.size()]], q) < 0) return false;
   }
   return true;
 }
@@ -127,7 +97,7 @@ Eigen::MatrixX2d CarrySilhouettes(const SilhouettePoints& silhouettes,
     from.row(k) = covered.row(face[border[k]]);
     to.row(k) = wanted.row(face[border[k]]);
     area2 +=
-        Cross(Point::Zero(), face_points[border[k]], face_points[border[(k + 1) % border.size()]]);
+        Turn(Point::Zero(), face_points[border[k]], face_points[border[(k + 1) % border.size()]]);
   }
   const Eigen::Matrix<double, 2, 3> motion = FitAffine2D(from, to);
   const double face_size = std::sqrt(std::abs(area2) / 2);

@@ -126,7 +126,7 @@ void DropFlatEverywhere(const std::vector<FoundPhoto>& found, TriangleMesh* mesh
       const Eigen::MatrixX2d& p = f.points;
       const double edge2 = std::max({(p.row(t[1]) - p.row(t[0])).squaredNorm(),
                                      (p.row(t[2]) - p.row(t[0])).squaredNorm(), 1e-300});
-      const double area2 = std::abs(ShapeTriangleArea2(p, t));
+      const double area2 = std::abs(SignedTriangleArea2(p, t));
       if (area2 > 2e-9 * edge2 && area2 > 2e-12) return false;  // as the actor loader asks
     }
     return true;

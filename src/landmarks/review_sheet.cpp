@@ -31,7 +31,7 @@ cv::Point2d At(const Eigen::MatrixX2d& p, int i, double scale) {
 // Most triangles face the camera in a photo; those with the other sign are shown apart.
 int FrontSign(const Eigen::MatrixX2d& p, const TriangleMesh& mesh) {
   int positive = 0;
-  for (const Triangle& t : mesh) positive += ShapeTriangleArea2(p, t) > 0;
+  for (const Triangle& t : mesh) positive += SignedTriangleArea2(p, t) > 0;
   return 2 * positive >= static_cast<int>(mesh.size()) ? 1 : -1;
 }
 
@@ -43,7 +43,7 @@ void DrawMesh(cv::Mat* tile, const Eigen::MatrixX2d& p, const TriangleMesh& mesh
     return cv::Point(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
   };
   for (const Triangle& t : mesh) {
-    const bool back = ShapeTriangleArea2(p, t) * front <= 0;
+    const bool back = SignedTriangleArea2(p, t) * front <= 0;
     for (int k = 0; k < 3; ++k) {
       cv::line(*tile, fixed(t[k]), fixed(t[(k + 1) % 3]), back ? kBackFacing : kMesh, 1,
                cv::LINE_AA, kShift);

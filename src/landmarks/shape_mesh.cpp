@@ -58,11 +58,6 @@ double AffineShapeDistance(const Eigen::MatrixX2d& shape, const Eigen::MatrixX2d
   return std::sqrt((from * map - target).squaredNorm() / target.rows()) / radius;
 }
 
-double ShapeTriangleArea2(const Eigen::MatrixX2d& p, const Triangle& t) {
-  const Eigen::RowVector2d ab = p.row(t[1]) - p.row(t[0]), ac = p.row(t[2]) - p.row(t[0]);
-  return ab[0] * ac[1] - ab[1] * ac[0];
-}
-
 namespace {
 
 double SmallestAngleDegrees(const Eigen::MatrixX2d& p, const Triangle& t) {
@@ -143,7 +138,7 @@ TriangleMesh DelaunayMesh(const Eigen::MatrixX2d& shape) {
   if (shape.rows() < 3) throw InputError("a mesh needs at least 3 points");
   TriangleMesh mesh;
   for (Triangle t : SubdivTriangles(shape)) {
-    const double area = ShapeTriangleArea2(shape, t);
+    const double area = SignedTriangleArea2(shape, t);
     if (area == 0.0) continue;
     if (area < 0) std::swap(t[1], t[2]);
     // Start at the smallest index so that the order is canonical.
@@ -204,7 +199,7 @@ double ShapeCost(const Eigen::MatrixX2d& p, const Triangle& t) {
   const double edges = (p.row(t[1]) - p.row(t[0])).squaredNorm() +
                        (p.row(t[2]) - p.row(t[1])).squaredNorm() +
                        (p.row(t[0]) - p.row(t[2])).squaredNorm();
-  const double quality = ShapeTriangleArea2(p, t) / std::max(edges, 1e-300) / 0.2887;
+  const double quality = SignedTriangleArea2(p, t) / std::max(edges, 1e-300) / 0.2887;
   constexpr double kThin = 1e-3;
   return quality > kThin ? -std::log(quality)
                          : 100.0 - std::log(kThin) + 1000.0 * (kThin - quality);

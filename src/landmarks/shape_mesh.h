@@ -28,12 +28,8 @@ double ShapeDistance(const Eigen::MatrixX2d& shape, const Eigen::MatrixX2d& targ
 /// more adds little, while misplaced points still count in full.
 double AffineShapeDistance(const Eigen::MatrixX2d& shape, const Eigen::MatrixX2d& target);
 
-/// Twice the signed area of triangle `t` in `points` (#P by 2, pixels); positive when
-/// its vertices turn clockwise on screen (image y points down).
-double ShapeTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t);
-
 /// Delaunay triangulation of `shape` (#P by 2, pixels), every triangle with positive
-/// ShapeTriangleArea2 on `shape`, slivers on the outline (smallest angle under 4 degrees) left
+/// SignedTriangleArea2 on `shape`, slivers on the outline (smallest angle under 4 degrees) left
 /// out. Sorted, so that the same shape gives the same mesh.
 TriangleMesh DelaunayMesh(const Eigen::MatrixX2d& shape);
 

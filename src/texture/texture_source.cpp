@@ -106,11 +106,6 @@ std::vector<cv::Size> LevelSizes(cv::Size photo) {
 
 }  // namespace
 
-double SignedTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t) {
-  const Eigen::Vector2d a = points.row(t[0]), b = points.row(t[1]), c = points.row(t[2]);
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
 TextureSource::TextureSource(const std::vector<cv::Mat>& images,
                              const std::vector<Eigen::MatrixX2d>& points, TriangleMesh mesh,
                              std::vector<int> groups)

@@ -104,8 +104,4 @@ class TextureSource {
   void ChooseColourTriangles();
 };
 
-/// Twice the signed area of triangle t at `points` (#P by 2): positive when its vertices
-/// run clockwise on screen (y down).
-double SignedTriangleArea2(const Eigen::MatrixX2d& points, const Triangle& t);
-
 }  // namespace omokage

@@ -13,7 +13,7 @@ namespace {
 using testing::ExactActor;
 using testing::ExactActorSpec;
 using testing::ExpectOneLineError;
-using testing::RunOmokage;
+using testing::RunOmokageArgs;
 using testing::TempDir;
 using testing::WriteText;
 
@@ -25,8 +25,8 @@ TEST(CliActorFolder, PointsReadsTheFoldersManifest) {
   std::vector<std::string> by_folder = {"points", dir.File("actor")};
   by_file.insert(by_file.end(), pose.begin(), pose.end());
   by_folder.insert(by_folder.end(), pose.begin(), pose.end());
-  const auto file_run = RunOmokage(by_file);
-  const auto folder_run = RunOmokage(by_folder);
+  const auto file_run = RunOmokageArgs(by_file);
+  const auto folder_run = RunOmokageArgs(by_folder);
   ASSERT_EQ(file_run.status, 0) << file_run.err;
   ASSERT_EQ(folder_run.status, 0) << folder_run.err;
   EXPECT_EQ(folder_run.out, file_run.out);
@@ -38,13 +38,13 @@ TEST(CliActorFolder, PointsReadsTheFoldersManifest) {
 
 TEST(CliActorFolder, FrameReadsTheFoldersManifest) {
   TempDir dir("cli-folder");
-  const auto synth = RunOmokage({"actor", "synth", "--out", dir.File("synthetic"), "--size", "128",
-                                 "--views", "neutral:-30:5,neutral:30:-5"});
+  const auto synth = RunOmokageArgs({"actor", "synth", "--out", dir.File("synthetic"), "--size",
+                                     "128", "--views", "neutral:-30:5,neutral:30:-5"});
   ASSERT_EQ(synth.status, 0) << synth.err;
-  const auto by_file = RunOmokage(
+  const auto by_file = RunOmokageArgs(
       {"frame", dir.File("synthetic/actor.yaml"), "--yaw", "10", "-o", dir.File("file.png")});
   const auto by_folder =
-      RunOmokage({"frame", dir.File("synthetic"), "--yaw", "10", "-o", dir.File("folder.png")});
+      RunOmokageArgs({"frame", dir.File("synthetic"), "--yaw", "10", "-o", dir.File("folder.png")});
   ASSERT_EQ(by_file.status, 0) << by_file.err;
   ASSERT_EQ(by_folder.status, 0) << by_folder.err;
   const cv::Mat a = ReadImageFile(dir.File("file.png")), b = ReadImageFile(dir.File("folder.png"));
@@ -61,15 +61,15 @@ TEST(CliActorFolder, TimelineActorMayBeAFolder) {
       "format: omokage-timeline/1\nvideo: {width: 32, height: 32, fps: 5}\n"
       "keyframes:\n  - {time: 0, yaw: -10}\n  - {time: 1, yaw: 10}\n";
   WriteText(dir.File("t.yaml"), header + "actor: actor\n");
-  const auto run = RunOmokage({"check", dir.File("t.yaml")});
+  const auto run = RunOmokageArgs({"check", dir.File("t.yaml")});
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + ", 5 frames at 5 fps (1 s)\n");
   std::filesystem::create_directory(dir.File("empty"));
   WriteText(dir.File("e.yaml"), header + "actor: empty\n");
-  ExpectOneLineError(RunOmokage({"check", dir.File("e.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("e.yaml")}),
                      "empty: is a folder without actor.yaml");
   WriteText(dir.File("n.yaml"), header + "actor: none\n");
-  ExpectOneLineError(RunOmokage({"check", dir.File("n.yaml")}), "does not exist");
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("n.yaml")}), "does not exist");
 }
 
 // A folder without actor.yaml is named in a one-line error by every command.
@@ -77,11 +77,11 @@ TEST(CliActorFolder, AFolderWithoutManifestIsAnError) {
   TempDir dir("cli-folder");
   std::filesystem::create_directory(dir.File("empty"));
   const std::string says = dir.File("empty") + ": is a folder without actor.yaml";
-  ExpectOneLineError(RunOmokage({"points", dir.File("empty"), "--yaw", "5"}), says);
-  ExpectOneLineError(RunOmokage({"frame", dir.File("empty"), "-o", dir.File("x.png")}), says);
-  ExpectOneLineError(RunOmokage({"check", dir.File("empty")}), says);
-  ExpectOneLineError(RunOmokage({"actor", "sheet", dir.File("empty"), "-o", dir.File("sheet.png")}),
-                     says);
+  ExpectOneLineError(RunOmokageArgs({"points", dir.File("empty"), "--yaw", "5"}), says);
+  ExpectOneLineError(RunOmokageArgs({"frame", dir.File("empty"), "-o", dir.File("x.png")}), says);
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("empty")}), says);
+  ExpectOneLineError(
+      RunOmokageArgs({"actor", "sheet", dir.File("empty"), "-o", dir.File("sheet.png")}), says);
   EXPECT_FALSE(std::filesystem::exists(dir.File("x.png")));
   EXPECT_FALSE(std::filesystem::exists(dir.File("sheet.png")));
 }

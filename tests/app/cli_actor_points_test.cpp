@@ -18,7 +18,7 @@ using testing::ExpectOneLineError;
 namespace fs = std::filesystem;
 using testing::kAstronautPhoto;
 using testing::PointsFromJson;
-using testing::RunOmokage;
+using testing::RunOmokageArgs;
 using testing::TempDir;
 
 // The distance of the outer eye corners: the face's scale, for tolerances.
@@ -33,7 +33,7 @@ double MeanDistance(const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b) {
 TEST(CliActorPoints, AstronautGivesTheExtendedPointsAndThePlain68) {
   TempDir dir("cli-actor-points");
   ASSERT_FALSE(testing::AstronautPhoto().empty());
-  const auto run = RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"});
+  const auto run = RunOmokageArgs({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
   EXPECT_NE(run.err.find("wrote " + (dir / "a.pts") + ": 115 points"), std::string::npos)
@@ -42,7 +42,7 @@ TEST(CliActorPoints, AstronautGivesTheExtendedPointsAndThePlain68) {
   ASSERT_EQ(extended.rows(), kPersonPointCount);
 
   const auto plain =
-      RunOmokage({"actor", "points", kAstronautPhoto, "--ibug68", "-o", dir / "a68.pts"});
+      RunOmokageArgs({"actor", "points", kAstronautPhoto, "--ibug68", "-o", dir / "a68.pts"});
   ASSERT_EQ(plain.status, 0) << plain.err;
   const Eigen::MatrixX2d ibug = LoadPts(dir / "a68.pts");
   ASSERT_EQ(ibug.rows(), 68);
@@ -68,7 +68,7 @@ std::string BuildSyntheticPhotoActor(const TempDir& dir) {
   }
   args.push_back("-o");
   args.push_back(dir / "actor");
-  const auto build = RunOmokage(args);
+  const auto build = RunOmokageArgs(args);
   EXPECT_EQ(build.status, 0) << build.err;
   return dir / "actor";
 }
@@ -83,10 +83,10 @@ TEST(CliActorPoints, PointsOfAPhotoAreASampleForAnActorFromPhotos) {
   const std::string actor = BuildSyntheticPhotoActor(dir);
   testing::WriteSyntheticView(dir / "new.png", 10, 6);
   for (const std::string& name : {dir / "view0.png", dir / "new.png"}) {
-    const auto found = RunOmokage({"actor", "points", name, "-o", dir / "sample.pts"});
+    const auto found = RunOmokageArgs({"actor", "points", name, "-o", dir / "sample.pts"});
     ASSERT_EQ(found.status, 0) << found.err;
     const Eigen::MatrixX2d sample = LoadPts(dir / "sample.pts");
-    const auto points = RunOmokage({"points", actor, "--sample", dir / "sample.pts"});
+    const auto points = RunOmokageArgs({"points", actor, "--sample", dir / "sample.pts"});
     ASSERT_EQ(points.status, 0) << points.err;
     const Eigen::MatrixX2d synthesized = PointsFromJson(points.out);
     ASSERT_EQ(synthesized.rows(), kPersonPointCount) << points.out;
@@ -108,17 +108,18 @@ TEST(CliActorPoints, AstronautPointsAreASampleForAnActorFromPhotos) {
   TempDir dir("cli-actor-points");
   ASSERT_FALSE(testing::AstronautPhoto().empty());
   const std::string actor = BuildSyntheticPhotoActor(dir);
-  ASSERT_EQ(RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"}).status, 0);
-  const auto points = RunOmokage({"points", actor, "--sample", dir / "a.pts"});
+  ASSERT_EQ(RunOmokageArgs({"actor", "points", kAstronautPhoto, "-o", dir / "a.pts"}).status, 0);
+  const auto points = RunOmokageArgs({"points", actor, "--sample", dir / "a.pts"});
   ASSERT_EQ(points.status, 0) << points.err;
   EXPECT_EQ(PointsFromJson(points.out).rows(), kPersonPointCount);
   const auto frame =
-      RunOmokage({"frame", actor, "--sample", dir / "a.pts", "-o", dir / "frame.png"});
+      RunOmokageArgs({"frame", actor, "--sample", dir / "a.pts", "-o", dir / "frame.png"});
   ASSERT_EQ(frame.status, 0) << frame.err;
   EXPECT_FALSE(ReadImageFile(dir / "frame.png").empty());
   ASSERT_EQ(
-      RunOmokage({"actor", "points", kAstronautPhoto, "--ibug68", "-o", dir / "68.pts"}).status, 0);
-  ExpectOneLineError(RunOmokage({"points", actor, "--sample", dir / "68.pts"}),
+      RunOmokageArgs({"actor", "points", kAstronautPhoto, "--ibug68", "-o", dir / "68.pts"}).status,
+      0);
+  ExpectOneLineError(RunOmokageArgs({"points", actor, "--sample", dir / "68.pts"}),
                      "the sample has 68 points; give all 115");
 }
 
@@ -133,13 +134,13 @@ TEST(CliActorPoints, SeveralFacesUseTheLargestWithAWarning) {
   photo.copyTo(two(cv::Rect(0, 0, photo.cols, photo.rows)));
   big.copyTo(two(cv::Rect(photo.cols, 0, big.cols, big.rows)));
   WriteImageAtomically(dir / "two.png", two);
-  const auto run = RunOmokage({"actor", "points", dir / "two.png", "-o", dir / "two.pts"});
+  const auto run = RunOmokageArgs({"actor", "points", dir / "two.png", "-o", dir / "two.pts"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.err.find("omokage: warning: " + (dir / "two.png") +
                          ": 2 faces found; the largest is used"),
             std::string::npos)
       << run.err;
-  ASSERT_EQ(RunOmokage({"actor", "points", kAstronautPhoto, "-o", dir / "one.pts"}).status, 0);
+  ASSERT_EQ(RunOmokageArgs({"actor", "points", kAstronautPhoto, "-o", dir / "one.pts"}).status, 0);
   // The larger face's points: the photo's, scaled by 1.5 (about pixel centres) and shifted.
   Eigen::MatrixX2d expected = (LoadPts(dir / "one.pts").array() + 0.5) * 1.5 - 0.5;
   expected.col(0).array() += photo.cols;
@@ -187,7 +188,7 @@ TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {
     std::vector<std::string> args = {"actor", "points"};
     args.insert(args.end(), c.args.begin(), c.args.end());
     SCOPED_TRACE(c.says);
-    ExpectOneLineError(RunOmokage(args), c.says);
+    ExpectOneLineError(RunOmokageArgs(args), c.says);
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(dir / "points.png"));
@@ -200,19 +201,19 @@ TEST(CliActorPoints, BadInputsExitTwoWithOneLineAndWriteNothing) {
 
 TEST(CliActorPoints, HelpAndTheCommandLists) {
   TempDir dir("cli-actor-points");
-  const auto help = RunOmokage({"actor", "points", "--help"});
+  const auto help = RunOmokageArgs({"actor", "points", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_EQ(help.out.rfind("usage: omokage actor points PHOTO -o PHOTO.pts", 0), 0u) << help.out;
   EXPECT_TRUE(help.err.empty());
-  const auto all = RunOmokage({"--help"});
+  const auto all = RunOmokageArgs({"--help"});
   EXPECT_EQ(all.status, 0);
   EXPECT_NE(all.out.find("actor points"), std::string::npos) << all.out;
-  const auto actor = RunOmokage({"actor", "--help"});
+  const auto actor = RunOmokageArgs({"actor", "--help"});
   EXPECT_EQ(actor.status, 0) << actor.err;
   for (const char* sub : {"actor synth", "actor build", "actor points", "actor sheet"}) {
     EXPECT_NE(actor.out.find(sub), std::string::npos) << sub << "\n" << actor.out;
   }
-  const auto bare = RunOmokage({"actor"});
+  const auto bare = RunOmokageArgs({"actor"});
   EXPECT_EQ(bare.status, 2);
   EXPECT_NE(bare.err.find("actor points"), std::string::npos) << bare.err;
 }

@@ -18,7 +18,7 @@ namespace {
 using testing::ExactActor;
 using testing::ExactActorSpec;
 using testing::ExpectOneLineError;
-using testing::RunOmokage;
+using testing::RunOmokageArgs;
 using testing::TempDir;
 using testing::WriteText;
 
@@ -34,7 +34,7 @@ std::vector<std::string> Lines(const std::string& text) {
 TEST(CliCheck, AGoodActorIsOk) {
   TempDir dir("cli-check");
   const ExactActor actor(ExactActorSpec{12, {"neutral", "smiling", "angry"}, 2, 5}, dir.path());
-  const auto run = RunOmokage({"check", actor.manifest()});
+  const auto run = RunOmokageArgs({"check", actor.manifest()});
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(FirstLine(run.out), "ok: actor exact, 6 views, 3 expressions, 12 points");
   EXPECT_TRUE(run.err.empty()) << run.err;
@@ -43,7 +43,7 @@ TEST(CliCheck, AGoodActorIsOk) {
 TEST(CliCheck, AnActorWithoutReferenceIsOk) {
   TempDir dir("cli-check");
   const ExactActor actor(ExactActorSpec{12, {"neutral"}, 3, 6, false}, dir.path());
-  const auto run = RunOmokage({"check", actor.manifest()});
+  const auto run = RunOmokageArgs({"check", actor.manifest()});
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(FirstLine(run.out), "ok: actor exact, 3 views, 1 expressions, 12 points");
 }
@@ -74,7 +74,7 @@ std::vector<ListedView> ListedViews(const std::string& out) {
 TEST(CliCheck, ListsEveryPhotoInAlignedColumns) {
   TempDir dir("cli-check");
   const ExactActor actor(ExactActorSpec{12, {"neutral", "smiling", "angry"}, 2, 5}, dir.path());
-  const auto run = RunOmokage({"check", actor.manifest()});
+  const auto run = RunOmokageArgs({"check", actor.manifest()});
   ASSERT_EQ(run.status, 0) << run.err;
   const std::vector<std::string> lines = Lines(run.out);
   ASSERT_EQ(lines.size(), 1u + 6u + 1u) << run.out;
@@ -119,9 +119,9 @@ constexpr double kListedAngleTolerance = 0.051;  // degrees
 // turned straight ahead ("eyes_left-2", ...).
 TEST(CliCheck, SyntheticActorPhotosAreListedAtTheirDirections) {
   TempDir dir("cli-check");
-  const auto synth = RunOmokage({"actor", "synth", "--out", dir.File("synthetic")});
+  const auto synth = RunOmokageArgs({"actor", "synth", "--out", dir.File("synthetic")});
   ASSERT_EQ(synth.status, 0) << synth.err;
-  const auto run = RunOmokage({"check", dir.File("synthetic")});
+  const auto run = RunOmokageArgs({"check", dir.File("synthetic")});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(FirstLine(run.out), "ok: actor synthetic, 44 views, 19 expressions, 437 points");
   const std::vector<ListedView> listed = ListedViews(run.out);
@@ -171,10 +171,10 @@ TEST(CliCheck, DirectionsWithGivenAndEstimatedReference) {
     views += (views.empty() ? "neutral:" : ",neutral:") + std::to_string(p.yaw) + ":" +
              std::to_string(p.pitch) + ":" + std::to_string(p.roll);
   }
-  const auto synth =
-      RunOmokage({"actor", "synth", "--out", dir.File("three"), "--size", "256", "--views", views});
+  const auto synth = RunOmokageArgs(
+      {"actor", "synth", "--out", dir.File("three"), "--size", "256", "--views", views});
   ASSERT_EQ(synth.status, 0) << synth.err;
-  const auto given = RunOmokage({"check", dir.File("three/actor.yaml")});
+  const auto given = RunOmokageArgs({"check", dir.File("three/actor.yaml")});
   ASSERT_EQ(given.status, 0) << given.err;
   ASSERT_EQ(ListedViews(given.out).size(), 3u) << given.out;
   const double given_error = LargestAngleError(ListedViews(given.out), truth);
@@ -183,7 +183,7 @@ TEST(CliCheck, DirectionsWithGivenAndEstimatedReference) {
   const std::string manifest = testing::ReadText(dir.File("three/actor.yaml"));
   ASSERT_NE(manifest.find("reference:"), std::string::npos);
   WriteText(dir.File("three/estimated.yaml"), WithoutReference(manifest));
-  const auto estimated = RunOmokage({"check", dir.File("three/estimated.yaml")});
+  const auto estimated = RunOmokageArgs({"check", dir.File("three/estimated.yaml")});
   ASSERT_EQ(estimated.status, 0) << estimated.err;
   ASSERT_EQ(ListedViews(estimated.out).size(), 3u) << estimated.out;
   const double estimated_error = LargestAngleError(ListedViews(estimated.out), truth);
@@ -200,15 +200,15 @@ TEST(CliCheck, DirectionsWithGivenAndEstimatedReference) {
 TEST(CliCheck, AnActorFolderIsItsManifest) {
   TempDir dir("cli-check");
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
-  const auto by_file = RunOmokage({"check", actor.manifest()});
+  const auto by_file = RunOmokageArgs({"check", actor.manifest()});
   ASSERT_EQ(by_file.status, 0) << by_file.err;
   for (const std::string& folder : {dir.File("actor"), dir.File("actor") + "/"}) {
-    const auto by_folder = RunOmokage({"check", folder});
+    const auto by_folder = RunOmokageArgs({"check", folder});
     EXPECT_EQ(by_folder.status, 0) << by_folder.err;
     EXPECT_EQ(by_folder.out, by_file.out);
   }
   std::filesystem::create_directory(dir.File("empty"));
-  ExpectOneLineError(RunOmokage({"check", dir.File("empty")}),
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("empty")}),
                      dir.File("empty") + ": is a folder without actor.yaml");
 }
 
@@ -218,7 +218,7 @@ TEST(CliCheck, ManifestErrorsAreLocated) {
   std::string text = actor.ManifestText();
   text.replace(text.find("points: 12"), 10, "points: 13");
   WriteText(dir.File("bad.yaml"), text);
-  ExpectOneLineError(RunOmokage({"check", dir.File("bad.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("bad.yaml")}),
                      dir.File("bad.yaml") + ":14:13: 'neutral-0.pts' has 12 points");
 }
 
@@ -227,7 +227,7 @@ TEST(CliCheck, CoplanarStablePointsAreLocatedAtTheManifest) {
   ExactActorSpec spec;
   spec.flat_stable = true;
   const ExactActor actor(spec, dir.path());
-  ExpectOneLineError(RunOmokage({"check", actor.manifest()}), actor.manifest() + ":5:");
+  ExpectOneLineError(RunOmokageArgs({"check", actor.manifest()}), actor.manifest() + ":5:");
 }
 
 TEST(CliCheck, IdenticalViewsAreAnError) {
@@ -236,26 +236,26 @@ TEST(CliCheck, IdenticalViewsAreAnError) {
   std::string text = actor.ManifestText();
   text.replace(text.find("points: neutral-1.pts"), 21, "points: neutral-0.pts");
   WriteText(dir.File("same.yaml"), text);
-  ExpectOneLineError(RunOmokage({"check", dir.File("same.yaml")}), dir.File("same.yaml") + ":");
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("same.yaml")}), dir.File("same.yaml") + ":");
 }
 
 TEST(CliCheck, FormatErrorsListTheKnownFormats) {
   TempDir dir("cli-check");
   WriteText(dir.File("a.yaml"), "format: omokage-actor/9\nname: x\n");
-  ExpectOneLineError(RunOmokage({"check", dir.File("a.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("a.yaml")}),
                      ":1:9: unknown format 'omokage-actor/9'; check reads omokage-actor/1");
   WriteText(dir.File("b.yaml"), "name: x\n");
-  ExpectOneLineError(RunOmokage({"check", dir.File("b.yaml")}), "omokage-timeline/1");
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("b.yaml")}), "omokage-timeline/1");
   WriteText(dir.File("c.yaml"), "format: [omokage-actor/1\n");
-  ExpectOneLineError(RunOmokage({"check", dir.File("c.yaml")}), "not valid YAML");
-  ExpectOneLineError(RunOmokage({"check", dir.File("none.yaml")}), "none.yaml: no such file");
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("c.yaml")}), "not valid YAML");
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("none.yaml")}), "none.yaml: no such file");
   std::filesystem::create_directory(dir.File("folder.yaml"));
-  ExpectOneLineError(RunOmokage({"check", dir.File("folder.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"check", dir.File("folder.yaml")}),
                      "folder.yaml: is a folder without actor.yaml");
-  ExpectOneLineError(RunOmokage({"render", dir.File("folder.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"render", dir.File("folder.yaml")}),
                      "folder.yaml: is a folder, not a file");
-  ExpectOneLineError(RunOmokage({"check"}), "give a file to check");
-  ExpectOneLineError(RunOmokage({"check", "--frobnicate", dir.File("a.yaml")}),
+  ExpectOneLineError(RunOmokageArgs({"check"}), "give a file to check");
+  ExpectOneLineError(RunOmokageArgs({"check", "--frobnicate", dir.File("a.yaml")}),
                      "unknown option '--frobnicate'");
 }
 
@@ -268,7 +268,7 @@ TEST(CliCheck, FramesThatShowNoFaceAreAWarning) {
             "video: {width: 64, height: 64, fps: 10}\nkeyframes:\n"
             "  - {time: 0, yaw: -30, ease: 'cubic-bezier(0.5, -10, 0.5, 10)'}\n"
             "  - {time: 2, yaw: 30}\n");
-  const auto run = RunOmokage({"check", dir.File("t.yaml")});
+  const auto run = RunOmokageArgs({"check", dir.File("t.yaml")});
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "ok: timeline " + dir.File("t.yaml") + ", 20 frames at 10 fps (2 s)\n");
   EXPECT_NE(
@@ -281,7 +281,8 @@ TEST(CliCheck, SeveralFilesStopAtTheFirstBadOne) {
   TempDir dir("cli-check");
   const ExactActor actor(ExactActorSpec{}, dir.path());
   WriteText(dir.File("bad.yaml"), "format: omokage-actor/1\npoints: 12\n");
-  const auto run = RunOmokage({"check", actor.manifest(), dir.File("bad.yaml"), actor.manifest()});
+  const auto run =
+      RunOmokageArgs({"check", actor.manifest(), dir.File("bad.yaml"), actor.manifest()});
   EXPECT_EQ(run.status, 2);
   EXPECT_EQ(FirstLine(run.out), "ok: actor exact, 4 views, 2 expressions, 12 points");
   EXPECT_EQ(run.out.find("ok:", 1), std::string::npos) << run.out;
@@ -290,7 +291,7 @@ TEST(CliCheck, SeveralFilesStopAtTheFirstBadOne) {
 
 TEST(CliCheck, Help) {
   TempDir dir("cli-check");
-  const auto run = RunOmokage({"check", "--help"});
+  const auto run = RunOmokageArgs({"check", "--help"});
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("usage: omokage check FILE.yaml"), std::string::npos);
 }

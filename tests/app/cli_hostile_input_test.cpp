@@ -12,7 +12,7 @@ namespace {
 using testing::ExactActor;
 using testing::ExactActorSpec;
 using testing::ExpectOneLineError;
-using testing::RunOmokage;
+using testing::RunOmokageArgs;
 using testing::TempDir;
 using testing::WriteText;
 
@@ -31,33 +31,33 @@ std::string BillionLaughs() {
 TEST(CliHostileInput, SelfReferencingAliasesAreRefused) {
   TempDir dir("cli-hostile");
   WriteText(dir / "t.yaml", std::string(kTimelineHead) + "x: &a [*a]\nkeyframes: [{time: 0}]\n");
-  ExpectOneLineError(RunOmokage({"check", dir / "t.yaml"}), "t.yaml:3:");
-  ExpectOneLineError(RunOmokage({"render", dir / "t.yaml", "-o", dir / "t.mp4"}), "t.yaml:3:");
+  ExpectOneLineError(RunOmokageArgs({"check", dir / "t.yaml"}), "t.yaml:3:");
+  ExpectOneLineError(RunOmokageArgs({"render", dir / "t.yaml", "-o", dir / "t.mp4"}), "t.yaml:3:");
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
   WriteText(actor.manifest(), actor.ManifestText() + "x: &a {y: *a}\n");
-  ExpectOneLineError(RunOmokage({"check", actor.manifest()}), "contains it");
+  ExpectOneLineError(RunOmokageArgs({"check", actor.manifest()}), "contains it");
 }
 
 TEST(CliHostileInput, AliasBombsAreRefused) {
   TempDir dir("cli-hostile");
   WriteText(dir / "t.yaml",
             std::string(kTimelineHead) + BillionLaughs() + "keyframes: [{time: 0}]\n");
-  ExpectOneLineError(RunOmokage({"check", dir / "t.yaml"}), "more than 1000000 values");
+  ExpectOneLineError(RunOmokageArgs({"check", dir / "t.yaml"}), "more than 1000000 values");
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
   WriteText(actor.manifest(), actor.ManifestText() + BillionLaughs());
-  ExpectOneLineError(RunOmokage({"check", actor.manifest()}), "more than 1000000 values");
+  ExpectOneLineError(RunOmokageArgs({"check", actor.manifest()}), "more than 1000000 values");
 }
 
 TEST(CliHostileInput, DevicesAndLinkLoopsAreNamedForWhatTheyAre) {
   TempDir dir("cli-hostile");
-  ExpectOneLineError(RunOmokage({"check", "/dev/zero"}), "/dev/zero: is a device");
-  ExpectOneLineError(RunOmokage({"render", "/dev/zero", "-o", dir / "x.mp4"}),
+  ExpectOneLineError(RunOmokageArgs({"check", "/dev/zero"}), "/dev/zero: is a device");
+  ExpectOneLineError(RunOmokageArgs({"render", "/dev/zero", "-o", dir / "x.mp4"}),
                      "/dev/zero: is a device");
   std::filesystem::create_symlink("b.yaml", dir / "a.yaml");
   std::filesystem::create_symlink("a.yaml", dir / "b.yaml");
-  ExpectOneLineError(RunOmokage({"check", dir / "a.yaml"}), "loop of symbolic links");
+  ExpectOneLineError(RunOmokageArgs({"check", dir / "a.yaml"}), "loop of symbolic links");
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
-  ExpectOneLineError(RunOmokage({"points", actor.manifest(), "--sample", "/dev/zero"}),
+  ExpectOneLineError(RunOmokageArgs({"points", actor.manifest(), "--sample", "/dev/zero"}),
                      "/dev/zero: is a device");
 }
 
@@ -65,7 +65,7 @@ TEST(CliHostileInput, RawBytesOfTheInputAreEscapedInMessages) {
   TempDir dir("cli-hostile");
   WriteText(dir / "t.yaml",
             std::string(kTimelineHead) + "\"k\\e]0;owned\\a\": 1\nkeyframes: [{time: 0}]\n");
-  const auto run = RunOmokage({"check", dir / "t.yaml"});
+  const auto run = RunOmokageArgs({"check", dir / "t.yaml"});
   ExpectOneLineError(run, "unknown key 'k\\x1B]0;owned\\x07'");
   EXPECT_EQ(run.err.find('\x1B'), std::string::npos);
   EXPECT_EQ(run.err.find('\x07'), std::string::npos);
@@ -75,10 +75,10 @@ TEST(CliHostileInput, AnglesBeyondAFullTurnAreRefused) {
   TempDir dir("cli-hostile");
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
   for (const std::string option : {"--yaw", "--pitch", "--roll"}) {
-    ExpectOneLineError(RunOmokage({"points", actor.manifest(), option, "1e308"}),
+    ExpectOneLineError(RunOmokageArgs({"points", actor.manifest(), option, "1e308"}),
                        option + " is 1e308; give an angle from -360 to 360 degrees");
   }
-  EXPECT_EQ(RunOmokage({"points", actor.manifest(), "--yaw", "-360"}).status, 0);
+  EXPECT_EQ(RunOmokageArgs({"points", actor.manifest(), "--yaw", "-360"}).status, 0);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 using testing::ExactActor;
 using testing::ExactActorSpec;
 using testing::PointsFromJson;
-using testing::RunOmokage;
+using testing::RunOmokageArgs;
 using testing::TempDir;
 
 constexpr double kTolerance = 1e-6;  // pixels
@@ -40,7 +40,7 @@ TEST(CliPoints, AnglesMatchTheTrueProjection) {
   const ExactActor actor(ExactActorSpec{}, dir.path() / "actor");
   for (const Pose pose :
        {Pose{0, 0, 0}, Pose{-30, 20, 0}, Pose{25, -10, 5}, Pose{12.5, 7.25, -8}}) {
-    const auto run = RunOmokage(AngleArgs(actor.manifest(), pose));
+    const auto run = RunOmokageArgs(AngleArgs(actor.manifest(), pose));
     ASSERT_EQ(run.status, 0) << run.err;
     const Eigen::MatrixX2d points = PointsFromJson(run.out);
     EXPECT_LT(MaxError(points, actor.Truth(pose, 0)), kTolerance) << pose << "\n" << run.out;
@@ -54,14 +54,14 @@ TEST(CliPoints, MixedExpressionsMatchTheMixedTruth) {
   auto args = AngleArgs(actor.manifest(), pose);
   args.push_back("--expression");
   args.push_back("smiling=0.5,neutral=0.25,angry=0.25");
-  const auto run = RunOmokage(args);
+  const auto run = RunOmokageArgs(args);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_LT(MaxError(PointsFromJson(run.out), actor.MixedTruth(pose, {0.25, 0.5, 0.25})),
             kTolerance)
       << run.out;
   // Unnormalised weights are normalised: 2:2 is halfway.
   args.back() = "angry=2,smiling=2";
-  const auto halfway = RunOmokage(args);
+  const auto halfway = RunOmokageArgs(args);
   ASSERT_EQ(halfway.status, 0) << halfway.err;
   EXPECT_LT(MaxError(PointsFromJson(halfway.out), actor.MixedTruth(pose, {0, 0.5, 0.5})),
             kTolerance);
@@ -78,15 +78,15 @@ TEST(CliPoints, SampleWithAHiddenPointMatchesTheTruth) {
   Eigen::MatrixX2d sample = truth.topRows(ExactActor::kStableCount);
   sample.row(3).setConstant(std::numeric_limits<double>::quiet_NaN());
   SavePts(dir.File("sample.pts"), sample);
-  const auto run = RunOmokage({"points", actor.manifest(), "--sample", dir.File("sample.pts"),
-                               "--expression", "smiling=1"});
+  const auto run = RunOmokageArgs({"points", actor.manifest(), "--sample", dir.File("sample.pts"),
+                                   "--expression", "smiling=1"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_LT(MaxError(PointsFromJson(run.out), truth), kTolerance) << run.out;
   // A sample with all #P points (hidden ones too) works the same.
   Eigen::MatrixX2d full = truth;
   full.row(7).setConstant(std::numeric_limits<double>::quiet_NaN());
   SavePts(dir.File("full.pts"), full);
-  const auto all = RunOmokage(
+  const auto all = RunOmokageArgs(
       {"points", actor.manifest(), "--sample", dir.File("full.pts"), "--expression", "smiling=1"});
   ASSERT_EQ(all.status, 0) << all.err;
   EXPECT_LT(MaxError(PointsFromJson(all.out), truth), kTolerance) << all.out;
@@ -95,14 +95,14 @@ TEST(CliPoints, SampleWithAHiddenPointMatchesTheTruth) {
 TEST(CliPoints, DefaultIsTheFirstExpressionFrontal) {
   TempDir dir("cli-points");
   const ExactActor actor(ExactActorSpec{}, dir.path());
-  const auto run = RunOmokage({"points", actor.manifest()});
+  const auto run = RunOmokageArgs({"points", actor.manifest()});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_LT(MaxError(PointsFromJson(run.out), actor.Truth(Pose{}, 0)), kTolerance);
 }
 
 TEST(CliPoints, HelpGoesToStdout) {
   TempDir dir("cli-points");
-  const auto run = RunOmokage({"points", "--help"});
+  const auto run = RunOmokageArgs({"points", "--help"});
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("usage: omokage points ACTOR.yaml POSE [EXPR]"), std::string::npos);
   EXPECT_TRUE(run.err.empty());
@@ -150,7 +150,7 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
         arg.replace(at, 1, dir.path().string());
       args.push_back(arg);
     }
-    const auto run = RunOmokage(args);
+    const auto run = RunOmokageArgs(args);
     EXPECT_EQ(run.status, 2) << c.says << ": " << run.err;
     EXPECT_EQ(run.err.rfind("omokage: error: ", 0), 0u) << run.err;
     EXPECT_NE(run.err.find(c.says), std::string::npos) << run.err;
@@ -161,7 +161,7 @@ TEST(CliPoints, BadInputsExitTwoWithOneLine) {
 
 TEST(CliPoints, MissingActorExitsTwo) {
   TempDir dir("cli-points");
-  const auto run = RunOmokage({"points", dir.File("none.yaml"), "--yaw", "10"});
+  const auto run = RunOmokageArgs({"points", dir.File("none.yaml"), "--yaw", "10"});
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("none.yaml: no such file"), std::string::npos) << run.err;
 }

@@ -103,7 +103,7 @@ inline CommandResult RunOmokage(const std::string& args) {
 }
 
 /// Runs `omokage` with each of `args` as one argument, whatever it holds.
-inline CommandResult RunOmokage(const std::vector<std::string>& args) {
+inline CommandResult RunOmokageArgs(const std::vector<std::string>& args) {
   std::string words;
   for (const auto& arg : args) words += " " + ShellQuoted(arg);
   return detail::RunLine(OmokageCommand() + words);

@@ -22,7 +22,7 @@ namespace omokage {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::RunShell;
+using testing::ShellStatus;
 using testing::TempDir;
 
 const std::string kBinary = OMOKAGE_BINARY;

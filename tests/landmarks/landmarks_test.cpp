@@ -111,7 +111,7 @@ void ExpectMeshValid(const Eigen::MatrixX2d& points, const TriangleMesh& mesh,
   const std::vector<int> lips = TrianglesWithin(mesh, kLipsAndMouth);
   for (size_t t = 0; t < mesh.size(); ++t) {
     if (std::find(lips.begin(), lips.end(), int(t)) != lips.end()) continue;
-    EXPECT_GT(ShapeTriangleArea2(points, mesh[t]), 1e-3 * eyes * eyes)
+    EXPECT_GT(SignedTriangleArea2(points, mesh[t]), 1e-3 * eyes * eyes)
         << what << ": triangle " << mesh[t][0] << " " << mesh[t][1] << " " << mesh[t][2];
   }
 }
@@ -170,7 +170,7 @@ TEST(ShapeTest, DelaunayMeshIsOrientedAndManifold) {
     std::map<std::pair<int, int>, int> directed;
     std::vector<bool> used(p.rows(), false);
     for (const Triangle& t : mesh) {
-      EXPECT_GT(ShapeTriangleArea2(p, t), 0.0);
+      EXPECT_GT(SignedTriangleArea2(p, t), 0.0);
       for (int k = 0; k < 3; ++k) {
         ++directed[{t[k], t[(k + 1) % 3]}];
         used[t[k]] = true;

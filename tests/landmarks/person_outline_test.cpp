@@ -178,7 +178,7 @@ TEST(PersonOutlineTest, AstronautMeshHasAreaInEveryPhoto) {
     const double eyes = (p.row(45) - p.row(36)).norm();
     for (const Triangle& t : actor.triangles) {
       if (*std::max_element(t.begin(), t.end()) < kExtendedPointCount) continue;  // the face's
-      EXPECT_GT(ShapeTriangleArea2(p, t), 1e-3 * eyes * eyes)
+      EXPECT_GT(SignedTriangleArea2(p, t), 1e-3 * eyes * eyes)
           << images[v].first << ": triangle " << t[0] << " " << t[1] << " " << t[2];
     }
   }
@@ -469,7 +469,7 @@ TEST(PersonOutlineTest, SyntheticOutlineFollowsTheTrueSilhouette) {
     const double eyes = (p.row(45) - p.row(36)).norm();
     for (const Triangle& t : actor.triangles) {
       if (*std::max_element(t.begin(), t.end()) < kExtendedPointCount) continue;
-      EXPECT_GT(ShapeTriangleArea2(p, t), 1e-4 * eyes * eyes)
+      EXPECT_GT(SignedTriangleArea2(p, t), 1e-4 * eyes * eyes)
           << inputs[v].path << ": triangle " << t[0] << " " << t[1] << " " << t[2];
     }
   }

@@ -88,7 +88,7 @@ TEST(SyntheticSweepTest, FoundFacesGiveValidMeshes) {
           (temple || std::find(nose_sides.begin(), nose_sides.end(), int(t)) != nose_sides.end())) {
         continue;
       }
-      EXPECT_GT(ShapeTriangleArea2(f.points, mesh[t]), 1e-3 * eyes * eyes)
+      EXPECT_GT(SignedTriangleArea2(f.points, mesh[t]), 1e-3 * eyes * eyes)
           << f.pose << ": triangle " << mesh[t][0] << " " << mesh[t][1] << " " << mesh[t][2];
     }
   }
