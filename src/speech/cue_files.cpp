@@ -334,7 +334,9 @@ std::vector<MouthCue> MouthCuesOf(const std::vector<PhonemeEvent>& events, doubl
   double covered = 0;  // cues tile [0, covered)
   for (const PhonemeEvent& e : events) {
     if (e.start > covered) cues.push_back({covered, e.start, {"rest", 0}});
-    cues.push_back({e.start, e.end, VisemeOf(e.phoneme)});
+    VisemeTarget target = VisemeOf(e.phoneme);
+    target.strength *= e.gain;  // a quiet vowel of a recording is its smaller shape
+    cues.push_back({e.start, e.end, target});
     covered = e.end;
   }
   if (end_time > covered) cues.push_back({covered, end_time, {"rest", 0}});

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "speech/visemes.h"
+
 namespace omokage {
 namespace {
 
@@ -126,6 +128,82 @@ std::vector<PhonemeEvent> MouthOpeningEvents(const std::vector<float>& samples, 
     if (end > start) events.push_back({start, end, MnemonicOfLevel(run.level)});
   }
   return events;
+}
+
+namespace {
+
+// The loud level at a moment is read over this much on either side (seconds): enough to
+// hold a few sentences' vowels, short enough to follow a recording whose level drifts (a
+// speaker turning from the microphone).
+constexpr double kLoudWindowSeconds = 5;
+// The loud level: this share of the voiced frames in the window are quieter.
+constexpr double kLoudPercentile = 0.9;
+// The least gain of a phoneme heard in the voice: a mumbled one still moves the lips.
+constexpr double kLeastGain = 0.2;
+// Gains change at most this often (seconds): a long vowel swells and fades with its
+// loudness, in steps the blend of mouth_shape.cpp smooths, as slow as the lips are
+// (kMinRunFrames).
+constexpr double kGainPieceSeconds = kMinRunFrames * kFrameSeconds;
+
+// The loud level of the voice around frame `at`: the kLoudPercentile of the frames at or
+// above `threshold` within kLoudWindowSeconds; `threshold` when there are none.
+double LoudLevelAround(const std::vector<double>& envelope, double threshold, size_t at) {
+  const auto window = static_cast<size_t>(kLoudWindowSeconds / kFrameSeconds);
+  const size_t first = at > window ? at - window : 0;
+  const size_t end = std::min(envelope.size(), at + window + 1);
+  std::vector<double> voiced;
+  for (size_t i = first; i < end; ++i) {
+    if (envelope[i] >= threshold) voiced.push_back(envelope[i]);
+  }
+  if (voiced.empty()) return threshold;
+  const auto nth = voiced.begin() + static_cast<long>(double(voiced.size() - 1) * kLoudPercentile);
+  std::nth_element(voiced.begin(), nth, voiced.end());
+  return *nth;
+}
+
+// Whether the loudness sets how far a phoneme's mouth goes: not for rests, nor for the
+// lips' closures (m, b, p, f, v), which touch however loud the voice.
+bool OpensWithLoudness(const std::string& phoneme) {
+  const std::string viseme = VisemeOf(phoneme).viseme;
+  return viseme != "rest" && viseme != "mouth_m" && viseme != "mouth_f";
+}
+
+// The RMS of `envelope`'s frames over [start, end) seconds; 0 for none.
+double RmsOver(const std::vector<double>& envelope, double start, double end) {
+  const auto first = static_cast<size_t>(std::max(0.0, std::floor(start / kFrameSeconds + 1e-9)));
+  const size_t stop =
+      std::min(envelope.size(), static_cast<size_t>(std::ceil(end / kFrameSeconds - 1e-9)));
+  if (stop <= first) return 0;
+  double energy = 0;
+  for (size_t i = first; i < stop; ++i) energy += envelope[i] * envelope[i];
+  return std::sqrt(energy / double(stop - first));
+}
+
+}  // namespace
+
+std::vector<PhonemeEvent> ScaledByLoudness(const std::vector<PhonemeEvent>& events,
+                                           const std::vector<float>& samples, int rate) {
+  const std::vector<double> envelope = LoudnessEnvelope(samples, rate);
+  if (envelope.empty()) return events;
+  const double threshold = SilenceThreshold(envelope);
+  std::vector<PhonemeEvent> scaled;
+  for (const PhonemeEvent& e : events) {
+    if (!OpensWithLoudness(e.phoneme)) {
+      scaled.push_back(e);
+      continue;
+    }
+    const int pieces = std::max(1, static_cast<int>((e.end - e.start) / kGainPieceSeconds));
+    for (int k = 0; k < pieces; ++k) {
+      PhonemeEvent piece = e;
+      piece.start = e.start + (e.end - e.start) * k / pieces;
+      piece.end = k + 1 == pieces ? e.end : e.start + (e.end - e.start) * (k + 1) / pieces;
+      const auto middle = static_cast<size_t>(0.5 * (piece.start + piece.end) / kFrameSeconds);
+      const double loud = LoudLevelAround(envelope, threshold, middle);
+      piece.gain = std::clamp(RmsOver(envelope, piece.start, piece.end) / loud, kLeastGain, 1.0);
+      scaled.push_back(piece);
+    }
+  }
+  return scaled;
 }
 
 }  // namespace omokage

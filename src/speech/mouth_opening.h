@@ -37,4 +37,15 @@ std::vector<Span> SilentSpans(const std::vector<float>& samples, int rate, doubl
 /// "a" 1.0 of visemes.cpp), each held at least 50 ms so the mouth does not flutter.
 std::vector<PhonemeEvent> MouthOpeningEvents(const std::vector<float>& samples, int rate);
 
+/// `events` (seconds from the first of `samples`, `rate` Hz) with the mouth opening as far
+/// as the voice is loud (docs/method.md, "Lip sync from a recording"): each spoken event,
+/// cut into pieces of about 50 ms, gets as gain the RMS over the piece against the loud
+/// level of the voice within 5 s around it (the 90th percentile of the frames above
+/// SilenceThreshold), clamped to [0.2, 1]. So a loud vowel opens as wide as its viseme says,
+/// a quiet one less, a mumbled consonant or a breath least. Rests and the lips' closures
+/// (mouth_m, mouth_f: the lips touch however loud) stay whole with gain 1. The events
+/// still tile what they tiled, in order.
+std::vector<PhonemeEvent> ScaledByLoudness(const std::vector<PhonemeEvent>& events,
+                                           const std::vector<float>& samples, int rate);
+
 }  // namespace omokage

@@ -147,7 +147,7 @@ MouthShape MouthShapeAt(const SpeechTrack& track, double t) {
   for (size_t i = first - e.begin(); i < e.size() && StartOf(e, i) <= t + kBlend + kJoinGap; ++i) {
     const VisemeTarget target = VisemeOf(e[i].phoneme);
     if (target.viseme == "rest" || target.strength <= 0) continue;
-    const double w = Bump(e, i, t) * target.strength;
+    const double w = Bump(e, i, t) * target.strength * e[i].gain;
     if (w > 0) Add(shape.visemes, target.viseme, w);
   }
   for (const auto& [name, w] : shape.visemes) shape.amount += w;

@@ -169,11 +169,11 @@ std::vector<PhonemeEvent> GatedBySilence(const std::vector<PhonemeEvent>& events
     for (size_t k = s; k < silent.size() && silent[k].start < e.end; ++k) {
       const double quiet_start = std::max(at, silent[k].start);
       const double quiet_end = std::min(e.end, silent[k].end);
-      if (quiet_start > at) gated.push_back({at, quiet_start, e.phoneme});
+      if (quiet_start > at) gated.push_back({at, quiet_start, e.phoneme, e.gain});
       gated.push_back({quiet_start, quiet_end, "_"});
       at = quiet_end;
     }
-    if (e.end > at) gated.push_back({at, e.end, e.phoneme});
+    if (e.end > at) gated.push_back({at, e.end, e.phoneme, e.gain});
   }
   return Tiled(gated, double(samples.size()) / kRecognitionRate);
 }
@@ -252,9 +252,10 @@ HeardTiming TimingFromAudio(const std::vector<float>& samples, const std::string
                            language + ")";
     return heard;
   }
-  heard.phonemes = GatedBySilence(RecognisePhonemes(samples), samples);
+  const std::vector<PhonemeEvent> recognised = GatedBySilence(RecognisePhonemes(samples), samples);
   size_t spoken = 0;
-  for (const PhonemeEvent& e : heard.phonemes) spoken += e.phoneme != "_";
+  for (const PhonemeEvent& e : recognised) spoken += e.phoneme != "_";
+  heard.phonemes = ScaledByLoudness(recognised, samples, kRecognitionRate);
   heard.note = "phonemes recognised from the audio by PocketSphinx (en-us allphone): " +
                std::to_string(spoken) + " phonemes in " + Seconds(seconds);
   return heard;

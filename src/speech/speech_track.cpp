@@ -151,7 +151,7 @@ SpeechTrack SynthesizeSpeech(const std::vector<SpeechLine>& lines) {
     sound.Append(first, std::move(u.samples));
     const double offset = double(first) / sound.sample_rate;
     for (const auto& p : u.phonemes) {
-      track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme});
+      track.phonemes.push_back({p.start + offset, p.end + offset, p.phoneme, p.gain});
     }
     if (u.alignment) track.alignments.push_back(*u.alignment);
     track.notes.push_back(line->loc.ToString() + ": " + u.note);

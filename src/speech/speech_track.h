@@ -17,6 +17,9 @@ struct PhonemeEvent {
   double start = 0;     ///< seconds, video time
   double end = 0;       ///< seconds, video time, > start
   std::string phoneme;  ///< espeak-ng mnemonic ("a", "@", "m", "_:"), or a viseme name
+  /// How far the mouth opens, as a share of the viseme's own strength (0..1): 1 but for
+  /// recordings heard without timing, whose loudness sets it (mouth_opening.h).
+  double gain = 1;
 };
 
 /// How well a recording's transcript was aligned to it (docs/method.md, "Alignment").

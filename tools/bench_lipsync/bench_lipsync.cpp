@@ -6,10 +6,15 @@
 // bilabial stops (m, b, p) during which the mouth closes, and the decoding speed; then the
 // correlation on Debian's real recordings (pocketsphinx-testdata), when installed.
 //
-//   build/tools/bench_lipsync/bench_lipsync [--language fr] [--snr DB]
+//   build/tools/bench_lipsync/bench_lipsync [--language fr] [--snr DB] [--real-only]
+//                                           [--dump DIR]
+//
+// --real-only skips the espeak-ng takes; --dump writes per real recording DIR/NAME.csv:
+// every 10 ms the time, the envelope, the mouth opening and the event heard.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -184,26 +189,77 @@ int Run(const std::string& language, double snr_db) {
   WriteWavMono(minute_wav, minute, rate);
   std::printf("one take of 60 s (the takes above in a row): %.2f s\n",
               HeardTrack(minute_wav, language).seconds);
-  const std::filesystem::path real = "/usr/share/pocketsphinx/test/data/librivox";
-  if (!std::filesystem::is_directory(real)) return 0;
-  std::printf("real recordings (%s)\n", real.c_str());
+  return 0;
+}
+
+// Debian's real recordings (pocketsphinx-testdata): the LibriVox takes, the card names,
+// and the raw 16 kHz takes (written to WAV in `dir` first); none when not installed.
+std::vector<std::filesystem::path> RealRecordings(const std::filesystem::path& dir) {
+  const std::filesystem::path data = "/usr/share/pocketsphinx/test/data";
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(real)) {
-    if (entry.path().extension() == ".wav") files.push_back(entry.path());
+  for (const char* folder : {"librivox", "cards"}) {
+    std::vector<std::filesystem::path> wavs;
+    if (!std::filesystem::is_directory(data / folder)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(data / folder)) {
+      if (entry.path().extension() == ".wav") wavs.push_back(entry.path());
+    }
+    std::sort(wavs.begin(), wavs.end());
+    files.insert(files.end(), wavs.begin(), wavs.end());
   }
-  std::sort(files.begin(), files.end());
-  double real_r = 0;
+  for (const char* raw :
+       {"goforward.raw", "numbers.raw", "something.raw", "tidigits/dhd.2934z.raw"}) {
+    std::FILE* f = std::fopen((data / raw).c_str(), "rb");
+    if (f == nullptr) continue;
+    std::vector<float> samples;
+    int16_t v = 0;
+    while (std::fread(&v, sizeof v, 1, f) == 1) samples.push_back(float(v) / 32768.0f);
+    std::fclose(f);
+    const auto wav = dir / (std::filesystem::path(raw).stem().string() + ".wav");
+    WriteWavMono(wav.string(), samples, 16000);
+    files.push_back(wav);
+  }
+  return files;
+}
+
+// Per 10 ms: time, envelope, opening and the event heard there, for plotting.
+void Dump(const std::filesystem::path& csv, const SpeechTrack& track,
+          const std::vector<double>& envelope) {
+  std::FILE* f = std::fopen(csv.c_str(), "w");
+  if (f == nullptr) return;
+  std::fprintf(f, "t,envelope,opening,phoneme\n");
+  size_t k = 0;
+  for (size_t i = 0; i < envelope.size(); ++i) {
+    const double t = (double(i) + 0.5) * 0.01;
+    while (k + 1 < track.phonemes.size() && track.phonemes[k].end <= t) ++k;
+    const std::string name = k < track.phonemes.size() ? track.phonemes[k].phoneme : "";
+    std::fprintf(f, "%.3f,%.6f,%.4f,%s\n", t, envelope[i], Opening(MouthShapeAt(track, t)),
+                 name.c_str());
+  }
+  std::fclose(f);
+}
+
+int RunReal(const std::string& language, const std::string& dump) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "omokage-bench-lipsync";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::filesystem::path> files = RealRecordings(dir);
+  if (files.empty()) return 0;
+  std::printf("real recordings (pocketsphinx-testdata)\n");
+  double real_r = 0, least = 1;
   for (const auto& file : files) {
     const Timed heard = HeardTrack(file.string(), language);
     const std::vector<float> samples = heard.track.sound.Dense();
-    const double r =
-        BestCorrelation(heard.track, LoudnessEnvelope(samples, heard.track.sound.sample_rate));
+    const std::vector<double> envelope = LoudnessEnvelope(samples, heard.track.sound.sample_rate);
+    const double r = BestCorrelation(heard.track, envelope);
     const double seconds = double(samples.size()) / heard.track.sound.sample_rate;
     std::printf("  %-48s %5.1fs correlation %.3f, %.2f s/minute\n", file.filename().c_str(),
                 seconds, r, heard.seconds / seconds * 60);
-    real_r += r;
+    if (!dump.empty())
+      Dump(std::filesystem::path(dump) / (file.stem().string() + ".csv"), heard.track, envelope);
+    real_r += r, least = std::min(least, r);
   }
-  std::printf("mean correlation on real recordings %.3f\n", real_r / double(files.size()));
+  std::printf("mean correlation on real recordings %.3f, least %.3f\n",
+              real_r / double(files.size()), least);
   return 0;
 }
 
@@ -213,10 +269,16 @@ int Run(const std::string& language, double snr_db) {
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::string language = "en";
+  std::string dump;
   double snr_db = 20;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool real_only = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--real-only") == 0) real_only = true;
+    if (i + 1 >= argc) continue;
     if (std::strcmp(argv[i], "--language") == 0) language = argv[i + 1];
     if (std::strcmp(argv[i], "--snr") == 0) snr_db = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--dump") == 0) dump = argv[i + 1];
   }
-  return omokage::Run(language, snr_db);
+  if (!real_only && omokage::Run(language, snr_db) != 0) return 1;
+  return omokage::RunReal(language, dump);
 }
