@@ -4,13 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "lag_correlation.h"
+#include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
 #include "speech/mouth_opening.h"
 #include "speech/visemes.h"
@@ -128,6 +132,7 @@ TEST(PhonemeRecognitionTest, TheSameTakeIsHeardAlikeEveryTime) {
     EXPECT_EQ(first.phonemes[i].phoneme, second.phonemes[i].phoneme) << i;
     EXPECT_EQ(first.phonemes[i].start, second.phonemes[i].start) << i;
     EXPECT_EQ(first.phonemes[i].end, second.phonemes[i].end) << i;
+    EXPECT_EQ(first.phonemes[i].gain, second.phonemes[i].gain) << i;
   }
   EXPECT_EQ(first.phonemes.front().phoneme, "_");  // the leading silence rests
   EXPECT_GE(first.phonemes.front().end, 0.2);
@@ -157,6 +162,115 @@ TEST(PhonemeRecognitionTest, MouthOpeningFollowsLoudnessAndRestsInSilence) {
   EXPECT_EQ(at(1.2).viseme, "mouth_a");
   EXPECT_GT(at(0.5).strength, at(1.2).strength);
   EXPECT_EQ(at(1.55).viseme, "rest");
+}
+
+// The open-mouth visemes' weights at t (bench_lipsync's Opening).
+double OpeningAt(const SpeechTrack& track, double t) {
+  double opening = 0;
+  for (const auto& [name, w] : MouthShapeAt(track, t).visemes) {
+    if (name == "mouth_a" || name == "mouth_e" || name == "mouth_o") opening += w;
+  }
+  return opening;
+}
+
+// The mean opening over [start, end) seconds, every 10 ms.
+double MeanOpening(const SpeechTrack& track, double start, double end) {
+  double sum = 0;
+  int n = 0;
+  for (double t = start; t < end; t += 0.01, ++n) sum += OpeningAt(track, t);
+  return n > 0 ? sum / n : 0;
+}
+
+// The best correlation of the opening with the 10 ms loudness within +-40 ms.
+double LoudnessCorrelation(const SpeechTrack& track, const std::vector<float>& samples) {
+  const std::vector<double> loudness = LoudnessEnvelope(samples, kRecognitionRate);
+  std::vector<double> opening;
+  for (size_t i = 0; i < loudness.size(); ++i) {
+    opening.push_back(OpeningAt(track, (double(i) + 0.5) * 0.01));
+  }
+  double best = -1;
+  for (int lag = -4; lag <= 4; ++lag) {
+    best = std::max(best, testing::LagCorrelation(loudness, opening, lag));
+  }
+  return best;
+}
+
+// A real reader (pocketsphinx-testdata's LibriVox take), then a pause of the recording's own
+// background noise, then the same take at a third of its level: the mouth opens as far as
+// the voice is loud, and shuts in the pause.
+TEST(PhonemeRecognitionTest, ARealVoiceOpensTheMouthAsFarAsItIsLoud) {
+  const std::string real =
+      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  if (!std::filesystem::exists(real)) GTEST_SKIP() << "install pocketsphinx-testdata";
+  const std::vector<float> take = ReadAudioMono(real, kRecognitionRate);
+  const std::vector<double> envelope = LoudnessEnvelope(take, kRecognitionRate);
+  const size_t frame = kRecognitionRate / 100;  // 10 ms
+  size_t quietest = 0;                          // the start of its quietest 100 ms
+  double least = INFINITY;
+  for (size_t i = 0; i + 10 <= envelope.size(); ++i) {
+    double energy = 0;
+    for (size_t k = i; k < i + 10; ++k) energy += envelope[k] * envelope[k];
+    if (energy < least) least = energy, quietest = i;
+  }
+  std::vector<float> samples = take;
+  for (int k = 0; k < 8; ++k) {  // 0.8 s of pause
+    samples.insert(samples.end(), take.begin() + long(quietest * frame),
+                   take.begin() + long((quietest + 10) * frame));
+  }
+  for (float v : take) samples.push_back(v / 3);
+  const double take_seconds = double(take.size()) / kRecognitionRate;
+
+  SpeechTrack track;
+  track.phonemes = TimingFromAudio(samples, "en").phonemes;
+  ExpectTiling(track.phonemes, double(samples.size()) / kRecognitionRate);
+  const double loud = MeanOpening(track, 0, take_seconds);
+  const double quiet = MeanOpening(track, take_seconds + 0.8, 2 * take_seconds + 0.8);
+  std::printf("mean opening: loud take %.3f, the same take 10 dB quieter %.3f\n", loud, quiet);
+  EXPECT_GT(loud, 0.25);
+  EXPECT_LT(quiet, 0.6 * loud);
+  EXPECT_GT(quiet, 0.05);  // still talking
+  for (double t = take_seconds + 0.2; t < take_seconds + 0.6; t += 0.01) {
+    EXPECT_EQ(MouthShapeAt(track, t).amount, 0) << t;  // the pause rests
+  }
+
+  // The take alone: its opening follows its loudness better than the phones' own sizes do.
+  SpeechTrack heard;
+  heard.phonemes = TimingFromAudio(take, "en").phonemes;
+  SpeechTrack unscaled = heard;
+  for (PhonemeEvent& e : unscaled.phonemes) e.gain = 1;
+  const double r = LoudnessCorrelation(heard, take);
+  const double r_unscaled = LoudnessCorrelation(unscaled, take);
+  std::printf("opening/loudness correlation %.3f (each phone at its viseme's size %.3f)\n", r,
+              r_unscaled);
+  EXPECT_GT(r, 0.6);
+  EXPECT_GT(r, r_unscaled + 0.05);
+}
+
+// The gain of each piece is its loudness against the voice's loud level, in [0.2, 1];
+// the lips' closures and the rests keep 1, and the pieces tile the events they cut.
+TEST(PhonemeRecognitionTest, GainsFollowTheLoudnessOfEachPiece) {
+  std::vector<float> samples;  // 200 Hz: two whole periods in each 10 ms frame
+  const auto tone = [&](double seconds, double amplitude) {
+    for (int i = 0; i < int(seconds * kRecognitionRate); ++i)
+      samples.push_back(
+          static_cast<float>(amplitude * std::sin(2 * M_PI * 200 * i / kRecognitionRate)));
+  };
+  tone(0.2, 0), tone(0.3, 0.5), tone(0.3, 0.25), tone(0.2, 0.5), tone(0.2, 0);
+  const std::vector<PhonemeEvent> events = {
+      {0, 0.2, "_"}, {0.2, 0.8, "a"}, {0.8, 1.0, "m"}, {1.0, 1.2, "_"}};
+  const std::vector<PhonemeEvent> scaled = ScaledByLoudness(events, samples, kRecognitionRate);
+  ExpectTiling(scaled, 1.2);
+  const auto gain_at = [&](double t) {
+    for (const PhonemeEvent& e : scaled) {
+      if (t >= e.start && t < e.end) return e.gain;
+    }
+    return -1.0;
+  };
+  EXPECT_EQ(gain_at(0.1), 1);             // rest
+  EXPECT_NEAR(gain_at(0.35), 1, 0.02);    // the loud half of the vowel
+  EXPECT_NEAR(gain_at(0.65), 0.5, 0.02);  // its half as loud half
+  EXPECT_EQ(gain_at(0.9), 1);             // m: the lips shut however loud
+  EXPECT_GT(scaled.size(), events.size());
 }
 
 TEST(PhonemeRecognitionTest, SilenceIsOneRestWithANote) {
