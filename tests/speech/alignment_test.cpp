@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -268,6 +270,33 @@ TEST_F(AlignmentTest, TakesThatCannotBeAlignedAreErrors) {
             "en-us+f3", 160, 0.2);
   EXPECT_NE(error(other.samples, reference).find("does not sound like the text"),
             std::string::npos);
+}
+
+// Debian's real LibriVox takes (pocketsphinx-testdata), a human reader against espeak-ng's
+// reference: a take with its own transcript aligns, the same take with another take's
+// transcript is refused (docs/performance.md, "Alignment: a recording and its transcript").
+TEST_F(AlignmentTest, ARealTakeAlignsToItsTranscriptAndNotToAnothers) {
+  const std::string dir = "/usr/share/pocketsphinx/test/data/librivox/";
+  const std::string own = dir + "sense_and_sensibility_01_austen_64kb-0930.wav";
+  const std::string other = dir + "sense_and_sensibility_01_austen_64kb-0920.wav";
+  if (!std::filesystem::exists(own)) GTEST_SKIP() << "install pocketsphinx-testdata";
+  const std::string text = "he might even have been made amiable himself";
+  const SpeechTrack track =
+      SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: " + own + ", text: " + text + "}\n"));
+  ASSERT_EQ(track.alignments.size(), 1u);
+  std::printf("own transcript: cost %.2f, excess %.2f, confidence %.2f\n", track.alignments[0].cost,
+              track.alignments[0].excess, track.alignments[0].confidence);
+  EXPECT_GT(track.alignments[0].confidence, 0);
+  int closures = 0;  // m of "might", "made", "himself"; b of "been"
+  for (const PhonemeEvent& e : track.phonemes) closures += VisemeOf(e.phoneme).viseme == "mouth_m";
+  EXPECT_GE(closures, 4);
+  try {
+    SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: " + other + ", text: " + text + "}\n"));
+    ADD_FAILURE() << "another take's transcript aligned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not sound like the text"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -280,20 +280,25 @@ TEST_F(RecognisedAudioCliTest, CheckSaysHowEveryLineIsTimed) {
   EXPECT_LT(from_file, spoken);
 }
 
-// Debian's real recordings (pocketsphinx-testdata): read speech, not espeak-ng's.
+// Debian's real recordings (pocketsphinx-testdata): read speech, not espeak-ng's. Every one
+// of the five LibriVox takes opens the mouth with its loudness (docs/performance.md, "Lip
+// sync from a recording").
 TEST_F(RecognisedAudioCliTest, ARealRecordingsMouthFollowsItsLoudness) {
-  const std::string real =
-      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
-  if (!std::filesystem::exists(real)) GTEST_SKIP() << "install pocketsphinx-testdata";
-  const std::string timeline =
-      Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: " + real + "}\n");
-  Take take;
-  take.rate = 16000;
-  take.samples = ReadAudioMono(real, take.rate);
-  const std::vector<Frame> frames = RenderedFrames(timeline, dir_);
-  const double r = OpeningCorrelation(frames, take);
-  std::printf("real recording: opening/loudness correlation %.3f\n", r);
-  EXPECT_GT(r, 0.4);
+  const std::string dir = "/usr/share/pocketsphinx/test/data/librivox/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "install pocketsphinx-testdata";
+  for (const char* take_number : {"0870", "0880", "0890", "0920", "0930"}) {
+    const std::string real =
+        dir + "sense_and_sensibility_01_austen_64kb-" + std::string(take_number) + ".wav";
+    const std::string timeline =
+        Write("t.yaml", Head() + "speech:\n  - {time: 0.5, audio: " + real + "}\n");
+    Take take;
+    take.rate = 16000;
+    take.samples = ReadAudioMono(real, take.rate);
+    const std::vector<Frame> frames = RenderedFrames(timeline, dir_);
+    const double r = OpeningCorrelation(frames, take);
+    std::printf("real recording %s: opening/loudness correlation %.3f\n", take_number, r);
+    EXPECT_GT(r, 0.6) << real;
+  }
 }
 
 // A silent take is allowed (a pause recorded on purpose): the mouth rests, and check says
