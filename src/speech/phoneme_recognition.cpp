@@ -21,6 +21,7 @@
 #include <unordered_map>
 
 #include "speech/mouth_opening.h"
+#include "speech/visemes.h"
 
 namespace omokage {
 namespace {
@@ -158,13 +159,20 @@ std::vector<PhonemeEvent> Tiled(const std::vector<PhonemeEvent>& events, double 
 // threshold for kSilenceGateSeconds, the mouth is shut whatever was heard.
 constexpr double kSilenceGateSeconds = 0.03;
 
+}  // namespace
+
 std::vector<PhonemeEvent> GatedBySilence(const std::vector<PhonemeEvent>& events,
-                                         const std::vector<float>& samples) {
-  const std::vector<Span> silent = SilentSpans(samples, kRecognitionRate, kSilenceGateSeconds);
+                                         const std::vector<float>& samples, int rate,
+                                         bool keep_closures) {
+  const std::vector<Span> silent = SilentSpans(samples, rate, kSilenceGateSeconds);
   std::vector<PhonemeEvent> gated;
   size_t s = 0;
   for (const PhonemeEvent& e : events) {
     double at = e.start;
+    if (keep_closures && VisemeOf(e.phoneme).viseme == "mouth_m") {
+      gated.push_back(e);
+      continue;
+    }
     while (s < silent.size() && silent[s].end <= at) ++s;
     for (size_t k = s; k < silent.size() && silent[k].start < e.end; ++k) {
       const double quiet_start = std::max(at, silent[k].start);
@@ -175,8 +183,10 @@ std::vector<PhonemeEvent> GatedBySilence(const std::vector<PhonemeEvent>& events
     }
     if (e.end > at) gated.push_back({at, e.end, e.phoneme, e.gain});
   }
-  return Tiled(gated, double(samples.size()) / kRecognitionRate);
+  return Tiled(gated, double(samples.size()) / rate);
 }
+
+namespace {
 
 bool IsSilent(const std::vector<float>& samples) {
   for (double rms : LoudnessEnvelope(samples, kRecognitionRate)) {
@@ -252,7 +262,8 @@ HeardTiming TimingFromAudio(const std::vector<float>& samples, const std::string
                            language + ")";
     return heard;
   }
-  const std::vector<PhonemeEvent> recognised = GatedBySilence(RecognisePhonemes(samples), samples);
+  const std::vector<PhonemeEvent> recognised =
+      GatedBySilence(RecognisePhonemes(samples), samples, kRecognitionRate);
   size_t spoken = 0;
   for (const PhonemeEvent& e : recognised) spoken += e.phoneme != "_";
   heard.phonemes = ScaledByLoudness(recognised, samples, kRecognitionRate);

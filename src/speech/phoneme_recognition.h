@@ -42,6 +42,16 @@ std::string EspeakOfArpabet(const std::string& phone);
 /// std::runtime_error when the decoder fails to start (a damaged model).
 std::vector<PhonemeEvent> RecognisePhonemes(const std::vector<float>& samples);
 
+/// Where `samples` (`rate` Hz) stay below their silence threshold (mouth_opening.h) for
+/// 30 ms or more, `events` (tiling the samples, seconds from the first) become rest,
+/// whatever was heard or aligned there: noise heard as breath, a stop's closure merged into
+/// its vowel, a transcript's sounds warped into a pause. With `keep_closures`, m, b and p
+/// keep their shut lips in the silence (their closure is silent). The result tiles the
+/// samples, neighbours of one phoneme merged.
+std::vector<PhonemeEvent> GatedBySilence(const std::vector<PhonemeEvent>& events,
+                                         const std::vector<float>& samples, int rate,
+                                         bool keep_closures = false);
+
 /// How a recording without timing got its timing, and the events.
 struct HeardTiming {
   std::vector<PhonemeEvent> phonemes;  ///< seconds from the start of the recording

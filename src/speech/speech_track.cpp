@@ -9,6 +9,7 @@
 #include "speech/alignment.h"
 #include "speech/audio_file.h"
 #include "speech/espeak_voice.h"
+#include "speech/mouth_opening.h"
 #include "speech/phoneme_recognition.h"
 #include "speech/timing_file.h"
 
@@ -85,6 +86,11 @@ Utterance Recorded(const SpeechLine& line, int rate) {
     // file itself holds.
     AlignedSpeech aligned = AlignTranscript(u.samples, rate, line, info.sample_rate);
     u.phonemes = std::move(aligned.phonemes);
+    // As for a recording heard without text (docs/method.md, "Alignment"): the take's
+    // pauses rest the mouth, though the text's sounds were warped into them (a closure
+    // keeps its lips shut), and its loudness sets how far each sound opens.
+    u.phonemes =
+        ScaledByLoudness(GatedBySilence(u.phonemes, u.samples, rate, true), u.samples, rate);
     u.alignment = LineAlignment{line.loc, aligned.cost, aligned.excess, aligned.confidence};
     u.note = AlignmentNote(line, aligned);
     return u;

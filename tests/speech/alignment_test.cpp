@@ -290,6 +290,17 @@ TEST_F(AlignmentTest, ARealTakeAlignsToItsTranscriptAndNotToAnothers) {
   int closures = 0;  // m of "might", "made", "himself"; b of "been"
   for (const PhonemeEvent& e : track.phonemes) closures += VisemeOf(e.phoneme).viseme == "mouth_m";
   EXPECT_GE(closures, 4);
+  // The other take opens after 0.28 s of the room's hush, into which espeak-ng's en-us
+  // warps the text's first sounds ("had"): the mouth rests there all the same.
+  const SpeechTrack other_track =
+      SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: " + other +
+                             ", voice: en-us, text: had he married a more a amiable woman he might "
+                             "have been made still more "
+                             "respectable than he was}\n"));
+  for (double t = 0.02; t < 0.2; t += 0.01) {
+    EXPECT_EQ(MouthShapeAt(other_track, t).amount, 0) << t;
+  }
+  EXPECT_GT(MouthShapeAt(other_track, 0.47).amount, 0.3);  // the i: of "he"
   try {
     SynthesizeSpeech(Parse("speech:\n  - {time: 0, audio: " + other + ", text: " + text + "}\n"));
     ADD_FAILURE() << "another take's transcript aligned";

@@ -18,7 +18,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,7 @@
 #include "speech/mouth_opening.h"
 #include "speech/speech_track.h"
 #include "speech/wav_file.h"
+#include "util/error.h"
 
 namespace omokage {
 namespace {
@@ -238,6 +242,72 @@ void Dump(const std::filesystem::path& csv, const SpeechTrack& track,
   std::fclose(f);
 }
 
+// The transcripts of pocketsphinx-testdata's takes ("<s> words </s> (name)" lines), by
+// the take's file name without extension.
+std::map<std::string, std::string> Transcripts() {
+  const std::filesystem::path data = "/usr/share/pocketsphinx/test/data";
+  std::map<std::string, std::string> texts;
+  for (const char* file : {"librivox/transcription", "cards/cards.transcription"}) {
+    std::ifstream in(data / file);
+    std::string line;
+    while (std::getline(in, line)) {
+      const size_t open = line.rfind('('), close = line.rfind(')');
+      const size_t first = line.find("<s>"), last = line.find("</s>");
+      if (open == std::string::npos || close < open || first == std::string::npos ||
+          last == std::string::npos)
+        continue;
+      std::istringstream words(line.substr(first + 3, last - first - 3));
+      std::string word, text;
+      while (words >> word) text += (text.empty() ? "" : " ") + word;
+      texts[line.substr(open + 1, close - open - 1)] = text;
+    }
+  }
+  return texts;
+}
+
+// Each take with a transcript aligned to it (`voice` says the reference), and to the next
+// take's transcript: accepted with its cost, excess and confidence, or refused and why.
+void RunAligned(const std::vector<std::filesystem::path>& files, const std::string& voice,
+                const std::string& dump) {
+  const std::map<std::string, std::string> texts = Transcripts();
+  std::vector<std::filesystem::path> with_text;
+  for (const auto& file : files) {
+    if (texts.count(file.stem().string()) != 0) with_text.push_back(file);
+  }
+  if (with_text.empty()) return;
+  std::printf("aligned to their transcripts (voice %s), and to the next take's\n", voice.c_str());
+  for (size_t i = 0; i < with_text.size(); ++i) {
+    const std::filesystem::path& file = with_text[i];
+    const std::filesystem::path& next = with_text[(i + 1) % with_text.size()];
+    for (const auto& [label, text] : {std::pair{"own", texts.at(file.stem().string())},
+                                      std::pair{"other", texts.at(next.stem().string())}}) {
+      SpeechLine line;
+      line.audio_file = file.string();
+      line.text = text;
+      line.voice = voice;
+      std::printf("  %-48s %-5s ", file.filename().c_str(), label);
+      try {
+        const SpeechTrack track = SynthesizeSpeech({line});
+        const LineAlignment& a = track.alignments.at(0);
+        const std::vector<float> samples = track.sound.Dense();
+        const double r = BestCorrelation(track, LoudnessEnvelope(samples, track.sound.sample_rate));
+        if (!dump.empty() && std::string(label) == "own") {
+          Dump(std::filesystem::path(dump) / (file.stem().string() + "-aligned-" + voice + ".csv"),
+               track, LoudnessEnvelope(samples, track.sound.sample_rate));
+        }
+        std::printf("accepted: cost %.2f, excess %.2f, confidence %.2f; correlation %.3f\n", a.cost,
+                    a.excess, a.confidence, r);
+      } catch (const InputError& e) {
+        const std::string why = e.detail();
+        const size_t excess = why.find("excess cost");
+        std::printf("refused: %s\n", excess != std::string::npos
+                                         ? why.substr(excess, 16).c_str()
+                                         : why.substr(why.find(" has ") + 1, 60).c_str());
+      }
+    }
+  }
+}
+
 int RunReal(const std::string& language, const std::string& dump) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "omokage-bench-lipsync";
@@ -260,6 +330,7 @@ int RunReal(const std::string& language, const std::string& dump) {
   }
   std::printf("mean correlation on real recordings %.3f, least %.3f\n",
               real_r / double(files.size()), least);
+  for (const char* voice : {"en", "en-us"}) RunAligned(files, voice, dump);
   return 0;
 }
 
