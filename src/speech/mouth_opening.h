@@ -1,6 +1,7 @@
 // The mouth-opening model (docs/method.md, "Lip sync from a recording"): the mouth opens as far as
 // the voice is loud, and closes in silence. It knows no phonemes, so it serves any language and any
-// recording, for lines PocketSphinx cannot hear (phoneme_recognition.h).
+// recording, for lines PocketSphinx cannot hear (phoneme_recognition.h). The same loudness
+// sizes the phonemes heard or aligned in a recording (ScaledByLoudness).
 #pragma once
 
 #include <vector>

@@ -18,7 +18,8 @@ struct PhonemeEvent {
   double end = 0;       ///< seconds, video time, > start
   std::string phoneme;  ///< espeak-ng mnemonic ("a", "@", "m", "_:"), or a viseme name
   /// How far the mouth opens, as a share of the viseme's own strength (0..1): 1 but for
-  /// recordings heard without timing, whose loudness sets it (mouth_opening.h).
+  /// recordings heard without timing or aligned to their transcript, whose loudness sets
+  /// it (ScaledByLoudness in mouth_opening.h).
   double gain = 1;
 };
 
@@ -56,9 +57,10 @@ const std::vector<std::string>& VisemeNames();
 /// 1 across its start and falls back across its end, over a blend window of up to 40 ms
 /// shared with its neighbour, so the bumps of neighbours sum to 1 (coarticulation: the
 /// shape glides, never snaps). `visemes` holds the non-rest viseme expressions (mouth_a,
-/// mouth_e, mouth_o, mouth_u, mouth_m, mouth_f, mouth_l) with weight > 0; their weights
-/// sum to `amount`, which is 0 when silent and up to 1 while fully speaking. Shapes lead
-/// their sound by 20 ms (the lips move before the sound they make).
+/// mouth_e, mouth_o, mouth_u, mouth_m, mouth_f, mouth_l) with weight > 0, each bump at its
+/// viseme's strength times its event's gain; their weights sum to `amount`, which is 0 when silent
+/// and up to 1 while fully speaking. Shapes lead their sound by 20 ms (the lips move before the
+/// sound they make).
 struct MouthShape {
   std::vector<std::pair<std::string, double>> visemes;
   double amount = 0;
