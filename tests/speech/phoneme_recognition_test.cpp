@@ -225,7 +225,8 @@ TEST(PhonemeRecognitionTest, ARealVoiceOpensTheMouthAsFarAsItIsLoud) {
   ExpectTiling(track.phonemes, double(samples.size()) / kRecognitionRate);
   const double loud = MeanOpening(track, 0, take_seconds);
   const double quiet = MeanOpening(track, take_seconds + 0.8, 2 * take_seconds + 0.8);
-  std::printf("mean opening: loud take %.3f, the same take 10 dB quieter %.3f\n", loud, quiet);
+  std::printf("mean opening: loud take %.3f, the same take at a third of its level %.3f\n", loud,
+              quiet);
   EXPECT_GT(loud, 0.25);
   EXPECT_LT(quiet, 0.6 * loud);
   EXPECT_GT(quiet, 0.05);  // still talking
@@ -271,6 +272,34 @@ TEST(PhonemeRecognitionTest, GainsFollowTheLoudnessOfEachPiece) {
   EXPECT_NEAR(gain_at(0.65), 0.5, 0.02);  // its half as loud half
   EXPECT_EQ(gain_at(0.9), 1);             // m: the lips shut however loud
   EXPECT_GT(scaled.size(), events.size());
+}
+
+// Silence rests whatever was heard or aligned there; a closure may keep its shut lips.
+TEST(PhonemeRecognitionTest, SilenceGatesEventsButMayKeepClosures) {
+  std::vector<float> samples;
+  const auto tone = [&](double seconds, double amplitude) {
+    for (int i = 0; i < int(seconds * kRecognitionRate); ++i)
+      samples.push_back(
+          static_cast<float>(amplitude * std::sin(2 * M_PI * 200 * i / kRecognitionRate)));
+  };
+  tone(0.3, 0.5), tone(0.2, 0), tone(0.3, 0.5), tone(0.2, 0);
+  const std::vector<PhonemeEvent> events = {{0, 0.3, "a"}, {0.3, 0.5, "b"}, {0.5, 1.0, "s"}};
+  const auto at = [](const std::vector<PhonemeEvent>& gated, double t) {
+    for (const PhonemeEvent& e : gated) {
+      if (t >= e.start && t < e.end) return e.phoneme;
+    }
+    return std::string("none");
+  };
+  const std::vector<PhonemeEvent> gated = GatedBySilence(events, samples, kRecognitionRate);
+  const std::vector<PhonemeEvent> kept = GatedBySilence(events, samples, kRecognitionRate, true);
+  ExpectTiling(gated, 1.0);
+  ExpectTiling(kept, 1.0);
+  EXPECT_EQ(at(gated, 0.15), "a");
+  EXPECT_EQ(at(gated, 0.4), "_");  // the silent closure rests
+  EXPECT_EQ(at(kept, 0.4), "b");   // or keeps the lips shut
+  EXPECT_EQ(at(gated, 0.65), "s");
+  EXPECT_EQ(at(gated, 0.9), "_");  // the sound held into the silence after it rests
+  EXPECT_EQ(at(kept, 0.9), "_");
 }
 
 TEST(PhonemeRecognitionTest, SilenceIsOneRestWithANote) {
