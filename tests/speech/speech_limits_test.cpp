@@ -2,6 +2,7 @@
 // times; and memory that follows what is said, not when.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 #include <string>
 
@@ -80,6 +81,24 @@ TEST_F(SpeechLimitsTest, ATimingFileThatIsADeviceIsRefusedAsOne) {
   const InputError e = ParseError("speech:\n  - {time: 0, audio: a.wav, timing: /dev/zero}\n");
   EXPECT_EQ(e.loc().line, 2);
   EXPECT_NE(e.detail().find("/dev/zero: is a device"), std::string::npos) << e.what();
+}
+
+// A recording late in the day, heard without its text and aligned to it: the track holds
+// the take's own samples where it plays, and its phonemes start there.
+TEST_F(SpeechLimitsTest, ALateRecordingKeepsOnlyItsOwnSamples) {
+  const std::string take = "/usr/share/pocketsphinx/test/data/cards/001.wav";
+  if (!std::filesystem::exists(take)) GTEST_SKIP() << "install pocketsphinx-testdata";
+  for (const std::string text : {"", ", text: ten of clubs, voice: en-us"}) {
+    const auto lines = Parse("speech:\n  - {time: 80000, audio: '" + take + "'" + text + "}\n");
+    const SpeechTrack track = SynthesizeSpeech(lines);
+    const Sound& sound = track.sound;
+    ASSERT_EQ(sound.spans.size(), 1u) << text;
+    EXPECT_EQ(sound.spans[0].first, int64_t{80000} * sound.sample_rate) << text;
+    EXPECT_LT(sound.spans[0].samples.size(), size_t(10 * sound.sample_rate)) << text;
+    ASSERT_FALSE(track.phonemes.empty()) << text;
+    EXPECT_GE(track.phonemes.front().start, 80000) << text;
+    EXPECT_LT(track.phonemes.back().end, 80010) << text;
+  }
 }
 
 }  // namespace
