@@ -12,7 +12,7 @@ output: living-face.mp4
 smooth: true
 background: "#20262e"
 blink: {seed: 7, per_minute: 17}     # natural blinks; the same seed gives the same ones
-idle: {amount: 1, seed: 7}           # a degree or two of sway, and breathing
+idle: {amount: 1, seed: 7, nods: true}   # a degree or two of sway, breathing, nods as it speaks
 keyframes:
   - {time: 0.0, yaw: 0, pitch: 0, expression: {neutral: 1}, scale: 1.3, offset: [0, 50]}
   - {time: 1.5, yaw: -18, pitch: 4, expression: {smiling: 1}}      # happiness

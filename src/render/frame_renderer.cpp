@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "actor/actor_file.h"
+#include "speech/nods.h"
 #include "synthetic/synthetic_actor.h"
 #include "util/image_file.h"
 
@@ -79,12 +80,14 @@ FrameRenderer::FrameRenderer(const Timeline& timeline, std::shared_ptr<const Fac
       framing_(VideoCallFraming(*engine_, cv::Size(timeline.video.width, timeline.video.height))) {
   if (!timeline.speech.empty()) {
     speech_ = SynthesizeSpeech(timeline.speech);
+    if (timeline.idle.nods && timeline.idle.amount > 0) nods_ = StressedSyllables(*speech_);
   }
 }
 
 FrameState FrameRenderer::StateAt(int index) const {
   const double t = timeline_.FrameTime(index);
   FrameState state = sampler_.At(t);
+  state.pose.pitch += NodPitchAt(nods_, t, timeline_.idle.amount);
   if (speech_) {
     // Speech takes the mouth over from the keyframed expression (speech_track.h).
     const auto& names = sampler_.expressions();

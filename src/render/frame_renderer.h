@@ -79,6 +79,7 @@ class FrameRenderer {
   cv::Mat background_image_;  // canvas sized, or empty
   Framing framing_;           // where scale 1, offset 0 puts the actor
   std::optional<SpeechTrack> speech_;
+  std::vector<double> nods_;  // when stressed syllables start, with `idle: {nods: true}`
 
   // A buffer handed out before and what it shows: its background and, over it, a face
   // within `face`.

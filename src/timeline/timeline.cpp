@@ -220,7 +220,7 @@ BlinkSettings ReadBlink(const YamlReader& r, const YAML::Node& node) {
   return b;
 }
 
-// `idle: on`, `idle: off` (amount 0), or `idle: {amount: A, seed: N}`.
+// `idle: on`, `idle: off` (amount 0), or `idle: {amount: A, seed: N, nods: B}`.
 IdleSettings ReadIdle(const YamlReader& r, const YAML::Node& node) {
   IdleSettings idle;
   idle.loc = r.Loc(node);
@@ -230,15 +230,17 @@ IdleSettings ReadIdle(const YamlReader& r, const YAML::Node& node) {
   }
   if (!node.IsMap()) {
     r.Fail(node,
-           "idle is `on`, `off` or `{amount: A, seed: N}` (head sway and breathing: "
-           "amount 1 natural, 0 none, at most 5; seed a whole number), got " +
+           "idle is `on`, `off` or `{amount: A, seed: N, nods: true}` (head sway and "
+           "breathing: amount 1 natural, 0 none, at most 5; seed a whole number; nods on "
+           "stressed syllables), got " +
                YamlShown(node));
   }
-  r.CheckMap(node, "idle", {"amount", "seed"});
+  r.CheckMap(node, "idle", {"amount", "seed", "nods"});
   if (node["amount"])
     idle.amount = r.Number(node["amount"], "idle amount (1 natural, 0 none)", 0, kIdleMaxAmount);
   if (node["seed"])
     idle.seed = static_cast<std::uint64_t>(r.Integer(node["seed"], "idle seed", 0, 2147483647));
+  if (node["nods"]) idle.nods = r.Bool(node["nods"], "idle nods");
   return idle;
 }
 

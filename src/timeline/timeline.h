@@ -64,6 +64,7 @@ struct BlinkSettings {
 struct IdleSettings {
   double amount = 1;       ///< 0 (`off`: exactly the keyframes) .. kIdleMaxAmount
   std::uint64_t seed = 0;  ///< another seed, other motion
+  bool nods = false;       ///< with speech, the head dips on stressed syllables (speech/nods.h)
   FileLoc loc;
 };
 

@@ -15,6 +15,7 @@
 #include "render/render_video.h"
 #include "render/turned_away.h"
 #include "render_cli.h"
+#include "speech/nods.h"
 #include "timeline/timeline.h"
 #include "util/image_file.h"
 
@@ -155,6 +156,64 @@ TEST_F(IdleRender, BadIdleValuesStopEveryCommandWithALocatedError) {
       EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     }
     EXPECT_TRUE(Files().empty()) << "a refused timeline wrote something";
+  }
+}
+
+// With `nods: true` a speaking head dips on its stressed syllables: only while it speaks,
+// never deeper than the stated nod, the frames' data carrying the pitch drawn, and a
+// piece nodding as the whole does.
+TEST_F(IdleRender, NodsDipTheHeadOnStressedSyllablesWhileItSpeaks) {
+  const auto speaking = [](const std::string& nods) {
+    return "format: omokage-timeline/1\nactor: builtin:synthetic\n"
+           "video: {width: 96, height: 96, fps: 30, preset: veryfast}\nduration: 4.5\n"
+           "idle: {amount: 1, seed: 2" +
+           nods +
+           "}\nkeyframes:\n  - {time: 0, yaw: 5, expression: {neutral: 1}}\n"
+           "speech:\n  - {time: 0.5, text: \"Hello, I am a virtual actor, and I nod as I "
+           "speak.\", voice: en}\n";
+  };
+  const std::string timeline = Write("nods.yaml", speaking(", nods: true"));
+  const Timeline with_nods = LoadTimeline(timeline);
+  const Timeline without = LoadTimeline(Write("still.yaml", speaking("")));
+  const FrameRenderer nodding(with_nods), steady(without);
+  ASSERT_NE(nodding.speech(), nullptr);
+  const double speech_end = nodding.speech()->end_time;
+  double deepest = 0;
+  int dips = 0;
+  bool in_dip = false;
+  for (int frame = 0; frame < 135; ++frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    const double t = with_nods.FrameTime(frame);
+    const double nod = nodding.StateAt(frame).pose.pitch - steady.StateAt(frame).pose.pitch;
+    EXPECT_LE(nod, 1e-12) << "a nod tips the head down";
+    EXPECT_GE(nod, -kNodDegrees - 1e-9);
+    if (t < 0.4 || t > speech_end + kNodSeconds) {
+      EXPECT_EQ(nod, 0) << "a nod without speech";
+    }
+    deepest = std::min(deepest, nod);
+    if (nod < -1e-9 && !in_dip) ++dips;
+    in_dip = nod < -1e-9;
+  }
+  EXPECT_LT(deepest, -0.9 * kNodDegrees);
+  EXPECT_GE(dips, 2) << "a sentence of a dozen syllables stresses more than one";
+  EXPECT_LE(dips, 8) << "not every syllable is stressed";
+
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("whole.mp4") + " --data " +
+                       Path("whole.jsonl") + " --quiet")
+                .status,
+            0);
+  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("piece.mp4") +
+                       " --frames 40:60 --data " + Path("piece.jsonl") + " --quiet")
+                .status,
+            0);
+  const std::vector<std::string> whole = Lines(Path("whole.jsonl"));
+  const std::vector<std::string> piece = Lines(Path("piece.jsonl"));
+  ASSERT_EQ(whole.size(), 1u + 135u);
+  ASSERT_EQ(piece.size(), 1u + 20u);
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(piece[1 + k], whole[1 + 40 + k]) << "frame " << 40 + k;
+  for (int frame = 0; frame < 135; ++frame) {
+    EXPECT_NEAR(JsonNumberAt(whole[1 + frame], "pitch"), nodding.StateAt(frame).pose.pitch, 1e-6)
+        << "frame " << frame;
   }
 }
 

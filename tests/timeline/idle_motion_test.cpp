@@ -247,7 +247,9 @@ TEST(IdleMotionTest, BadIdleValuesAreRefusedWhereTheyAreWritten) {
       {"idle: {amont: 1}", 8, "did you mean 'amount'"},
       {"idle: {seed: 1.5}", 14, "idle seed must be a whole number from 0 to 2147483647, got '1.5'"},
       {"idle: {seed: -3}", 14, "whole number"},
-      {"idle: sometimes", 7, "idle is `on`, `off` or `{amount: A, seed: N}`"},
+      {"idle: {nods: 3}", 14, "idle nods must be true or false, got '3'"},
+      {"idle: {nod: true}", 8, "did you mean 'nods'"},
+      {"idle: sometimes", 7, "idle is `on`, `off` or `{amount: A, seed: N, nods: true}`"},
       {"idle: [1, 2]", 7, "idle is `on`, `off`"},
   };
   for (const auto& c : cases) {
@@ -260,6 +262,8 @@ TEST(IdleMotionTest, BadIdleValuesAreRefusedWhereTheyAreWritten) {
     }
   }
   EXPECT_EQ(Parse("idle: on\n" + kf).idle.amount, 1);
+  EXPECT_FALSE(Parse("idle: on\n" + kf).idle.nods);
+  EXPECT_TRUE(Parse("idle: {nods: true}\n" + kf).idle.nods);
   EXPECT_EQ(Parse("idle: {amount: 5, seed: 2147483647}\n" + kf).idle.amount, 5);
 }
 
