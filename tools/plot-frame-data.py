@@ -24,8 +24,8 @@ def main():
     args = parser.parse_args()
     with open(args.data) as f:
         header = json.loads(f.readline())
-        if header.get("format") != "omokage-frame-data/2":
-            raise SystemExit(f"{args.data}: not an omokage-frame-data/2 file")
+        if header.get("format") not in ("omokage-frame-data/2", "omokage-frame-data/3"):
+            raise SystemExit(f"{args.data}: not an omokage-frame-data/2 or /3 file")
         rows = [json.loads(line) for line in f]
     times = [r["time"] for r in rows]
     upper, lower = args.lips

@@ -9,6 +9,18 @@ int Actor::ExpressionIndex(const std::string& expression) const {
   return -1;
 }
 
+std::vector<int> FacePointsOf(const Actor& actor) {
+  if (!actor.face_points.empty()) return actor.face_points;
+  std::vector<bool> outline(static_cast<size_t>(actor.point_count), false);
+  for (int i : actor.silhouettes.head) outline[static_cast<size_t>(i)] = true;
+  for (int i : actor.silhouettes.body) outline[static_cast<size_t>(i)] = true;
+  std::vector<int> face;
+  for (int i = 0; i < actor.point_count; ++i) {
+    if (!outline[static_cast<size_t>(i)]) face.push_back(i);
+  }
+  return face;
+}
+
 GeometryInput GeometryInputOf(const Actor& actor) {
   GeometryInput input;
   input.expressions = actor.expressions;

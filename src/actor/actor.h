@@ -38,6 +38,10 @@ struct Actor {
   /// Outline points traced on each photo's matte (manifest `outline`): empty for an
   /// actor whose points are all points of the person.
   SilhouettePoints silhouettes;
+  /// The face's own points (eyes, brows, nose, mouth, jaw, forehead) as against those of
+  /// the rest of the person (hair, ears, neck, shoulders): empty for every point not in
+  /// `silhouettes` (FacePointsOf).
+  std::vector<int> face_points;
   /// Where the manifest sets `stable` and `views`, for errors found after loading (the
   /// geometry engine's); empty for actors made in memory.
   FileLoc stable_loc;
@@ -46,6 +50,10 @@ struct Actor {
   /// Index of an expression by name, or -1.
   int ExpressionIndex(const std::string& expression) const;
 };
+
+/// The face's own points, by index: actor.face_points, or when it is empty every point
+/// that is not an outline point.
+std::vector<int> FacePointsOf(const Actor& actor);
 
 /// The geometry engine's view of an actor (points only).
 GeometryInput GeometryInputOf(const Actor& actor);

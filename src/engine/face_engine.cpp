@@ -104,6 +104,37 @@ std::vector<bool> SilhouetteTriangles(const Actor& actor) {
   return touches;
 }
 
+// Whether the warp draws triangle `t` at `points`: its output area has its front sign
+// and is not degenerate (texture/warp.cpp culls the others).
+bool IsDrawn(const Eigen::MatrixX2d& points, const Triangle& t, int front_sign) {
+  const double a2 = SignedTriangleArea2(points, t);
+  return std::abs(a2) > 1e-9 && (a2 > 0) == (front_sign > 0);
+}
+
+// Whether a drawn triangle that point `i` is not a corner of covers it and is nearer
+// there: the warp's per-pixel depth test (the depth interpolated across the triangle,
+// the nearest surface wins; docs/method.md) at the point's own position. Depths within
+// kDepthTolerance of the point's count as its own surface, so a fold of the mesh onto
+// itself does not hide its points.
+bool CoveredByNearer(const Eigen::MatrixX2d& points, const Eigen::VectorXd& depth,
+                     const TriangleMesh& mesh, const std::vector<size_t>& drawn, int i) {
+  constexpr double kDepthTolerance = 1e-6;  // actor pixels
+  const Eigen::Vector2d p = points.row(i);
+  for (size_t t : drawn) {
+    const Triangle& tri = mesh[t];
+    if (tri[0] == i || tri[1] == i || tri[2] == i) continue;
+    const Eigen::Vector2d a = points.row(tri[0]), b = points.row(tri[1]), c = points.row(tri[2]);
+    const Eigen::Vector2d e1 = b - a, e2 = c - a, d = p - a;
+    const double det = e1.x() * e2.y() - e2.x() * e1.y();
+    const double u = (d.x() * e2.y() - e2.x() * d.y()) / det;
+    const double v = (e1.x() * d.y() - d.x() * e1.y()) / det;
+    if (u < 0 || v < 0 || u + v > 1) continue;
+    const double z = (1 - u - v) * depth[tri[0]] + u * depth[tri[1]] + v * depth[tri[2]];
+    if (z < depth[i] - kDepthTolerance) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 FaceEngine::FaceEngine(const Actor& actor)
@@ -142,23 +173,34 @@ Eigen::MatrixX2d FaceEngine::Points(const FaceRequest& request) const {
   return out;
 }
 
+std::vector<bool> FaceEngine::PointsDrawn(const Eigen::MatrixX2d& points) const {
+  const TriangleMesh& mesh = texture_.mesh();
+  std::vector<bool> drawn(points.rows(), false);
+  for (size_t t = 0; t < mesh.size(); ++t) {
+    if (!IsDrawn(points, mesh[t], texture_.front_sign(int(t)))) continue;
+    for (int i : mesh[t]) drawn[i] = true;
+  }
+  return drawn;
+}
+
 std::vector<bool> FaceEngine::PointsShown(const FaceRequest& request,
                                           const Eigen::MatrixX2d& points) const {
   const cv::Size canvas = CanvasOf(actor_, request);
   const TriangleMesh& mesh = texture_.mesh();
-  std::vector<bool> on_mesh(points.rows(), false), faces_camera(points.rows(), false);
+  const Eigen::VectorXd depth = geometry_.RoughDepth(request.target);
+  std::vector<bool> on_mesh(points.rows(), false);
+  std::vector<size_t> drawn_triangles;
   for (size_t t = 0; t < mesh.size(); ++t) {
-    const bool front = SignedTriangleArea2(points, mesh[t]) * texture_.front_sign(int(t)) > 0;
-    for (int i : mesh[t]) {
-      on_mesh[i] = true;
-      if (front) faces_camera[i] = true;
-    }
+    if (IsDrawn(points, mesh[t], texture_.front_sign(int(t)))) drawn_triangles.push_back(t);
+    for (int i : mesh[t]) on_mesh[i] = true;
   }
+  const std::vector<bool> drawn = PointsDrawn(points);
   std::vector<bool> shown(points.rows());
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
     const double x = points(i, 0), y = points(i, 1);
     const bool inside = x >= 0 && y >= 0 && x < canvas.width && y < canvas.height;
-    shown[i] = inside && (faces_camera[i] || !on_mesh[i]);
+    shown[i] = inside && (drawn[i] || !on_mesh[i]) &&
+               !CoveredByNearer(points, depth, mesh, drawn_triangles, static_cast<int>(i));
   }
   return shown;
 }

@@ -97,10 +97,17 @@ class FaceEngine {
   Eigen::MatrixX2d Points(const FaceRequest& request) const;
 
   /// Which of `points` (#P by 2, output pixels, as Points(request) gives them) the frame
-  /// shows: inside the canvas, and a vertex of a triangle that faces the camera there
-  /// (the triangles drawn; a point only on turned-away triangles is hidden). A point in
-  /// no triangle counts as shown when it is inside the canvas.
+  /// shows: inside the canvas, a vertex of a triangle that faces the camera there (the
+  /// triangles drawn; a point only on turned-away triangles is hidden), and not covered
+  /// by a nearer drawn triangle (the warp's depth test at the point: the far cheek behind
+  /// the nose is hidden). A point in no triangle counts as shown when it is inside the
+  /// canvas.
   std::vector<bool> PointsShown(const FaceRequest& request, const Eigen::MatrixX2d& points) const;
+
+  /// Which of `points` are a vertex of a triangle the frame draws (one facing the
+  /// camera), inside the canvas or not and whether or not a nearer part covers them:
+  /// the extent of the person as drawn.
+  std::vector<bool> PointsDrawn(const Eigen::MatrixX2d& points) const;
 
   /// How the actor closes its eyes (engine/eyelids.h).
   const Eyelids& eyelids() const { return eyelids_; }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "actor/actor.h"
 #include "render/subtitles.h"
 #include "render/text_fields.h"
 #include "synthetic/head_render.h"
@@ -76,7 +77,7 @@ void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_trut
         << Number(video.fps) << " fps\n";
     out << "frame,time,yaw,pitch,roll,scale,offset_x,offset_y,blink,gaze_yaw,gaze_pitch,speech,"
            "phoneme,"
-           "box_x0,box_y0,box_x1,box_y1";
+           "face_x0,face_y0,face_x1,face_y1,person_x0,person_y0,person_x1,person_y1";
     for (const std::string& name : names) out << ",w_" << name;
     for (int i = 0; i < count; ++i) out << ",p" << i << "_x,p" << i << "_y,p" << i << "_shown";
     for (int i = 0; with_truth && i < count; ++i) out << ",t" << i << "_x,t" << i << "_y";
@@ -91,18 +92,45 @@ void WriteHeader(const FrameRenderer& frames, int first, int end, bool with_trut
   out << "], \"truth\": " << (with_truth ? "true" : "false") << "}\n";
 }
 
-// The box around the points the frame shows: x0, y0, x1, y1; empty when none is shown.
-std::vector<double> ShownBox(const FrameData& d) {
+// The box around `points` where `use` holds, clipped to the `canvas`: x0, y0, x1, y1;
+// empty when no such point is there or the box lies outside.
+std::vector<double> ClippedBox(const Eigen::MatrixX2d& points, const std::vector<bool>& use,
+                               cv::Size canvas) {
   std::vector<double> box;
-  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
-    if (!d.shown[i]) continue;
-    if (box.empty()) box = {d.points(i, 0), d.points(i, 1), d.points(i, 0), d.points(i, 1)};
-    box[0] = std::min(box[0], d.points(i, 0));
-    box[1] = std::min(box[1], d.points(i, 1));
-    box[2] = std::max(box[2], d.points(i, 0));
-    box[3] = std::max(box[3], d.points(i, 1));
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (!use[static_cast<size_t>(i)]) continue;
+    const double x = points(i, 0), y = points(i, 1);
+    if (box.empty()) box = {x, y, x, y};
+    box = {std::min(box[0], x), std::min(box[1], y), std::max(box[2], x), std::max(box[3], y)};
   }
+  if (box.empty()) return box;
+  box = {std::max(box[0], 0.0), std::max(box[1], 0.0), std::min<double>(box[2], canvas.width),
+         std::min<double>(box[3], canvas.height)};
+  if (box[0] > box[2] || box[1] > box[3]) box.clear();
   return box;
+}
+
+// The face's box and the person's (FrameData::face_box, ::person_box).
+void SetBoxes(const FrameRenderer& frames, FrameData* d) {
+  const cv::Size canvas(frames.timeline().video.width, frames.timeline().video.height);
+  const std::vector<bool> drawn = frames.engine().PointsDrawn(d->points);
+  std::vector<bool> face(drawn.size(), false);
+  for (int i : FacePointsOf(frames.engine().actor())) face[static_cast<size_t>(i)] = drawn[i];
+  d->face_box = ClippedBox(d->points, face, canvas);
+  d->person_box = ClippedBox(d->points, drawn, canvas);
+}
+
+void WriteCsvBox(const std::vector<double>& box, std::ostream& out) {
+  for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
+}
+
+void WriteJsonBox(const std::vector<double>& box, std::ostream& out) {
+  if (box.empty()) {
+    out << "null";
+    return;
+  }
+  out << "[" << Number(box[0]) << ", " << Number(box[1]) << ", " << Number(box[2]) << ", "
+      << Number(box[3]) << "]";
 }
 
 void WriteCsvRow(const FrameData& d, std::ostream& out) {
@@ -112,8 +140,8 @@ void WriteCsvRow(const FrameData& d, std::ostream& out) {
       << Number(d.state.offset.y()) << "," << Number(d.state.blink) << ","
       << Number(d.state.gaze.x()) << "," << Number(d.state.gaze.y()) << "," << CsvString(d.speech)
       << "," << CsvString(d.phoneme);
-  const std::vector<double> box = ShownBox(d);
-  for (int k = 0; k < 4; ++k) out << "," << (box.empty() ? "" : Number(box[k]));
+  WriteCsvBox(d.face_box, out);
+  WriteCsvBox(d.person_box, out);
   for (Eigen::Index e = 0; e < d.state.expression_weights.size(); ++e) {
     out << "," << Number(d.state.expression_weights[e]);
   }
@@ -148,14 +176,10 @@ void WriteJsonRow(const FrameData& d, const std::vector<std::string>& names, std
       << ", " << Number(d.state.gaze.y()) << "], \"scale\": " << Number(d.state.scale)
       << ", \"offset\": [" << Number(d.state.offset.x()) << ", " << Number(d.state.offset.y())
       << "], \"speech\": " << JsonString(d.speech) << ", \"phoneme\": " << JsonString(d.phoneme)
-      << ", \"box\": ";
-  const std::vector<double> box = ShownBox(d);
-  if (box.empty()) {
-    out << "null";
-  } else {
-    out << "[" << Number(box[0]) << ", " << Number(box[1]) << ", " << Number(box[2]) << ", "
-        << Number(box[3]) << "]";
-  }
+      << ", \"face_box\": ";
+  WriteJsonBox(d.face_box, out);
+  out << ", \"person_box\": ";
+  WriteJsonBox(d.person_box, out);
   out << ", \"points\": ";
   WritePoints(d.points, out);
   out << ", \"shown\": [";
@@ -189,6 +213,7 @@ FrameData FrameDataAt(const FrameRenderer& frames, int frame, bool with_truth,
   const FaceRequest request = frames.RequestAt(frame, 1);
   d.points = frames.engine().Points(request);
   d.shown = frames.engine().PointsShown(request, d.points);
+  SetBoxes(frames, &d);
   SpeechAt(frames, spoken, d.time, &d);
   if (with_truth) d.true_points = TruePoints(frames, request, d.state);
   return d;

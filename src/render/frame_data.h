@@ -15,14 +15,19 @@
 namespace omokage {
 
 /// The version written in every data file's header row (docs/frame-data.md).
-inline constexpr const char* kFrameDataFormat = "omokage-frame-data/2";
+inline constexpr const char* kFrameDataFormat = "omokage-frame-data/3";
 
 struct FrameData {
-  int frame = 0;                 ///< timeline frame index
-  double time = 0;               ///< seconds, timeline time (frame / fps)
-  FrameState state;              ///< pose, weights (the actor's expression order), framing
-  Eigen::MatrixX2d points;       ///< #P by 2, output pixels: exactly the engine's
-  std::vector<bool> shown;       ///< #P: inside the frame and on a triangle facing the camera
+  int frame = 0;            ///< timeline frame index
+  double time = 0;          ///< seconds, timeline time (frame / fps)
+  FrameState state;         ///< pose, weights (the actor's expression order), framing
+  Eigen::MatrixX2d points;  ///< #P by 2, output pixels: exactly the engine's
+  std::vector<bool> shown;  ///< #P: inside the frame, drawn and no nearer part over it
+  /// [x0, y0, x1, y1], output pixels, clipped to the frame (0..width, 0..height); empty
+  /// when none of it is inside. The face's: around its own points (FacePointsOf) on the
+  /// triangles the frame draws. The person's: around every drawn triangle, outline and
+  /// body included (docs/frame-data.md).
+  std::vector<double> face_box, person_box;
   std::string speech;            ///< the text of the line being spoken, empty when silent
   std::string phoneme;           ///< its phoneme at this time (espeak-ng mnemonic), or empty
   Eigen::MatrixX2d true_points;  ///< #P by 2 on the synthetic actor with truth, else empty

@@ -181,6 +181,27 @@ cv::Mat MeshMask(const TriangleMesh& mesh, const Eigen::MatrixX2d& points, const
   return mask;
 }
 
+// Whether the z-buffer shows the point at view position `q` (pixels, z larger =
+// farther): some sample within one pixel of it is background or no nearer than the
+// point by more than a tolerance (2 pixels at 512: the surface's own slope across a
+// sample at a grazing angle), so that only a nearer part of the head hides it.
+bool PointShownBy(const SampleBuffer& buf, const Eigen::Vector3d& q, int size, int ss) {
+  const double tolerance = size / 256.0;
+  const double sx = (q.x() + 0.5) * ss - 0.5, sy = (q.y() + 0.5) * ss - 0.5;
+  const int x0 = std::max(0, static_cast<int>(std::ceil(sx - ss)));
+  const int x1 = std::min(buf.width - 1, static_cast<int>(std::floor(sx + ss)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(sy - ss)));
+  const int y1 = std::min(buf.width - 1, static_cast<int>(std::floor(sy + ss)));
+  if (x0 > x1 || y0 > y1) return false;  // outside the picture
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const size_t k = static_cast<size_t>(y) * buf.width + x;
+      if (buf.part[k] < 0 || buf.z[k] >= q.z() - tolerance) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 double PixelsPerUnit(int size) { return 0.335 * size; }
@@ -292,6 +313,9 @@ HeadRender RenderHead(const Pose& pose, const Eigen::VectorXd& weights,
   out.mask = PersonMatte(buf, size, ss);
   out.face = MeshMask(head.face_mesh, out.points, buf, size, ss);
   if (options.keep_samples) {
+    for (Eigen::Index i = 0; i < out.points3d.rows(); ++i) {
+      out.visible.push_back(PointShownBy(buf, view(out.points3d.row(i).transpose()), size, ss));
+    }
     out.part.create(buf.width, buf.width, CV_8U);
     out.param.create(buf.width, buf.width, CV_32FC2);
     for (int y = 0; y < buf.width; ++y) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "geometry/pose.h"
 
@@ -26,6 +27,9 @@ struct HeadRender {
   // ((i + 0.5) / supersample - 0.5, (j + 0.5) / supersample - 0.5).
   cv::Mat part;   ///< CV_8U: the visible Part (head_expressions.h)
   cv::Mat param;  ///< CV_32FC2: the visible skin's (s, t), -1 elsewhere
+  /// #P, when keep_samples: whether the view shows the feature point, nothing of the
+  /// head in front of it (PointShownBy).
+  std::vector<bool> visible;
 };
 
 /// Pixels per model unit at an image size.

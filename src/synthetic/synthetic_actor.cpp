@@ -213,6 +213,12 @@ TrueView RenderTrueView(const Pose& pose, const ExpressionMix& expression, int s
   return TrueView{r.image, r.points, r.mask, r.face};
 }
 
+std::vector<bool> TrueVisiblePoints(const Pose& pose, const ExpressionMix& expression, int size) {
+  CheckSize(size);
+  CheckPose(pose);
+  return synthetic::RenderHead(pose, WeightsOf(expression), {size, 3, true}).visible;
+}
+
 cv::Mat TrueBackground(int size) {
   CheckSize(size);
   return synthetic::BackgroundImage(size);
@@ -241,6 +247,7 @@ Actor MakeSyntheticActor(const SyntheticActorOptions& options) {
   actor.point_count = frame.point_count;
   actor.triangles = std::move(frame.mesh);
   actor.stable = std::move(frame.stable);
+  for (int i = 0; i < synthetic::kFacePoints; ++i) actor.face_points.push_back(i);
   actor.reference = frame.reference;
   std::vector<int> counts;
   actor.views.resize(views.size());

@@ -81,6 +81,13 @@ cv::Mat TrueBackground(int size = 512);
 /// unknown expression name, weights summing to ~0 or a size outside [16, 4096].
 TrueView RenderTrueView(const Pose& pose, const ExpressionMix& expression, int size = 512);
 
+/// Which feature points the true view at `pose` and `mix` shows (#P): nothing of the
+/// head's 3D surface lies nearer the camera than the point, its z-buffer within one
+/// pixel of it more than size/256 pixels nearer everywhere (docs/frame-data.md). Throws
+/// as RenderTrueView.
+std::vector<bool> TrueVisiblePoints(const Pose& pose, const ExpressionMix& expression,
+                                    int size = 512);
+
 /// The feature points (#P by 3, pixels, head frame at `size`) with the expression mix,
 /// before any rotation; the stable points never move.
 Eigen::MatrixX3d SyntheticFeaturePoints3d(const ExpressionMix& expression, int size = 512);

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "render/frame_renderer.h"
+#include "render/subtitles.h"
 #include "render_cli.h"
+#include "synthetic/head_model.h"
 #include "synthetic/head_render.h"
 #include "synthetic/synthetic_actor.h"
 #include "timeline/timeline.h"
@@ -110,6 +112,15 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
         worst_truth = std::max(worst_truth, std::hypot(x - truth(i, 0), y - truth(i, 1)));
       }
     }
+    // The boxes are FrameDataAt's, face then person.
+    const FrameData data = FrameDataAt(frames, frame, true, SpokenLines(frames));
+    for (int k = 0; k < 4; ++k) {
+      const char* corner[] = {"x0", "y0", "x1", "y1"};
+      EXPECT_NEAR(std::stod(row[Column(header, std::string("face_") + corner[k])]),
+                  data.face_box.at(k), 1e-6);
+      EXPECT_NEAR(std::stod(row[Column(header, std::string("person_") + corner[k])]),
+                  data.person_box.at(k), 1e-6);
+    }
     spoke |= !row[Column(header, "speech")].empty();
     if (!row[Column(header, "speech")].empty()) {
       EXPECT_EQ(row[Column(header, "speech")], "Say \"hello\", world.");
@@ -119,6 +130,57 @@ TEST_F(FrameDataCli, CsvRowsAreTheEnginesPointsAndTheTruth) {
   EXPECT_LE(worst_truth, 0.5);              // the synthesized points where the truth is
   EXPECT_GT(hidden_total, 0);               // at 35 degrees some points turn away
   EXPECT_GT(shown_total, 11 * points / 3);  // the rings round the head are mostly behind it
+}
+
+// The box of the points `use` picks, clipped to width by height; empty when none.
+std::vector<double> BoxOf(const Eigen::MatrixX2d& points, int first, int end, int width,
+                          int height) {
+  const Eigen::MatrixX2d p = points.middleRows(first, end - first);
+  const Eigen::RowVector2d lo = p.colwise().minCoeff(), hi = p.colwise().maxCoeff();
+  return {std::max(lo.x(), 0.0), std::max(lo.y(), 0.0), std::min<double>(hi.x(), width),
+          std::min<double>(hi.y(), height)};
+}
+
+TEST(FrameDataBoxes, TheFaceBoxIsTheTrueFacesAndLiesInThePersonBox) {
+  const char kFramedOut[] = R"(format: omokage-timeline/1
+actor: builtin:synthetic
+video: {width: 256, height: 192, fps: 10, preset: veryfast}
+duration: 2
+keyframes:
+  - {time: 0, yaw: -40, pitch: 20, expression: {neutral: 1}}
+  - {time: 1, yaw: 40, pitch: -20, expression: {smiling: 1}, scale: 1.4, offset: [30, 20]}
+  - {time: 2, yaw: 0, expression: {neutral: 1}, offset: [2000, 0]}
+)";
+  const std::string path = ::testing::TempDir() + "/boxes.yaml";
+  std::ofstream(path) << kFramedOut;
+  const Timeline timeline = LoadTimeline(path);
+  const FrameRenderer frames(timeline);
+  const std::vector<SubtitleCue> spoken = SpokenLines(frames);
+  double worst_face = 0;
+  int empty = 0;
+  for (int frame = 0; frame <= 20; ++frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    const FrameData d = FrameDataAt(frames, frame, true, spoken);
+    if (d.face_box.empty()) {  // framed out of the picture; the shoulders may still show
+      ++empty;
+      continue;
+    }
+    ASSERT_EQ(d.person_box.size(), 4u);
+    EXPECT_LE(d.person_box[0], d.face_box[0]);
+    EXPECT_LE(d.person_box[1], d.face_box[1]);
+    EXPECT_GE(d.person_box[2], d.face_box[2]);
+    EXPECT_GE(d.person_box[3], d.face_box[3]);
+    // The person reaches well past the face: hair, ears, neck and shoulders.
+    EXPECT_GT((d.person_box[2] - d.person_box[0]) * (d.person_box[3] - d.person_box[1]),
+              1.2 * (d.face_box[2] - d.face_box[0]) * (d.face_box[3] - d.face_box[1]));
+    const std::vector<double> truth = BoxOf(d.true_points, 0, synthetic::kFacePoints, 256, 192);
+    for (int k = 0; k < 4; ++k)
+      worst_face = std::max(worst_face, std::abs(d.face_box[k] - truth[k]));
+  }
+  std::printf("face box against the true face points' box: worst %.3f px\n", worst_face);
+  EXPECT_LE(worst_face, 1.0);
+  EXPECT_GT(empty, 0);  // the last frames are framed out
+  EXPECT_TRUE(FrameDataAt(frames, 20, false, spoken).person_box.empty());  // wholly
 }
 
 TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWhole) {
@@ -134,7 +196,9 @@ TEST_F(FrameDataCli, JsonLinesHaveAHeaderAndOneObjectPerFrameAndPiecesMatchTheWh
   const std::vector<std::string> whole = Lines(Path("a.jsonl")), piece = Lines(Path("b.jsonl"));
   ASSERT_EQ(whole.size(), 12u);
   ASSERT_EQ(piece.size(), 4u);
-  EXPECT_NE(whole[0].find("\"format\": \"omokage-frame-data/2\""), std::string::npos) << whole[0];
+  EXPECT_NE(whole[0].find(std::string("\"format\": \"") + kFrameDataFormat + "\""),
+            std::string::npos)
+      << whole[0];
   EXPECT_NE(whole[0].find("\"first_frame\": 0, \"frames\": 11"), std::string::npos) << whole[0];
   EXPECT_NE(piece[0].find("\"first_frame\": 4, \"frames\": 3"), std::string::npos) << piece[0];
   for (int k = 0; k < 3; ++k) EXPECT_EQ(piece[1 + k], whole[1 + 4 + k]);
