@@ -1,4 +1,6 @@
 // omokage: videos of a face at any pose and expression, made from a few photos.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -9,6 +11,19 @@
 #include "app/commands.h"
 #include "util/error.h"
 #include "util/printable.h"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define OMOKAGE_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(OMOKAGE_ADDRESS_SANITIZER)
+// AddressSanitizer's allocator ignores mallopt (main): it is asked to fill all of every
+// allocation instead, with the same byte.
+extern "C" const char* __asan_default_options() {
+  return "max_malloc_fill_size=2147483647:malloc_fill_byte=165";
+}
+#endif
 
 namespace omokage {
 namespace {
@@ -121,6 +136,11 @@ int CheckedStdout(int status) {
 }  // namespace omokage
 
 int main(int argc, char** argv) {
+  // Memory the allocator hands out is filled with one constant byte: libx264 reads some
+  // it has not written (its first frame's coding choices change, not its picture), so
+  // a video's bytes would otherwise follow whatever the process did before. With the
+  // fill they are the same in a sweep's long-lived workers as alone (docs/sweeps.md#cost).
+  mallopt(M_PERTURB, 0x5a);
   try {
     return omokage::CheckedStdout(
         omokage::Dispatch(std::vector<std::string>(argv + 1, argv + argc)));

@@ -1,14 +1,18 @@
 #include "render/render_sweep.h"
 
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <mutex>
+#include <new>
+#include <set>
 
 #include "render/frame_data.h"
 #include "render/progress.h"
@@ -61,31 +65,99 @@ int RenderItem(const SweepItem& item, const SweepRun& run, std::shared_ptr<const
   return status;
 }
 
-// Starts one variation in a child process forked for it, which shares the loaded actor
-// with this one; the child's exit status is RenderItem's, or 2 or 1 for an error it
-// printed. libx264 gave other bytes for the same frames when other videos had been
-// encoded in the same process before (the pictures alike, the bitstream not), so each
-// video gets an encoder in a process that has run none: the same bytes as
-// `--variation K` alone. Only the main thread forks, while no other thread runs: a
-// child forked beside a running thread can inherit a lock that thread held (the
-// allocator's, under AddressSanitizer) and wait on it for ever.
-pid_t StartItemInChild(const SweepItem& item, const SweepRun& run, EngineCache& engines) {
-  // Loaded here, before the fork, once.
-  std::shared_ptr<const FaceEngine> engine = engines.For(item.variation->timeline);
+/// Variations done, on stderr: in place on a terminal, a line each otherwise.
+class SweepProgress {
+ public:
+  SweepProgress(bool quiet, int total) : style_(Progress::StyleForStderr(quiet)), total_(total) {}
+  /// `done` variations are done, `item` the last; from any worker process.
+  void Done(const SweepItem& item, int done) {
+    if (style_ == Progress::Style::kNone) return;
+    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    const char* end = style_ == Progress::Style::kBar ? "\033[K\r" : "\n";
+    std::fprintf(stderr, "render: %d/%d variations, %.1f s (%s)%s", done, total_, seconds,
+                 item.job.output.c_str(), end);
+    if (done == total_ && style_ == Progress::Style::kBar) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Progress::Style style_;
+  int total_;
+  Clock::time_point start_ = Clock::now();
+};
+
+// What the workers share (an anonymous shared mapping): the next variation to take,
+// whether one failed, and how many are done.
+struct SharedQueue {
+  std::atomic<int> next{0};
+  std::atomic<int> failed{0};
+  std::atomic<int> done{0};
+};
+
+// The shared queue, mapped before the workers are forked; unmapped when it goes.
+class SharedQueueMapping {
+ public:
+  SharedQueueMapping() {
+    void* memory = ::mmap(nullptr, sizeof(SharedQueue), PROT_READ | PROT_WRITE,
+                          MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (memory == MAP_FAILED) throw Failure("cannot share the sweep's queue between processes");
+    queue_ = new (memory) SharedQueue;
+  }
+  ~SharedQueueMapping() { ::munmap(queue_, sizeof(SharedQueue)); }
+  SharedQueueMapping(const SharedQueueMapping&) = delete;
+  SharedQueueMapping& operator=(const SharedQueueMapping&) = delete;
+  SharedQueue& operator*() const { return *queue_; }
+
+ private:
+  SharedQueue* queue_ = nullptr;
+};
+
+// A worker: renders variations taken from the queue, one after another, until none is
+// left, one failed or a signal came; its status is the first failing RenderItem's (2 or
+// 1 for an error it printed), else 0. Its videos are the same bytes whatever it rendered
+// before, because the heap's fresh memory is filled with a constant (docs/sweeps.md#cost).
+int WorkThroughQueue(const std::vector<SweepItem>& items, const SweepRun& run, EngineCache& engines,
+                     SharedQueue& queue, SweepProgress& progress) {
+  EspeakAfterFork();
+  while (queue.failed.load() == 0 && InterruptSignal() == 0) {
+    const int k = queue.next.fetch_add(1);
+    if (k >= static_cast<int>(items.size())) return 0;
+    const SweepItem& item = items[static_cast<size_t>(k)];
+    int status = 1;
+    try {
+      status = RenderItem(item, run, engines.For(item.variation->timeline), false);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "omokage: error: %s\n", e.what());
+      status = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "omokage: error: %s\n", Printable(e.what()).c_str());
+      status = 1;
+    }
+    if (status != 0) {
+      queue.failed.store(1);
+      return status;
+    }
+    progress.Done(item, queue.done.fetch_add(1) + 1);
+  }
+  return 0;
+}
+
+// Forks one worker (WorkThroughQueue) sharing the loaded actors with this process. Only
+// the main thread forks, while no other thread runs: a child forked beside a running
+// thread can inherit a lock that thread held (the allocator's, under AddressSanitizer)
+// and wait on it for ever.
+pid_t StartWorker(const std::vector<SweepItem>& items, const SweepRun& run, EngineCache& engines,
+                  SharedQueue& queue, SweepProgress& progress) {
   std::fflush(nullptr);
   const pid_t child = ::fork();
-  if (child < 0) throw Failure("cannot start a process for " + Named(item));
+  if (child < 0) throw Failure("cannot start a process to render the sweep");
   if (child > 0) return child;
   int status = 1;
   try {
-    EspeakAfterFork();
-    status = RenderItem(item, run, std::move(engine), false);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "omokage: error: %s\n", e.what());
-    status = 2;
+    status = WorkThroughQueue(items, run, engines, queue, progress);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "omokage: error: %s\n", Printable(e.what()).c_str());
-    status = 1;
   }
   std::fflush(nullptr);
   ::_exit(status);
@@ -96,29 +168,6 @@ int ExitStatusOf(int wait_status) {
   if (WIFEXITED(wait_status)) return WEXITSTATUS(wait_status);
   return WIFSIGNALED(wait_status) ? 128 + WTERMSIG(wait_status) : 1;
 }
-
-/// Variations done, on stderr: in place on a terminal, a line each otherwise.
-class SweepProgress {
- public:
-  SweepProgress(bool quiet, int total) : style_(Progress::StyleForStderr(quiet)), total_(total) {}
-  void Done(const SweepItem& item) {
-    if (style_ == Progress::Style::kNone) return;
-    std::lock_guard lock(ConsoleMutex());
-    ++done_;
-    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-    const char* end = style_ == Progress::Style::kBar ? "\033[K\r" : "\n";
-    std::fprintf(stderr, "render: %d/%d variations, %.1f s (%s)%s", done_, total_, seconds,
-                 item.job.output.c_str(), end);
-    if (done_ == total_ && style_ == Progress::Style::kBar) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  Progress::Style style_;
-  int total_, done_ = 0;
-  Clock::time_point start_ = Clock::now();
-};
 
 }  // namespace
 
@@ -133,32 +182,26 @@ int RenderSweep(const std::vector<SweepItem>& items, const SweepRun& run, Engine
   // Signals are noticed between variations and frames; outputs in progress are removed.
   const InterruptPolling polling;
   SweepProgress progress(run.quiet, static_cast<int>(items.size()));
-  std::map<pid_t, size_t> running;  // child -> its item
-  size_t next = 0;
+  // Loaded here, before the workers are forked, once.
+  for (const SweepItem& item : items) engines.For(item.variation->timeline);
+  const SharedQueueMapping queue;
+  std::set<pid_t> running;
+  const int workers = std::clamp(run.jobs, 1, std::max(1, static_cast<int>(items.size())));
+  for (int w = 0; w < workers; ++w)
+    running.insert(StartWorker(items, run, engines, *queue, progress));
   int status = 0;
-  const auto may_start = [&] {
-    return next < items.size() && status == 0 && InterruptSignal() == 0 &&
-           static_cast<int>(running.size()) < run.jobs;
-  };
-  while (may_start() || !running.empty()) {
-    if (may_start()) {
-      running[StartItemInChild(items[next], run, engines)] = next;
-      ++next;
-      continue;
-    }
+  while (!running.empty()) {
     int wait_status = 0;
     const pid_t done = ::waitpid(-1, &wait_status, 0);
     if (done < 0 && errno == EINTR) continue;
     if (done < 0) throw Failure("lost the processes rendering the sweep");
-    const auto it = running.find(done);
-    if (it == running.end()) continue;  // not a variation (the speech server)
+    if (running.erase(done) == 0) continue;  // not a worker (the speech server)
     const int s = ExitStatusOf(wait_status);
-    if (s == 0) progress.Done(items[it->second]);
     if (s != 0 && status == 0) status = s;
-    running.erase(it);
   }
   if (status != 0) return status;
   if (const int signal = InterruptSignal(); signal != 0) return 128 + signal;
+  if ((*queue).done.load() != static_cast<int>(items.size())) return 1;  // a worker was lost
   return 0;
 }
 

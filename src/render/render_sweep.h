@@ -1,9 +1,9 @@
 // Rendering a sweep's variations (docs/sweeps.md): each actor is loaded once, by this
-// process, and every variation is rendered by a child forked from it (which shares the
-// loaded actor, and whose encoder is its first, so its bytes are those of the variation
-// rendered alone); `jobs` variations are rendered at once, so that one video's start and
-// end (speech, the encoder's set-up and flush) overlap another's frames instead of
-// leaving cores idle.
+// process, and `jobs` worker processes forked from it (which share the loaded actors)
+// take the variations one after another from a shared queue, so that one video's start
+// and end (speech, the encoder's set-up and flush) overlap another's frames instead of
+// leaving cores idle. A video's bytes do not depend on the worker or what it rendered
+// before (docs/sweeps.md#cost).
 #pragma once
 
 #include <string>
