@@ -120,6 +120,35 @@ TEST_F(SweepCliTest, RerunsWithAnyJobsGiveTheSameBytes) {
   }
 }
 
+// One worker renders the variations one after another; libx264 reads memory it has not
+// written in a video's first frame, which made the later ones' bytes differ from those
+// rendered alone at this size (docs/sweeps.md#cost).
+TEST_F(SweepCliTest, AWorkersLaterVideosAreTheirVariationsRenderedAlone) {
+  const std::string sweep = Write("s.yaml", R"(format: omokage-timeline/1
+actor: builtin:synthetic
+video: {width: 480, height: 480, fps: 30}
+duration: 1
+smooth: true
+keyframes:
+  - {time: 0, yaw: 0, expression: {neutral: 1}}
+  - {time: 0.5, yaw: 20, pitch: 5, expression: {smiling: 1}}
+  - {time: 1, yaw: -20, pitch: -5, expression: {neutral: 1}}
+speech:
+  - {time: 0.1, text: "Hello there.", voice: en}
+sweep:
+  count: 3
+  seed: 1
+  variables:
+    amplitude: {paths: [keyframes.1.yaw, -keyframes.2.yaw], range: [5, 30]}
+    mood: {path: keyframes.1.expression, list: [{angry: 1}, {surprised: 1}]}
+)");
+  ASSERT_EQ(Run("render " + sweep + " --quiet --jobs 1 -o " + Path("one/%d.mp4")).status, 0);
+  ASSERT_EQ(Run("render " + sweep + " --quiet --variation 2 -o " + Path("alone/%d.mp4")).status, 0);
+  const std::string third = Bytes(Path("one/2.mp4"));
+  ASSERT_GT(third.size(), 1000u);
+  EXPECT_TRUE(third == Bytes(Path("alone/2.mp4"))) << "the worker's third video differs";
+}
+
 TEST_F(SweepCliTest, AManifestInCsvNamesEachValue) {
   const std::string sweep = Write("s.yaml", std::string(kTimeline) + kSweep);
   ASSERT_EQ(Run("render " + sweep + " --manifest-only --manifest " + Path("m.csv")).status, 0);
