@@ -111,17 +111,27 @@ bool IsDrawn(const Eigen::MatrixX2d& points, const Triangle& t, int front_sign) 
   return std::abs(a2) > 1e-9 && (a2 > 0) == (front_sign > 0);
 }
 
+// A triangle the frame draws, with its bounding box in output pixels.
+struct DrawnTriangle {
+  size_t index;
+  double x0, y0, x1, y1;
+};
+
 // Whether a drawn triangle that point `i` is not a corner of covers it and is nearer
 // there: the warp's per-pixel depth test (the depth interpolated across the triangle,
 // the nearest surface wins; docs/method.md) at the point's own position. Depths within
 // kDepthTolerance of the point's count as its own surface, so a fold of the mesh onto
 // itself does not hide its points.
 bool CoveredByNearer(const Eigen::MatrixX2d& points, const Eigen::VectorXd& depth,
-                     const TriangleMesh& mesh, const std::vector<size_t>& drawn, int i) {
+                     const TriangleMesh& mesh, const std::vector<DrawnTriangle>& drawn, int i) {
   constexpr double kDepthTolerance = 1e-6;  // actor pixels
   const Eigen::Vector2d p = points.row(i);
-  for (size_t t : drawn) {
-    const Triangle& tri = mesh[t];
+  for (const DrawnTriangle& drawn_triangle : drawn) {
+    if (p.x() < drawn_triangle.x0 || p.x() > drawn_triangle.x1 || p.y() < drawn_triangle.y0 ||
+        p.y() > drawn_triangle.y1) {
+      continue;  // most triangles: this test alone (a frame's data tests every pair)
+    }
+    const Triangle& tri = mesh[drawn_triangle.index];
     if (tri[0] == i || tri[1] == i || tri[2] == i) continue;
     const Eigen::Vector2d a = points.row(tri[0]), b = points.row(tri[1]), c = points.row(tri[2]);
     const Eigen::Vector2d e1 = b - a, e2 = c - a, d = p - a;
@@ -189,10 +199,14 @@ std::vector<bool> FaceEngine::PointsShown(const FaceRequest& request,
   const TriangleMesh& mesh = texture_.mesh();
   const Eigen::VectorXd depth = geometry_.RoughDepth(request.target);
   std::vector<bool> on_mesh(points.rows(), false);
-  std::vector<size_t> drawn_triangles;
+  std::vector<DrawnTriangle> drawn_triangles;
   for (size_t t = 0; t < mesh.size(); ++t) {
-    if (IsDrawn(points, mesh[t], texture_.front_sign(int(t)))) drawn_triangles.push_back(t);
     for (int i : mesh[t]) on_mesh[i] = true;
+    if (!IsDrawn(points, mesh[t], texture_.front_sign(int(t)))) continue;
+    const Eigen::Vector2d a = points.row(mesh[t][0]), b = points.row(mesh[t][1]),
+                          c = points.row(mesh[t][2]);
+    drawn_triangles.push_back({t, std::min({a.x(), b.x(), c.x()}), std::min({a.y(), b.y(), c.y()}),
+                               std::max({a.x(), b.x(), c.x()}), std::max({a.y(), b.y(), c.y()})});
   }
   const std::vector<bool> drawn = PointsDrawn(points);
   std::vector<bool> shown(points.rows());

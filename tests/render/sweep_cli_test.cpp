@@ -146,8 +146,10 @@ sweep:
     amplitude: {paths: [keyframes.1.yaw, -keyframes.2.yaw], range: [5, 30]}
     mood: {path: keyframes.1.expression, list: [{angry: 1}, {surprised: 1}]}
 )");
-  ASSERT_EQ(Run("render " + sweep + " --quiet --jobs 1 -o " + Path("one/%d.mp4")).status, 0);
-  ASSERT_EQ(Run("render " + sweep + " --quiet --variation 2 -o " + Path("alone/%d.mp4")).status, 0);
+  ASSERT_EQ(RunOmokage("render " + sweep + " --quiet --jobs 1 -o " + Path("one/%d.mp4")).status, 0);
+  ASSERT_EQ(
+      RunOmokage("render " + sweep + " --quiet --variation 2 -o " + Path("alone/%d.mp4")).status,
+      0);
   const std::string third = Bytes(Path("one/2.mp4"));
   ASSERT_GT(third.size(), 1000u);
   EXPECT_TRUE(third == Bytes(Path("alone/2.mp4"))) << "the worker's third video differs";
