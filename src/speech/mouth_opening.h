@@ -1,6 +1,7 @@
 // The mouth-opening model (docs/method.md, "Lip sync from a recording"): the mouth opens as far as
 // the voice is loud, and closes in silence. It knows no phonemes, so it serves any language and any
-// recording, for lines PocketSphinx cannot hear (phoneme_recognition.h).
+// recording, for lines PocketSphinx cannot hear (phoneme_recognition.h). The same loudness
+// sizes the phonemes heard or aligned in a recording (ScaledByLoudness).
 #pragma once
 
 #include <vector>
@@ -36,5 +37,16 @@ std::vector<Span> SilentSpans(const std::vector<float>& samples, int rate, doubl
 /// silence threshold and the loudest frame (the espeak-ng mnemonics "@" 0.5, "V" 0.8,
 /// "a" 1.0 of visemes.cpp), each held at least 50 ms so the mouth does not flutter.
 std::vector<PhonemeEvent> MouthOpeningEvents(const std::vector<float>& samples, int rate);
+
+/// `events` (seconds from the first of `samples`, `rate` Hz) with the mouth opening as far
+/// as the voice is loud (docs/method.md, "Lip sync from a recording"): each spoken event,
+/// cut into pieces of about 50 ms, gets as gain the RMS over the piece against the loud
+/// level of the voice within 5 s around it (the 90th percentile of the frames above
+/// SilenceThreshold), clamped to [0.2, 1]. So a loud vowel opens as wide as its viseme says,
+/// a quiet one less, a mumbled consonant or a breath least. Rests and the lips' closures
+/// (mouth_m, mouth_f: the lips touch however loud) stay whole with gain 1. The events
+/// still tile what they tiled, in order.
+std::vector<PhonemeEvent> ScaledByLoudness(const std::vector<PhonemeEvent>& events,
+                                           const std::vector<float>& samples, int rate);
 
 }  // namespace omokage
