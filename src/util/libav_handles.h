@@ -5,6 +5,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/audio_fifo.h>
 #include <libswresample/swresample.h>
 #include <libswscale/swscale.h>
 }
@@ -42,6 +43,9 @@ struct SwsDeleter {
 struct SwrDeleter {
   void operator()(SwrContext* s) const { swr_free(&s); }
 };
+struct FifoDeleter {
+  void operator()(AVAudioFifo* f) const { av_audio_fifo_free(f); }
+};
 
 using Format = std::unique_ptr<AVFormatContext, FormatDeleter>;
 using InputFormat = std::unique_ptr<AVFormatContext, InputFormatDeleter>;
@@ -50,6 +54,7 @@ using Frame = std::unique_ptr<AVFrame, FrameDeleter>;
 using Packet = std::unique_ptr<AVPacket, PacketDeleter>;
 using Sws = std::unique_ptr<SwsContext, SwsDeleter>;
 using Swr = std::unique_ptr<SwrContext, SwrDeleter>;
+using Fifo = std::unique_ptr<AVAudioFifo, FifoDeleter>;
 
 inline std::string ErrorText(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};

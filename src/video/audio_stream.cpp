@@ -17,32 +17,12 @@ extern "C" {
 #include <string>
 
 #include "util/error.h"
+#include "util/libav_handles.h"
 
 namespace omokage {
 namespace {
 
-struct CodecDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct SwrDeleter {
-  void operator()(SwrContext* s) const { swr_free(&s); }
-};
-struct FifoDeleter {
-  void operator()(AVAudioFifo* f) const { av_audio_fifo_free(f); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-
-void Check(int code, const std::string& what) {
-  if (code >= 0) return;
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof(text));
-  throw Failure("audio: " + what + ": " + text);
-}
+void Check(int code, const std::string& what) { libav::Check(code, "audio: " + what); }
 
 // Input samples fed to the resampler per call: bounds the memory a WriteUntil needs.
 constexpr int kChunk = 4096;
@@ -66,11 +46,11 @@ struct AudioStream::State {
   AVFormatContext* format = nullptr;
   const Sound* track = nullptr;
   AVStream* stream = nullptr;  // owned by format
-  std::unique_ptr<AVCodecContext, CodecDeleter> codec;
-  std::unique_ptr<SwrContext, SwrDeleter> swr;
-  std::unique_ptr<AVAudioFifo, FifoDeleter> fifo;
-  std::unique_ptr<AVFrame, FrameDeleter> frame;
-  std::unique_ptr<AVPacket, PacketDeleter> packet;
+  libav::Codec codec;
+  libav::Swr swr;
+  libav::Fifo fifo;
+  libav::Frame frame;
+  libav::Packet packet;
   int64_t consumed = 0;  // track samples given to the resampler
   int64_t next_pts = 0;  // output samples given to the encoder (codec time base)
   bool finished = false;
