@@ -54,19 +54,8 @@ TEST_F(IdleRender, ASeedRendersTheSameBytesTwiceAndAnotherSeedOthers) {
 
 TEST_F(IdleRender, DataWritesThePoseDrawnAndPiecesAndStillsAgreeWithTheWhole) {
   const std::string timeline = Write("t.yaml", Held("idle: {amount: 3, seed: 2}"));
-  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("whole.mp4") + " --data " +
-                       Path("whole.jsonl") + " --quiet")
-                .status,
-            0);
-  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("piece.mp4") +
-                       " --frames 20:30 --data " + Path("piece.jsonl") + " --quiet")
-                .status,
-            0);
-  const std::vector<std::string> whole = Lines(Path("whole.jsonl"));
-  const std::vector<std::string> piece = Lines(Path("piece.jsonl"));
+  const std::vector<std::string> whole = DataOfWholeMatchingPiece(timeline, 20, 30);
   ASSERT_EQ(whole.size(), 1u + 36u);  // header, 3 s at 12 fps
-  ASSERT_EQ(piece.size(), 1u + 10u);
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(piece[1 + k], whole[1 + 20 + k]) << "frame " << 20 + k;
 
   // The pose written is the keyframes' plus the idle motion, and the points written (the
   // engine's, as drawn) are those of that pose, not of the keyframes'.
@@ -198,19 +187,8 @@ TEST_F(IdleRender, NodsDipTheHeadOnStressedSyllablesWhileItSpeaks) {
   EXPECT_GE(dips, 2) << "a sentence of a dozen syllables stresses more than one";
   EXPECT_LE(dips, 8) << "not every syllable is stressed";
 
-  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("whole.mp4") + " --data " +
-                       Path("whole.jsonl") + " --quiet")
-                .status,
-            0);
-  ASSERT_EQ(RunOmokage("render " + timeline + " -o " + Path("piece.mp4") +
-                       " --frames 40:60 --data " + Path("piece.jsonl") + " --quiet")
-                .status,
-            0);
-  const std::vector<std::string> whole = Lines(Path("whole.jsonl"));
-  const std::vector<std::string> piece = Lines(Path("piece.jsonl"));
+  const std::vector<std::string> whole = DataOfWholeMatchingPiece(timeline, 40, 60);
   ASSERT_EQ(whole.size(), 1u + 135u);
-  ASSERT_EQ(piece.size(), 1u + 20u);
-  for (int k = 0; k < 20; ++k) EXPECT_EQ(piece[1 + k], whole[1 + 40 + k]) << "frame " << 40 + k;
   for (int frame = 0; frame < 135; ++frame) {
     EXPECT_NEAR(JsonNumberAt(whole[1 + frame], "pitch"), nodding.StateAt(frame).pose.pitch, 1e-6)
         << "frame " << frame;

@@ -91,6 +91,28 @@ class RenderCliFixture : public ::testing::Test {
   /// A path in the test folder.
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
 
+  /// Renders `timeline` whole and as the piece `--frames first:end`, each with a data
+  /// file, and checks that the piece's rows are the whole's. The whole's lines (header
+  /// first); empty, with the test failed, when either render fails.
+  std::vector<std::string> DataOfWholeMatchingPiece(const std::string& timeline, int first,
+                                                    int end) {
+    const CommandResult whole_run = RunOmokage("render " + timeline + " -o " + Path("whole.mp4") +
+                                               " --data " + Path("whole.jsonl") + " --quiet");
+    const CommandResult piece_run = RunOmokage(
+        "render " + timeline + " -o " + Path("piece.mp4") + " --frames " + std::to_string(first) +
+        ":" + std::to_string(end) + " --data " + Path("piece.jsonl") + " --quiet");
+    if (whole_run.status != 0 || piece_run.status != 0) {
+      ADD_FAILURE() << whole_run.err << piece_run.err;
+      return {};
+    }
+    const std::vector<std::string> whole = Lines(Path("whole.jsonl"));
+    const std::vector<std::string> piece = Lines(Path("piece.jsonl"));
+    EXPECT_EQ(piece.size(), size_t(1 + end - first));
+    for (int k = 1; k < int(piece.size()) && first + k < int(whole.size()); ++k)
+      EXPECT_EQ(piece[k], whole[first + k]) << "frame " << first + k - 1;
+    return whole;
+  }
+
   /// Files in the test folder other than the timelines (.yaml).
   std::vector<std::string> Files() {
     std::vector<std::string> names;
